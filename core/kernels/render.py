@@ -1,0 +1,107 @@
+"""The image kernels: rows of pixels, each the mean of a x a clamped samples (SPEC section 4),
+and one pixel's samples with the recorder on, for the inspector."""
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .layout import A_LIGHTS, LREC_W, RAY_W, STACK_W
+from .trace import trace_sample
+from .vec import normalize
+
+
+@njit(cache=True, inline="always")
+def primary_direction(E, s, density, i, j, aa, p, q):
+    """Unit direction from the eye E to the centre of sub-sample (p, q) of pixel (i, j) on the canvas."""
+    x = -s / 2 + (i + (p + 0.5) / aa) * s / density
+    y = s / 2 - (j + (q + 0.5) / aa) * s / density
+    d, _ = normalize((x - E[0], y - E[1], -E[2]))
+    return d
+
+
+@njit(cache=True, inline="always")
+def to_8bit(v):
+    return np.uint8(math.floor(255.0 * v + 0.5))
+
+
+@njit(cache=True, inline="always")
+def clamp01(x):
+    return min(1.0, max(0.0, x))
+
+
+@njit(cache=True, nogil=True)
+def render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+               aa, j, step, out):
+    """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
+    Returns the rays cast."""
+    stack = np.empty((max_level + 2, STACK_W))
+    rec = np.empty((1, RAY_W))
+    rec_lights = np.empty((1, LREC_W))
+    aux = np.empty((1, 3))
+    rays = 0
+    samples = aa * aa
+    for i in range(0, density, step):
+        sr = sg = sb = 0.0
+        for q in range(aa):
+            for p in range(aa):
+                d = primary_direction(E, s, density, i, j, aa, p, q)
+                r, g, b, n, _, _ = trace_sample(E, d, spheres, lights, Ia, bg, max_level, bailout,
+                                                method, precision, stack, rec, rec_lights, False, aux, False)
+                sr += clamp01(r)
+                sg += clamp01(g)
+                sb += clamp01(b)
+                rays += n
+        R, G, B = to_8bit(sr / samples), to_8bit(sg / samples), to_8bit(sb / samples)
+        for y in range(j, min(j + step, density)):
+            for x in range(i, min(i + step, density)):
+                out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
+    return rays
+
+
+@njit(cache=True, parallel=True, nogil=True)
+def render_rows(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+                aa, j0, j1, step, out, rays_per_row):
+    """Render rows j0 <= j < j1 of the image, one pixel in `step` along both axes; each
+    rendered pixel fills its step x step block of `out` (uint8, density x density x 3),
+    as a mosaic preview. rays_per_row[j] receives the rays cast for row j."""
+    for jb in prange((j1 - j0 + step - 1) // step):
+        j = j0 + jb * step
+        rays_per_row[j] = render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout,
+                                     method, precision, aa, j, step, out)
+
+
+@njit(cache=True, nogil=True)
+def terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision, j, terms):
+    stack = np.empty((max_level + 2, STACK_W))
+    rec = np.empty((1, RAY_W))
+    rec_lights = np.empty((1, LREC_W))
+    aux = np.empty((A_LIGHTS + lights.shape[0], 3))
+    for i in range(density):
+        d = primary_direction(E, s, density, i, j, 1, 0, 0)
+        trace_sample(E, d, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+                     stack, rec, rec_lights, False, aux, True)
+        for a in range(aux.shape[0]):
+            for c in range(3):
+                terms[j, i, a, c] = aux[a, c]
+
+
+@njit(cache=True, parallel=True, nogil=True)
+def render_terms(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+                 j0, j1, terms):
+    """One centre sample per pixel, split into the teaching views' terms: terms[j, i, a, :]
+    is row a of trace_sample's aux (ambient, diffuse, specular, transmitted, mirror,
+    background, normal, info, then each light), unclamped, float32."""
+    for j in prange(j0, j1):
+        terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision, j, terms)
+
+
+@njit(cache=True, nogil=True)
+def inspect_sample(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+                   aa, i, j, p, q, rec, rec_lights):
+    """Trace sample (p, q) of pixel (i, j) with the recorder on. Returns
+    (r, g, b, rays, n_rec, n_rec_lights) as trace_sample does."""
+    stack = np.empty((max_level + 2, STACK_W))
+    aux = np.empty((1, 3))
+    d = primary_direction(E, s, density, i, j, aa, p, q)
+    return trace_sample(E, d, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+                        stack, rec, rec_lights, True, aux, False)

@@ -1,0 +1,223 @@
+"""One sample's ray tree, shaded with the lecture's model (SPEC section 3).
+
+    I = ka·Ia·O + Σ_i visible [ kd·Ip_i·O·(N·L_i) + ks·Ip_i·O·max(R_i·V, 0)^n ] + kt·T + kr·M
+
+The tree is walked with an explicit stack: a ray of weight w (the product of the kt and
+kr factors on its path) adds w times its local color, and its children follow. The same
+function serves the renderer and the inspector: with `record` set it also writes every
+ray and every light verdict into `rec` and `rec_lights`, so the inspector shows the
+renderer's own arithmetic. With `want_aux` it splits the color into the teaching views' terms.
+"""
+import math
+
+from numba import njit
+
+from .hit import interaction, nearest_hit, occluder, offset_origin
+from .layout import (A_AMBIENT, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL,
+                     A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, IR,
+                     KA, KD, KR, KS, KT, L_BLOCKER, L_DIFFUSE, L_DIST, L_L, L_LIGHT, L_NDOTL,
+                     L_ORIGIN, L_R, L_RAY, L_RDOTV, L_SPECULAR, L_STATUS, LIGHT_AT_Q,
+                     MAX_TRACE_LEVEL, MIRROR, N, NOT_NEEDED, NOT_NEEDED_LIGHT, OR, PRIMARY,
+                     PX, R_AMBIENT, R_COS_I, R_D, R_DEPTH, R_ETA, R_INSIDE, R_K, R_KIND,
+                     R_LOCAL, R_M_STOP, R_MU, R_N, R_N0, R_O, R_PARENT, R_Q, R_SPHERE, R_T,
+                     R_T_STOP, R_W, RADIUS, REACHES, REFRACTED, S_BRANCH, S_D, S_DEPTH, S_KIND,
+                     S_O, S_PARENT, S_W, TIR, TRACED)
+from .vec import add, dot, normalize, scale, sub
+
+
+# Rows are written and read by index, never through a row view: a view of a shared
+# array takes a reference count, an atomic operation that both threads would contend for.
+@njit(cache=True, inline="always")
+def put3(a, m, col, v):
+    a[m, col], a[m, col + 1], a[m, col + 2] = v[0], v[1], v[2]
+
+
+@njit(cache=True, inline="always")
+def get3(a, m, col):
+    return (a[m, col], a[m, col + 1], a[m, col + 2])
+
+
+@njit(cache=True, inline="always")
+def push(stack, top, o, d, w, depth, kind, parent, branch):
+    put3(stack, top, S_O, o)
+    put3(stack, top, S_D, d)
+    stack[top, S_W], stack[top, S_DEPTH], stack[top, S_KIND] = w, depth, kind
+    stack[top, S_PARENT], stack[top, S_BRANCH] = parent, branch
+    return top + 1
+
+
+@njit(cache=True, inline="always")
+def child_verdict(w, depth, max_level, bailout):
+    """Whether a child ray of weight w and depth `depth` is traced (SPEC: depth, adc_bailout)."""
+    if depth > max_level:
+        return MAX_TRACE_LEVEL
+    if w < bailout:
+        return ADC_BAILOUT
+    return TRACED
+
+
+@njit(cache=True, inline="always")
+def refract(d, N, inside, eta):
+    """Snell at the surface: (direction, is_tir, mu, cos_i, k). N faces the incoming ray."""
+    cos_i = min(1.0, -dot(d, N))            # |d·N| can exceed 1 by an ulp
+    mu = eta if inside else 1.0 / eta       # leaving: eta/1; entering: 1/eta
+    k = 1.0 - mu * mu * (1.0 - cos_i * cos_i)
+    if k < 0:                                # total internal reflection: the mirror direction
+        return add(d, scale(N, 2.0 * cos_i)), True, mu, cos_i, k
+    T, _ = normalize(add(scale(d, mu), scale(N, mu * cos_i - math.sqrt(k))))
+    return T, False, mu, cos_i, k
+
+
+# Inlined into each caller: called per sample, a separate function would take and drop
+# a reference to each of its eight arrays every time (16 atomic calls, about 150 ns).
+@njit(cache=True, nogil=True, inline="always")
+def trace_sample(o, d, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+                 stack, rec, rec_lights, record, aux, want_aux):
+    """Trace the ray o + t·d (d unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
+    the unclamped color, the number of rays cast (primary, shadow, secondary), and how many
+    rows of rec and rec_lights were written."""
+    if want_aux:
+        aux[:, :] = 0.0
+    top = push(stack, 0, o, d, 1.0, 1, PRIMARY, -1, -1)
+    cr = cg = cb = 0.0
+    rays = 0
+    n_rec = n_lrec = 0
+    while top > 0:
+        top -= 1
+        o = get3(stack, top, S_O)
+        d = get3(stack, top, S_D)
+        w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
+        parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
+        rays += 1
+        k, t = nearest_hit(spheres, o, d, method, precision)
+        me = -1
+        if record and n_rec < rec.shape[0]:
+            me = n_rec
+            n_rec += 1
+            rec[me, :] = 0.0
+            rec[me, R_KIND], rec[me, R_DEPTH], rec[me, R_PARENT], rec[me, R_W] = kind, depth, parent, w
+            rec[me, R_SPHERE], rec[me, R_T] = k, t
+            put3(rec, me, R_O, o)
+            put3(rec, me, R_D, d)
+        if want_aux and depth > aux[A_INFO, 1]:
+            aux[A_INFO, 1] = depth
+        if k < 0:                                            # a miss sees the background
+            cr += w * bg[0]
+            cg += w * bg[1]
+            cb += w * bg[2]
+            if me >= 0:
+                put3(rec, me, R_LOCAL, (bg[0], bg[1], bg[2]))
+            if want_aux:
+                row_a = A_BACKGROUND if branch < 0 else branch
+                aux[row_a, 0] += w * bg[0]
+                aux[row_a, 1] += w * bg[1]
+                aux[row_a, 2] += w * bg[2]
+            continue
+
+        Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
+        r = spheres[k, RADIUS]
+        O = get3(spheres, k, OR)
+        ka, kd, ks, n = spheres[k, KA], spheres[k, KD], spheres[k, KS], spheres[k, N]
+        kt, eta, kr = spheres[k, KT], spheres[k, ETA], spheres[k, KR]
+        V = scale(d, -1.0)
+        ambient = (ka * Ia[0] * O[0], ka * Ia[1] * O[1], ka * Ia[2] * O[2])
+        lr, lg, lb = ambient
+        if want_aux:
+            row_a = A_AMBIENT if branch < 0 else branch
+            aux[row_a, 0] += w * ambient[0]
+            aux[row_a, 1] += w * ambient[1]
+            aux[row_a, 2] += w * ambient[2]
+            if branch < 0:
+                aux[A_NORMAL, 0], aux[A_NORMAL, 1], aux[A_NORMAL, 2] = Nn
+                aux[A_INFO, 2] = 1.0
+
+        for i in range(lights.shape[0]):
+            status, blocker = REACHES, -1
+            L, dist = (0.0, 0.0, 0.0), 0.0
+            NdotL = RdotV = 0.0
+            R = (0.0, 0.0, 0.0)
+            origin = Q
+            diffuse = (0.0, 0.0, 0.0)
+            specular = (0.0, 0.0, 0.0)
+            Ip = get3(lights, i, IR)
+            P = get3(lights, i, PX)
+            if kd == 0 and ks == 0:                          # no shadow ray where it cannot matter
+                status = NOT_NEEDED_LIGHT
+            else:
+                L, dist = normalize(sub(P, Q))
+                NdotL = dot(Nn, L)
+                if dist == 0:
+                    status = LIGHT_AT_Q
+                elif NdotL <= 0:
+                    status = FACES_AWAY
+                else:
+                    origin = offset_origin(Q, Nn, r, 1.0, precision)
+                    L, dist = normalize(sub(P, origin))
+                    NdotL = dot(Nn, L)
+                    rays += 1
+                    blocker = occluder(spheres, origin, L, dist, method, precision)
+                    if blocker >= 0:
+                        status = BLOCKED
+                    else:
+                        R = sub(scale(Nn, 2.0 * NdotL), L)                 # R = 2N(N·L) - L
+                        RdotV = dot(R, V)
+                        phong = max(0.0, min(1.0, RdotV)) ** n              # max(R·V, 0)^n, R·V <= 1
+                        diffuse = (kd * Ip[0] * O[0] * NdotL, kd * Ip[1] * O[1] * NdotL, kd * Ip[2] * O[2] * NdotL)
+                        specular = (ks * Ip[0] * O[0] * phong, ks * Ip[1] * O[1] * phong, ks * Ip[2] * O[2] * phong)
+                        lr += diffuse[0] + specular[0]
+                        lg += diffuse[1] + specular[1]
+                        lb += diffuse[2] + specular[2]
+                        if want_aux:
+                            if branch < 0:
+                                aux[A_INFO, 0] += 1.0
+                                for c in range(3):
+                                    aux[A_DIFFUSE, c] += w * diffuse[c]
+                                    aux[A_SPECULAR, c] += w * specular[c]
+                            else:
+                                for c in range(3):
+                                    aux[branch, c] += w * (diffuse[c] + specular[c])
+                            for c in range(3):
+                                aux[A_LIGHTS + i, c] += w * (diffuse[c] + specular[c])
+            if me >= 0 and n_lrec < rec_lights.shape[0]:
+                m = n_lrec
+                n_lrec += 1
+                rec_lights[m, :] = 0.0
+                rec_lights[m, L_RAY], rec_lights[m, L_LIGHT] = me, i
+                rec_lights[m, L_STATUS], rec_lights[m, L_BLOCKER] = status, blocker
+                rec_lights[m, L_NDOTL], rec_lights[m, L_RDOTV], rec_lights[m, L_DIST] = NdotL, RdotV, dist
+                put3(rec_lights, m, L_L, L)
+                put3(rec_lights, m, L_R, R)
+                put3(rec_lights, m, L_DIFFUSE, diffuse)
+                put3(rec_lights, m, L_SPECULAR, specular)
+                put3(rec_lights, m, L_ORIGIN, origin)
+
+        cr += w * lr
+        cg += w * lg
+        cb += w * lb
+        if me >= 0:
+            put3(rec, me, R_Q, Q)
+            put3(rec, me, R_N0, N0)
+            put3(rec, me, R_N, Nn)
+            put3(rec, me, R_AMBIENT, ambient)
+            put3(rec, me, R_LOCAL, (lr, lg, lb))
+            rec[me, R_INSIDE], rec[me, R_T_STOP], rec[me, R_M_STOP] = inside, NOT_NEEDED, NOT_NEEDED
+
+        if kr > 0:                                           # mirror: d - 2(d·N)N
+            verdict = child_verdict(w * kr, depth + 1, max_level, bailout)
+            if verdict == TRACED:
+                M = sub(d, scale(Nn, 2.0 * dot(d, Nn)))
+                top = push(stack, top, offset_origin(Q, Nn, r, 1.0, precision), M, w * kr, depth + 1,
+                           MIRROR, me, A_MIRROR if branch < 0 else branch)
+            if me >= 0:
+                rec[me, R_M_STOP] = verdict
+        if kt > 0:                                           # transmission, or total internal reflection
+            verdict = child_verdict(w * kt, depth + 1, max_level, bailout)
+            T, tir, mu, cos_i, kk = refract(d, Nn, inside, eta)
+            if verdict == TRACED:
+                side = 1.0 if tir else -1.0                 # a refracted ray crosses the surface
+                top = push(stack, top, offset_origin(Q, Nn, r, side, precision), T, w * kt, depth + 1,
+                           TIR if tir else REFRACTED, me, A_TRANSMITTED if branch < 0 else branch)
+            if me >= 0:
+                rec[me, R_T_STOP], rec[me, R_ETA], rec[me, R_MU] = verdict, eta, mu
+                rec[me, R_COS_I], rec[me, R_K] = cos_i, kk
+    return cr, cg, cb, rays, n_rec, n_lrec
