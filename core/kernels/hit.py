@@ -16,12 +16,12 @@ U32 = 2.0 ** -24
 OFFSET_ULPS = 64.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def center(spheres, k):
     return (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def nearest_hit(spheres, o, d, method, precision):
     """(k, t) of the nearest hit with t > 0, or (-1, inf)."""
     best_k, best_t = -1, math.inf
@@ -33,7 +33,7 @@ def nearest_hit(spheres, o, d, method, precision):
     return best_k, best_t
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def occluder(spheres, o, d, dist, method, precision):
     """The first sphere found that the shadow ray o + t·d hits at 0 < t < dist, or -1."""
     for k in range(spheres.shape[0]):
@@ -43,7 +43,7 @@ def occluder(spheres, o, d, dist, method, precision):
     return -1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def interaction(spheres, k, o, d, t):
     """The hit record: Q pushed back onto the sphere (o + t·d drifts off it by the error
     of t), the outward normal N0, the shading normal N facing the ray, and inside."""
@@ -56,7 +56,7 @@ def interaction(spheres, k, o, d, t):
     return Q, N0, N, inside
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def offset_origin(Q, N, r, side, precision):
     """Q moved off the surface along side·N by an error bound that scales with |Q| and r."""
     u = U32 if precision == FLOAT32 else U64

@@ -14,7 +14,7 @@ from .layout import FLOAT32, NAIVE
 MISS = (math.inf, math.inf)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def roots_robust(f, d, r):
     """Ray Tracing Gems ch. 7: the discriminant as r² - |f - b·d|² (no b² - c cancellation
     for a small sphere far away) and the roots as q = -(b + sign(b)·sqrt(disc)), c/q
@@ -35,7 +35,7 @@ def roots_robust(f, d, r):
     return (t0, t1) if t0 <= t1 else (t1, t0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def roots_naive(f, d, r):
     """The textbook quadratic (slide 22) in its half-b form: disc = b² - c, t = -b ± sqrt(disc)."""
     b = f[0] * d[0] + f[1] * d[1] + f[2] * d[2]
@@ -47,7 +47,7 @@ def roots_naive(f, d, r):
     return (float(-b - root), float(-b + root))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def sphere_roots(o, d, C, r, method, precision):
     if precision == FLOAT32:
         f = (np.float32(o[0]) - np.float32(C[0]), np.float32(o[1]) - np.float32(C[1]),

@@ -10,7 +10,7 @@ from .trace import trace_sample
 from .vec import normalize
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def primary_direction(E, s, density, i, j, aa, p, q):
     """Unit direction from the eye E to the centre of sub-sample (p, q) of pixel (i, j) on the canvas."""
     x = -s / 2 + (i + (p + 0.5) / aa) * s / density
@@ -19,17 +19,17 @@ def primary_direction(E, s, density, i, j, aa, p, q):
     return d
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def to_8bit(v):
     return np.uint8(math.floor(255.0 * v + 0.5))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def clamp01(x):
     return min(1.0, max(0.0, x))
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
                aa, j, step, out):
     """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
@@ -58,7 +58,7 @@ def render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, metho
     return rays
 
 
-@njit(cache=True, parallel=True, nogil=True)
+@njit(cache=True, error_model="numpy", parallel=True, nogil=True)
 def render_rows(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
                 aa, j0, j1, step, out, rays_per_row):
     """Render rows j0 <= j < j1 of the image, one pixel in `step` along both axes; each
@@ -70,7 +70,7 @@ def render_rows(E, s, density, spheres, lights, Ia, bg, max_level, bailout, meth
                                      method, precision, aa, j, step, out)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision, j, terms):
     stack = np.empty((max_level + 2, STACK_W))
     rec = np.empty((1, RAY_W))
@@ -85,7 +85,7 @@ def terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method
                 terms[j, i, a, c] = aux[a, c]
 
 
-@njit(cache=True, parallel=True, nogil=True)
+@njit(cache=True, error_model="numpy", parallel=True, nogil=True)
 def render_terms(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
                  j0, j1, terms):
     """One centre sample per pixel, split into the teaching views' terms: terms[j, i, a, :]
@@ -95,7 +95,7 @@ def render_terms(E, s, density, spheres, lights, Ia, bg, max_level, bailout, met
         terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision, j, terms)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def inspect_sample(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
                    aa, i, j, p, q, rec, rec_lights):
     """Trace sample (p, q) of pixel (i, j) with the recorder on. Returns

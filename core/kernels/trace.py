@@ -27,17 +27,17 @@ from .vec import add, dot, normalize, scale, sub
 
 # Rows are written and read by index, never through a row view: a view of a shared
 # array takes a reference count, an atomic operation that both threads would contend for.
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def put3(a, m, col, v):
     a[m, col], a[m, col + 1], a[m, col + 2] = v[0], v[1], v[2]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def get3(a, m, col):
     return (a[m, col], a[m, col + 1], a[m, col + 2])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def push(stack, top, o, d, w, depth, kind, parent, branch):
     put3(stack, top, S_O, o)
     put3(stack, top, S_D, d)
@@ -46,7 +46,7 @@ def push(stack, top, o, d, w, depth, kind, parent, branch):
     return top + 1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def child_verdict(w, depth, max_level, bailout):
     """Whether a child ray of weight w and depth `depth` is traced (SPEC: depth, adc_bailout)."""
     if depth > max_level:
@@ -56,7 +56,7 @@ def child_verdict(w, depth, max_level, bailout):
     return TRACED
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def refract(d, N, inside, eta):
     """Snell at the surface: (direction, is_tir, mu, cos_i, k). N faces the incoming ray."""
     cos_i = min(1.0, -dot(d, N))            # |d·N| can exceed 1 by an ulp
@@ -70,24 +70,31 @@ def refract(d, N, inside, eta):
 
 # Inlined into each caller: called per sample, a separate function would take and drop
 # a reference to each of its eight arrays every time (16 atomic calls, about 150 ns).
-@njit(cache=True, nogil=True, inline="always")
-def trace_sample(o, d, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+@njit(cache=True, error_model="numpy", nogil=True, inline="always")
+def trace_sample(origin, direction, spheres, lights, Ia, bg, max_level, bailout, method, precision,
                  stack, rec, rec_lights, record, aux, want_aux):
-    """Trace the ray o + t·d (d unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
+    """Trace the ray origin + t·direction (unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
     the unclamped color, the number of rays cast (primary, shadow, secondary), and how many
     rows of rec and rec_lights were written."""
+    o = (origin[0], origin[1], origin[2])
+    d = (direction[0], direction[1], direction[2])
     if want_aux:
         aux[:, :] = 0.0
-    top = push(stack, 0, o, d, 1.0, 1, PRIMARY, -1, -1)
+    # The ray in hand; a second child waits on the stack while the first is followed.
+    w, depth, kind, parent, branch = 1.0, 1, PRIMARY, -1, -1
+    top = 0
     cr = cg = cb = 0.0
     rays = 0
     n_rec = n_lrec = 0
-    while top > 0:
-        top -= 1
-        o = get3(stack, top, S_O)
-        d = get3(stack, top, S_D)
-        w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
-        parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
+    while True:
+        if kind < 0:                                         # nothing in hand: take the next waiting ray
+            if top == 0:
+                break
+            top -= 1
+            o = get3(stack, top, S_O)
+            d = get3(stack, top, S_D)
+            w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
+            parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
         rays += 1
         k, t = nearest_hit(spheres, o, d, method, precision)
         me = -1
@@ -112,6 +119,7 @@ def trace_sample(o, d, spheres, lights, Ia, bg, max_level, bailout, method, prec
                 aux[row_a, 0] += w * bg[0]
                 aux[row_a, 1] += w * bg[1]
                 aux[row_a, 2] += w * bg[2]
+            kind = -1
             continue
 
         Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
@@ -202,22 +210,32 @@ def trace_sample(o, d, spheres, lights, Ia, bg, max_level, bailout, method, prec
             put3(rec, me, R_LOCAL, (lr, lg, lb))
             rec[me, R_INSIDE], rec[me, R_T_STOP], rec[me, R_M_STOP] = inside, NOT_NEEDED, NOT_NEEDED
 
-        if kr > 0:                                           # mirror: d - 2(d·N)N
-            verdict = child_verdict(w * kr, depth + 1, max_level, bailout)
-            if verdict == TRACED:
-                M = sub(d, scale(Nn, 2.0 * dot(d, Nn)))
-                top = push(stack, top, offset_origin(Q, Nn, r, 1.0, precision), M, w * kr, depth + 1,
-                           MIRROR, me, A_MIRROR if branch < 0 else branch)
-            if me >= 0:
-                rec[me, R_M_STOP] = verdict
+        next_kind = -1
         if kt > 0:                                           # transmission, or total internal reflection
             verdict = child_verdict(w * kt, depth + 1, max_level, bailout)
             T, tir, mu, cos_i, kk = refract(d, Nn, inside, eta)
             if verdict == TRACED:
                 side = 1.0 if tir else -1.0                 # a refracted ray crosses the surface
-                top = push(stack, top, offset_origin(Q, Nn, r, side, precision), T, w * kt, depth + 1,
-                           TIR if tir else REFRACTED, me, A_TRANSMITTED if branch < 0 else branch)
+                next_o, next_d, next_w = offset_origin(Q, Nn, r, side, precision), T, w * kt
+                next_kind = TIR if tir else REFRACTED
+                next_branch = A_TRANSMITTED if branch < 0 else branch
             if me >= 0:
                 rec[me, R_T_STOP], rec[me, R_ETA], rec[me, R_MU] = verdict, eta, mu
                 rec[me, R_COS_I], rec[me, R_K] = cos_i, kk
+        if kr > 0:                                           # mirror: d - 2(d·N)N
+            verdict = child_verdict(w * kr, depth + 1, max_level, bailout)
+            if verdict == TRACED:
+                M = sub(d, scale(Nn, 2.0 * dot(d, Nn)))
+                mirror_o = offset_origin(Q, Nn, r, 1.0, precision)
+                mirror_branch = A_MIRROR if branch < 0 else branch
+                if next_kind >= 0:                           # the transmitted ray goes first
+                    top = push(stack, top, mirror_o, M, w * kr, depth + 1, MIRROR, me, mirror_branch)
+                else:
+                    next_o, next_d, next_w, next_kind, next_branch = mirror_o, M, w * kr, MIRROR, mirror_branch
+            if me >= 0:
+                rec[me, R_M_STOP] = verdict
+        if next_kind >= 0:
+            o, d, w, depth, kind, parent, branch = next_o, next_d, next_w, depth + 1, next_kind, me, next_branch
+        else:
+            kind = -1
     return cr, cg, cb, rays, n_rec, n_lrec

@@ -1,0 +1,134 @@
+"""`rayscope`: the desktop app with no command, or one of the commands below.
+
+    rayscope [SCENE]                          open the app (on the lecture scene by default)
+    rayscope render SCENE -o OUT.png          render to PNG  (--default for the lecture scene)
+    rayscope inspect SCENE I J                the ray tree behind pixel (I, J)
+
+Every failure is one line on stderr and a non-zero exit; never a traceback.
+"""
+import argparse
+import sys
+
+from .errors import RayscopeError, SceneError
+
+COMMANDS = ("render", "inspect", "accuracy", "bench", "export-pov")
+
+
+def load(args):
+    """The scene a command names: a file, or the lecture scene with --default."""
+    from .lecture import LECTURE_NAME, LECTURE_TEXT
+    from .reader import read_file, read_scene
+    if getattr(args, "default", False) or args.scene is None:
+        if args.scene is not None:
+            raise RayscopeError("give either a scene file or --default, not both")
+        if not getattr(args, "default", False):
+            raise RayscopeError("no scene given (name a scene file, or use --default for the lecture scene)")
+        return read_scene(LECTURE_TEXT, LECTURE_NAME).scene
+    return read_file(args.scene).scene
+
+
+def density_override(scene, density):
+    from .keywords import MAX_DENSITY
+    if density is None:
+        return scene
+    if not 1 <= density <= MAX_DENSITY:
+        raise RayscopeError(f"--density must be an integer from 1 to {MAX_DENSITY}, found {density}")
+    return scene.with_density(density)
+
+
+def cmd_render(args):
+    from . import render as R
+    from .image import save_png
+    from .limits import check_image_fits
+    scene = density_override(load(args), args.density)
+    R.check_aa(args.aa)
+    R.options(args.method, args.precision)
+    check_image_fits(scene.camera.density)
+    R.warm_up(args.method, args.precision)          # compile (or load) before the clock starts
+    result = R.render(scene, args.aa, args.method, args.precision)
+    save_png(result.image, args.output)
+    if args.stats:
+        d = scene.camera.density
+        ms = result.seconds * 1000
+        mrays = result.rays / result.seconds / 1e6 if result.seconds > 0 else float("inf")
+        print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {ms:.1f} ms, {mrays:.1f} Mrays/s "
+              f"({result.rays} rays)")
+
+
+def pixel_args(args):
+    """`inspect SCENE I J` or `inspect --default I J`: the scene slot may hold I."""
+    words = ([args.scene] if args.scene is not None else []) + args.pixel
+    if args.default:
+        args.scene = None
+    else:
+        args.scene, words = (words[0], words[1:]) if words else (None, words)
+    if len(words) != 2:
+        raise RayscopeError("inspect needs a pixel: I (column) and J (row)")
+    try:
+        return int(words[0]), int(words[1])
+    except ValueError:
+        raise RayscopeError(f"pixel coordinates must be integers, found {words[0]!r} {words[1]!r}") from None
+
+
+def cmd_inspect(args):
+    from .inspect import format_tree, inspect_pixel, tree_to_json
+    args.i, args.j = pixel_args(args)
+    scene = density_override(load(args), args.density)
+    tree = inspect_pixel(scene, args.i, args.j, aa=args.aa, sample=None,
+                         method=args.method, precision=args.precision)
+    print(tree_to_json(tree) if args.json else format_tree(tree))
+
+
+def add_scene_args(p, default_flag=True):
+    p.add_argument("scene", nargs="?", help="scene file")
+    if default_flag:
+        p.add_argument("--default", action="store_true", help="use the built-in lecture scene")
+    p.add_argument("--density", type=int, help="override the camera's density")
+    p.add_argument("--aa", type=int, default=1, help="a x a antialiasing samples per pixel (default 1)")
+    p.add_argument("--method", default="robust", help="ray-sphere intersection: robust (default) or naive")
+    p.add_argument("--precision", default="float64", help="geometry precision: float64 (default) or float32")
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):           # one line, no usage block
+        raise RayscopeError(message)
+
+
+def parser():
+    p = _Parser(prog="rayscope", description="A ray tracer for teaching photorealistic shading.")
+    sub = p.add_subparsers(dest="command", parser_class=_Parser)
+    r = sub.add_parser("render", help="render a scene to PNG")
+    add_scene_args(r)
+    r.add_argument("-o", "--output", required=True, help="output PNG file")
+    r.add_argument("--stats", action="store_true", help="print size, samples, kernel time and Mrays/s")
+    r.set_defaults(run=cmd_render)
+    i = sub.add_parser("inspect", help="the ray tree behind one pixel",
+                       usage="rayscope inspect (SCENE | --default) I J [--aa A] [--json]")
+    add_scene_args(i)
+    i.add_argument("pixel", nargs="*", help="pixel column I (0 at the left) and row J (0 at the top)")
+    i.add_argument("--json", action="store_true", help="print the tree as JSON")
+    i.set_defaults(run=cmd_inspect)
+    return p
+
+
+def main(argv=None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        if not argv or argv[0] not in COMMANDS and not argv[0] in ("-h", "--help"):
+            from app.main import run_app       # the desktop program
+            return run_app(argv)
+        args = parser().parse_args(argv)
+        args.run(args)
+        return 0
+    except (SceneError, RayscopeError) as e:
+        print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except MemoryError:
+        print("rayscope: out of memory", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
