@@ -3,6 +3,9 @@
     rayscope [SCENE]                          open the app (on the lecture scene by default)
     rayscope render SCENE -o OUT.png          render to PNG  (--default for the lecture scene)
     rayscope inspect SCENE I J                the ray tree behind pixel (I, J)
+    rayscope accuracy OUTDIR                  the accuracy charts
+    rayscope bench [--out DIR]                speed against accuracy, every method
+    rayscope export-pov SCENE OUT.pov         the scene in POV-Ray's language
 
 Every failure is one line on stderr and a non-zero exit; never a traceback.
 """
@@ -79,6 +82,21 @@ def cmd_inspect(args):
     print(tree_to_json(tree) if args.json else format_tree(tree))
 
 
+def cmd_accuracy(args):
+    from .accuracy_charts import run
+    run(args.outdir)
+
+
+def cmd_bench(args):
+    from .bench import run
+    run(args.out)
+
+
+def cmd_export_pov(args):
+    from .povray import export
+    export(load(args), args.output)
+
+
 def add_scene_args(p, default_flag=True):
     p.add_argument("scene", nargs="?", help="scene file")
     if default_flag:
@@ -108,6 +126,17 @@ def parser():
     i.add_argument("pixel", nargs="*", help="pixel column I (0 at the left) and row J (0 at the top)")
     i.add_argument("--json", action="store_true", help="print the tree as JSON")
     i.set_defaults(run=cmd_inspect)
+    a = sub.add_parser("accuracy", help="draw the accuracy charts (PNG) into OUTDIR")
+    a.add_argument("outdir")
+    a.set_defaults(run=cmd_accuracy)
+    b = sub.add_parser("bench", help="time every method against the float64 reference; table and chart")
+    b.add_argument("--out", default="bench-out", help="output folder (default bench-out)")
+    b.set_defaults(run=cmd_bench)
+    e = sub.add_parser("export-pov", help="write the scene in POV-Ray's own language")
+    e.add_argument("scene", nargs="?")
+    e.add_argument("--default", action="store_true", help="use the built-in lecture scene")
+    e.add_argument("output")
+    e.set_defaults(run=cmd_export_pov)
     return p
 
 
