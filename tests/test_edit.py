@@ -1,0 +1,71 @@
+"""core.edit: one value changes in the text, everything else stays as written."""
+import pytest
+
+from core.edit import set_value
+from core.errors import RayscopeError
+from core.lecture import LECTURE_TEXT
+from core.reader import read_scene
+
+
+def edit(text, path, value):
+    new = set_value(read_scene(text), path, value)
+    return new, read_scene(new).scene
+
+
+def test_present_number_is_replaced_in_place_and_nothing_else_changes():
+    new, scene = edit(LECTURE_TEXT, "sphere[0].finish.phong_size", 120.5)
+    assert scene.spheres[0].finish.n == 120.5
+    assert new == LECTURE_TEXT.replace("phong_size 90", "phong_size 120.5")
+
+
+def test_vector_component_keeps_the_other_components_as_written():
+    new, scene = edit(LECTURE_TEXT, "light_source[0].rgb[1]", 0.25)
+    assert "rgb <1.0, 0.25, 1.0>" in new
+    assert scene.lights[0].Ip == (1.0, 0.25, 1.0)
+
+
+def test_whole_vector_and_integer_fields():
+    new, scene = edit(LECTURE_TEXT, "sphere[0].color.rgb", (1.0, 0.5, 0.0))
+    assert scene.spheres[0].O == (1.0, 0.5, 0.0)
+    assert new.count("\n") == LECTURE_TEXT.count("\n")
+    new, scene = edit(LECTURE_TEXT, "camera.density", 40.0)
+    assert "density 40 " in new and scene.camera.density == 40
+
+
+def test_absent_finish_field_goes_into_the_finish_block():
+    new, scene = edit(LECTURE_TEXT, "sphere[0].finish.reflection", 0.3)
+    assert "index 1.33 reflection 0.3 }" in new
+    assert scene.spheres[0].finish.kr == 0.3
+
+
+def test_absent_finish_block_is_created_on_its_own_line():
+    text = "// a comment\nsphere { <0, 0, 0>, 5\n  color { rgb <1, 0, 0> }\n}\n"
+    new, scene = edit(text, "sphere[0].finish.specular", 0.5)
+    assert new == "// a comment\nsphere { <0, 0, 0>, 5\n  color { rgb <1, 0, 0> }\n  finish { specular 0.5 }\n}\n"
+    assert scene.spheres[0].finish.ks == 0.5
+
+
+def test_one_line_sphere_gets_the_block_inline():
+    new, scene = edit("sphere { <0, 0, 0>, 5 } // keep me\n", "sphere[0].finish.ambient", 0.7)
+    assert new == "sphere { <0, 0, 0>, 5 finish { ambient 0.7 } } // keep me\n"
+    new, scene = edit("sphere { <0, 0, 0>, 5 }\n", "sphere[0].color.rgb", (0.0, 0.0, 1.0))
+    assert scene.spheres[0].O == (0.0, 0.0, 1.0) and "// " not in new
+
+
+def test_absent_statements_are_created():
+    text = "camera { density 50 }\nsphere { <0, 0, 0>, 5 }\n"
+    new, scene = edit(text, "global_settings.max_trace_level", 3)
+    assert new.splitlines()[1] == "global_settings { max_trace_level 3 }"
+    assert scene.max_trace_level == 3
+    new, scene = edit(text, "background.rgb[2]", 0.5)
+    assert scene.background == (0.0, 0.0, 0.5)
+    new, scene = edit(text, "camera.screen_size", 30)
+    assert new.startswith("camera { density 50 screen_size 30 }")
+    new, scene = edit("sphere { <0, 0, 0>, 5 }\n", "camera.location[2]", 50)
+    assert new.startswith("camera { location <0, 0, 50> }\nsphere")
+    assert scene.camera.location == (0.0, 0.0, 50.0)
+
+
+def test_unknown_object_is_a_user_error():
+    with pytest.raises(RayscopeError):
+        set_value(read_scene(LECTURE_TEXT), "sphere[3].finish.ambient", 0.1)
