@@ -195,7 +195,7 @@ class _Reader:
         values, closing = self.fields(path, "finish", kw.FINISH_FIELDS)
         finish = Finish(**values)
         for keyword, (attribute, _) in kw.FINISH_FIELDS.items():
-            if keyword not in values:
+            if attribute not in values:
                 continue
             value = values[attribute]
             if attribute in ("n", "eta"):
