@@ -1,0 +1,86 @@
+"""The command line as a user meets it: exit codes, one line on stderr, never a traceback."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from core.cli import main
+
+
+def run(*args):
+    """Run `rayscope ARGS` in a fresh process, as a user would."""
+    return subprocess.run([sys.executable, "-m", "core.cli", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_render_default_writes_the_lecture_png_and_stats(tmp_path):
+    out = tmp_path / "lecture.png"
+    result = run("render", "--default", "-o", str(out), "--stats", "--density", "60")
+    assert result.returncode == 0, result.stderr
+    image = np.asarray(Image.open(out))
+    assert image.shape == (60, 60, 3) and image.dtype == np.uint8
+    assert image[30, 30, 1] > 0 and image[30, 30, 0] == 0         # a green sphere in the middle
+    line = result.stdout.strip()
+    assert "\n" not in line and line.startswith("60x60 pixels, 1 samples/pixel,") and "ms" in line and "Mrays/s" in line
+
+
+@pytest.mark.parametrize("content, where", [
+    ("sphere { <0,0,0>, -1 }", ":1:19: sphere radius must be > 0, found -1"),
+    ("sphere { <0,0,0>, 1 finish { phong_sise 9 } }", ":1:30: unknown finish field 'phong_sise' (did you mean 'phong_size'?)"),
+    ("camera { density nan }", ":1:18: expected an integer, found 'nan' (numbers must be finite)"),
+])
+def test_a_bad_scene_is_one_line_with_its_place(tmp_path, capsys, content, where):
+    scene = tmp_path / "bad.pov"
+    scene.write_text(content)
+    assert main(["render", str(scene), "-o", str(tmp_path / "x.png")]) == 2
+    err = capsys.readouterr().err
+    assert err == f"{scene}{where}\n"
+    assert not (tmp_path / "x.png").exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["render", "nothere.pov", "-o", "x.png"], "nothere.pov:1:1: no such file"),
+    (["render", "--default", "-o", "/nonexistent-dir/x.png"], "rayscope: /nonexistent-dir/x.png: cannot write the image"),
+    (["render", "--default", "-o", "x.png", "--density", "0"], "rayscope: --density must be an integer from 1 to 16384, found 0"),
+    (["render", "--default", "-o", "x.png", "--aa", "0"], "rayscope: antialiasing must be from 1 to 16"),
+    (["render", "--default", "-o", "x.png", "--method", "quick"], "rayscope: unknown method 'quick'"),
+    (["render", "--default"], "rayscope: the following arguments are required: -o/--output"),
+    (["inspect", "--default", "300", "5"], "rayscope: pixel (300, 5) is outside the 300 x 300 image"),
+    (["inspect", "--default", "5"], "rayscope: inspect needs a pixel"),
+])
+def test_other_errors_are_one_line_and_non_zero(tmp_path, monkeypatch, capsys, args, message):
+    monkeypatch.chdir(tmp_path)
+    assert main(args) != 0
+    err = capsys.readouterr().err
+    assert err.startswith(message) and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_a_huge_density_is_refused_with_the_figure(tmp_path, monkeypatch, capsys):
+    from core import limits
+    monkeypatch.setattr(limits, "available_memory", lambda: 2**30)
+    assert main(["render", "--default", "-o", str(tmp_path / "x.png"), "--density", "16000"]) == 2
+    assert "16000 x 16000 pixels needs 2.1 GiB, but only 1.0 GiB" in capsys.readouterr().err
+
+
+def test_inspect_json_matches_the_rendered_pixel(tmp_path, capsys):
+    scene = tmp_path / "s.pov"
+    scene.write_text(open("scenes/lecture.pov").read().replace("density 300", "density 40"))
+    out = tmp_path / "s.png"
+    assert main(["render", str(scene), "-o", str(out)]) == 0
+    image = np.asarray(Image.open(out))
+    capsys.readouterr()
+    for i, j in [(20, 20), (3, 3), (14, 9)]:
+        assert main(["inspect", str(scene), str(i), str(j), "--json"]) == 0
+        tree = json.loads(capsys.readouterr().out)
+        assert tree["pixel"] == [i, j]
+        assert tree["rgb8"] == image[j, i].tolist()
+
+
+def test_inspect_prints_the_board(capsys):
+    assert main(["inspect", "--default", "150", "150"]) == 0
+    out = capsys.readouterr().out
+    assert "diffuse = kd·Ip·O·(N·L) = 0.400 × (1.000, 1.000, 1.000) × (0, 1.000, 0) × 0.755 = (0, 0.302, 0)" in out
+    assert "blocked by sphere 0" in out              # inside the glass, the light is behind its own wall
+    assert out.strip().splitlines()[-1] == "color: unclamped (0, 0.340, 0), clamped (0, 0.340, 0), 8-bit (0, 87, 0)"

@@ -1,0 +1,102 @@
+"""Inspection (SPEC section 6): the tree behind each pixel is the renderer's own arithmetic."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from core.inspect import inspect_pixel
+from core.reader import read_file
+from core.render import render
+
+SCENES = ["shadows", "refraction", "total_internal_reflection", "mirror", "lights", "lecture"]
+
+
+def small(name, density=16):
+    return read_file(f"scenes/{name}.pov").scene.with_density(density)
+
+
+def walk(ray):
+    yield ray
+    for child in ray["children"]:
+        yield from walk(child)
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_every_pixels_tree_matches_the_rendered_image(name):
+    scene = small(name)
+    image = render(scene).image
+    for j in range(scene.camera.density):
+        for i in range(scene.camera.density):
+            tree = inspect_pixel(scene, i, j)
+            assert tree["rgb8"] == image[j, i].tolist(), (i, j)
+            # the tree's own sum (local + kt·T + kr·M, recursively) is the kernel's total
+            np.testing.assert_allclose(tree["ray"]["total"], tree["unclamped"], rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_vectors_are_unit_and_R_is_the_mirror_of_L(name):
+    scene = small(name, 12)
+    seen = 0
+    for j in range(12):
+        for i in range(12):
+            for ray in walk(inspect_pixel(scene, i, j)["ray"]):
+                assert abs(np.linalg.norm(ray["direction"]) - 1) < 1e-12
+                if ray["hit"] is None:
+                    continue
+                N = np.array(ray["hit"]["N"])
+                assert abs(np.linalg.norm(N) - 1) < 1e-12
+                assert np.dot(N, ray["direction"]) <= 0          # N faces the ray
+                for light in ray["lights"]:
+                    if light["status"] != "reaches":
+                        continue
+                    seen += 1
+                    L, R, V = (np.array(light[k]) for k in ("L", "R", "V"))
+                    for v in (L, R, V):
+                        assert abs(np.linalg.norm(v) - 1) < 1e-12
+                    np.testing.assert_allclose(R, 2 * N * np.dot(N, L) - L, atol=1e-14)
+                    assert light["NdotL"] == pytest.approx(np.dot(N, L), abs=1e-15)
+                    assert light["RdotV"] == pytest.approx(np.dot(R, V), abs=1e-15)
+    assert seen > 0
+
+
+def test_a_refracting_pixel_shows_its_children_and_the_snell_numbers():
+    scene = read_file("scenes/lecture.pov").scene
+    tree = inspect_pixel(scene, 150, 150)
+    primary = tree["ray"]
+    assert primary["kind"] == "primary" and primary["depth"] == 1 and primary["weight"] == 1
+    t = primary["transmission"]
+    assert t["mu"] == pytest.approx(1 / 1.33) and not t["tir"]
+    refracted = primary["children"][0]
+    assert refracted["kind"] == "refracted" and refracted["depth"] == 2 and refracted["weight"] == pytest.approx(0.9)
+    assert refracted["hit"]["inside"] and refracted["transmission"]["mu"] == pytest.approx(1.33)
+    assert refracted["lights"][0]["blocked_by"] == 0 and not refracted["lights"][0]["reaches"]
+    exit_ray = refracted["children"][0]
+    assert exit_ray["hit"] is None and exit_ray["stop"] == "miss: the background"
+    # Snell: sin_t = mu·sin_i at the entry point
+    d, N = np.array(primary["direction"]), np.array(primary["hit"]["N"])
+    cos_i = -np.dot(d, N)
+    cos_t = -np.dot(refracted["direction"], N)
+    assert np.sqrt(1 - cos_t ** 2) == pytest.approx(np.sqrt(1 - cos_i ** 2) / 1.33, rel=1e-12)
+
+
+def stops(scene):
+    found = set()
+    for j in range(scene.camera.density):
+        for i in range(scene.camera.density):
+            found |= {ray["stop"] for ray in walk(inspect_pixel(scene, i, j)["ray"]) if ray["stop"]}
+    return found
+
+
+def test_stops_are_named():
+    scene = read_file("scenes/mirror.pov").scene.with_density(16)
+    assert {"miss: the background", "nothing to trace (kt = kr = 0)"} <= stops(scene)
+    assert "mirror ray not traced: depth 2 > max_trace_level 1" in stops(replace(scene, max_trace_level=1))
+    assert "mirror ray not traced: weight 0.85 < adc_bailout 0.9" in stops(replace(scene, adc_bailout=0.9))
+
+
+def test_each_antialiasing_sample_has_its_tree():
+    scene = small("shadows")
+    image = render(scene, aa=3).image
+    tree = inspect_pixel(scene, 7, 8, aa=3)
+    assert len(tree["samples"]) == 9
+    assert tree["rgb8"] == image[8, 7].tolist()
