@@ -10,6 +10,7 @@
 Every failure is one line on stderr and a non-zero exit; never a traceback.
 """
 import argparse
+import os
 import sys
 
 from .errors import RayscopeError, SceneError
@@ -39,6 +40,20 @@ def density_override(scene, density):
     return scene.with_density(density)
 
 
+def check_writable(path):
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise RayscopeError(f"{path}: cannot write the image: no such folder {folder}")
+    if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+        raise RayscopeError(f"{path}: cannot write the image: permission denied")
+
+
+def say_if_compiling(kernel):
+    from .kernel_cache import is_cached
+    if not is_cached(kernel):
+        print("rayscope: compiling the render kernels (first run only, about 20 s)...", file=sys.stderr, flush=True)
+
+
 def cmd_render(args):
     from . import render as R
     from .image import save_png
@@ -47,6 +62,8 @@ def cmd_render(args):
     R.check_aa(args.aa)
     R.options(args.method, args.precision)
     check_image_fits(scene.camera.density)
+    check_writable(args.output)
+    say_if_compiling("render_rows")
     R.warm_up(args.method, args.precision)          # compile (or load) before the clock starts
     result = R.render(scene, args.aa, args.method, args.precision)
     save_png(result.image, args.output)
@@ -76,6 +93,7 @@ def pixel_args(args):
 def cmd_inspect(args):
     from .inspect import format_tree, inspect_pixel, tree_to_json
     args.i, args.j = pixel_args(args)
+    say_if_compiling("inspect_sample")
     scene = density_override(load(args), args.density)
     tree = inspect_pixel(scene, args.i, args.j, aa=args.aa, sample=None,
                          method=args.method, precision=args.precision)

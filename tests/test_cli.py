@@ -42,7 +42,7 @@ def test_a_bad_scene_is_one_line_with_its_place(tmp_path, capsys, content, where
 
 @pytest.mark.parametrize("args, message", [
     (["render", "nothere.pov", "-o", "x.png"], "nothere.pov:1:1: no such file"),
-    (["render", "--default", "-o", "/nonexistent-dir/x.png"], "rayscope: /nonexistent-dir/x.png: cannot write the image"),
+    (["render", "--default", "-o", "/nonexistent-dir/x.png"], "rayscope: /nonexistent-dir/x.png: cannot write the image: no such folder /nonexistent-dir"),
     (["render", "--default", "-o", "x.png", "--density", "0"], "rayscope: --density must be an integer from 1 to 16384, found 0"),
     (["render", "--default", "-o", "x.png", "--aa", "0"], "rayscope: antialiasing must be from 1 to 16"),
     (["render", "--default", "-o", "x.png", "--method", "quick"], "rayscope: unknown method 'quick'"),
