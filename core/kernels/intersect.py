@@ -25,13 +25,15 @@ def roots_robust(f, d, r):
         return MISS
     lx, ly, lz = f[0] - b * d[0], f[1] - b * d[1], f[2] - b * d[2]
     disc = r * r - (lx * lx + ly * ly + lz * lz)
-    if disc < 0:
+    if not disc >= 0:            # a miss, or NaN from coordinates beyond the precision's range
         return MISS
     root = np.sqrt(disc)
     q = -(b + root) if b >= 0 else -(b - root)
     if q == 0:                   # tangent at the origin itself
         return (0.0, 0.0)
     t0, t1 = float(c / q), float(q)
+    if t0 != t0:                 # c/q = inf/inf: a sphere whose r² overflows
+        return MISS
     return (t0, t1) if t0 <= t1 else (t1, t0)
 
 
@@ -41,7 +43,7 @@ def roots_naive(f, d, r):
     b = f[0] * d[0] + f[1] * d[1] + f[2] * d[2]
     c = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]) - r * r
     disc = b * b - c
-    if disc < 0:
+    if not disc >= 0:
         return MISS
     root = np.sqrt(disc)
     return (float(-b - root), float(-b + root))
