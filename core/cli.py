@@ -91,10 +91,14 @@ def pixel_args(args):
 
 
 def cmd_inspect(args):
-    from .inspect import format_tree, inspect_pixel, tree_to_json
+    from .inspect import check_pixel, format_tree, inspect_pixel, tree_to_json
+    from .render import check_aa, options
     args.i, args.j = pixel_args(args)
-    say_if_compiling("inspect_sample")
     scene = density_override(load(args), args.density)
+    check_pixel(scene, args.i, args.j)
+    check_aa(args.aa)
+    options(args.method, args.precision)
+    say_if_compiling("inspect_sample")
     tree = inspect_pixel(scene, args.i, args.j, aa=args.aa, sample=None,
                          method=args.method, precision=args.precision)
     print(tree_to_json(tree) if args.json else format_tree(tree))

@@ -128,12 +128,17 @@ def to_8bit(v):
     return int(math.floor(255.0 * v + 0.5))
 
 
-def inspect_pixel(scene, i, j, aa=1, sample=None, method="robust", precision="float64"):
-    """The ray tree of pixel (i, j): with aa > 1, of one sample (p, q), or of all when sample is None."""
+def check_pixel(scene, i, j):
     density = scene.camera.density
     if not (0 <= i < density and 0 <= j < density):
         raise RayscopeError(f"pixel ({i}, {j}) is outside the {density} x {density} image "
                             f"(columns and rows run from 0 to {density - 1})")
+
+
+def inspect_pixel(scene, i, j, aa=1, sample=None, method="robust", precision="float64"):
+    """The ray tree of pixel (i, j): with aa > 1, of one sample (p, q), or of all when sample is None."""
+    check_pixel(scene, i, j)
+    density = scene.camera.density
     check_aa(aa)
     m, p = options(method, precision)
     if sample is not None and not all(0 <= s < aa for s in sample):
