@@ -129,7 +129,7 @@ def test_huge_sphere_hit_close_to_the_origin(log_R, h, cos, seed, precision):
     if ts is None:                  # a grazing ray can pass over a curved ground
         return
     bound = 16 * UNIT[precision] * R / h
-    assert t0 >= 0 and not math.isnan(t1)
+    assert not (math.isnan(t0) or math.isnan(t1))
     if bound < 1:                   # else h is below the precision's resolution at R: no promise
         assert t0 > 0
         ts = float(ts)

@@ -1,0 +1,322 @@
+"""Whole images where methods fail: the stress scenes (scenes/stress_*.pov) rendered by the
+kernels against an independent slow float64 ray tracer written here from SPEC section 3
+(plain Python, recursive, calling no kernel), no NaN reaching any image in any method and
+precision, the textbook float32 quadratic breaking up the far sphere, and the failure
+points of the shading one by one against the mpmath oracle (core/oracle.py).
+"""
+import glob
+import math
+import os
+
+import numpy as np
+import pytest
+
+from core import oracle
+from core.inspect import inspect_pixel
+from core.kernels import layout
+from core.kernels.layout import A_LIGHTS
+from core.kernels.render import render_terms
+from core.pack import pack
+from core.reader import read_file, read_scene
+from core.render import render
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENES = sorted(glob.glob(os.path.join(HERE, "..", "scenes", "stress_*.pov")))
+DENSITY = 40
+
+
+# ---------------------------------------------------------------------------------------
+# The independent reference: SPEC section 3 in plain Python floats
+
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _unit(a):
+    m = max(abs(a[0]), abs(a[1]), abs(a[2]))
+    if m == 0:
+        return (0.0, 0.0, 0.0), 0.0
+    b = (a[0] / m, a[1] / m, a[2] / m)
+    n = math.sqrt(_dot(b, b))
+    return (b[0] / n, b[1] / n, b[2] / n), n * m
+
+
+def _sphere_t(o, d, C, r):
+    """Nearest t > 0 by closest approach: t_ca along the ray, half-chord from the distance
+    of closest approach (computed as a vector, not as |f|² - t_ca²), near root as c/(far root)."""
+    f = (o[0] - C[0], o[1] - C[1], o[2] - C[2])
+    t_ca = -_dot(f, d)
+    p = (f[0] + t_ca * d[0], f[1] + t_ca * d[1], f[2] + t_ca * d[2])
+    h2 = r * r - _dot(p, p)
+    if h2 < 0:
+        return None
+    h = math.sqrt(h2)
+    c = _dot(f, f) - r * r
+    far = t_ca + h if t_ca >= 0 else t_ca - h
+    if far == 0:
+        return None
+    near = c / far
+    lo, hi = min(near, far), max(near, far)
+    if lo > 0:
+        return lo
+    if hi > 0:
+        return hi
+    return None
+
+
+class Reference:
+    """A slow, independent float64 Whitted tracer. Self-intersection is avoided with no offset
+    at all: a ray leaving sphere k from its surface skips k going outward (a sphere is convex)
+    and meets it at the chord -2r(d·N0) going inward."""
+
+    def __init__(self, scene):
+        self.s = scene
+        self.sph = [(tuple(map(float, sp.center)), float(sp.radius), sp) for sp in scene.spheres]
+
+    def first(self, o, d, own=None, N0=None):
+        best, bt = None, math.inf
+        for k, (C, r, _sp) in enumerate(self.sph):
+            if k == own:
+                dn = _dot(d, N0)
+                if dn >= 0:
+                    continue
+                t = -2.0 * r * dn
+            else:
+                t = _sphere_t(o, d, C, r)
+                if t is None:
+                    continue
+            if t < bt:
+                best, bt = k, t
+        return best, bt
+
+    def trace(self, o, d, depth=1, w=1.0, own=None, N0own=None):
+        s = self.s
+        k, t = self.first(o, d, own, N0own)
+        if k is None:
+            return list(s.background)
+        C, r, sp = self.sph[k]
+        f = sp.finish
+        Q = (o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2])
+        N0, _ = _unit((Q[0] - C[0], Q[1] - C[1], Q[2] - C[2]))
+        inside = _dot(d, N0) >= 0
+        N = (-N0[0], -N0[1], -N0[2]) if inside else N0
+        V = (-d[0], -d[1], -d[2])
+        I = [f.ka * s.Ia[c] * sp.O[c] for c in range(3)]
+        if f.kd != 0 or f.ks != 0:
+            for light in s.lights:
+                L, dist = _unit((light.P[0] - Q[0], light.P[1] - Q[1], light.P[2] - Q[2]))
+                NL = _dot(N, L)
+                if dist == 0 or NL <= 0:
+                    continue
+                kb, tb = self.first(Q, L, k, N0)
+                if kb is not None and tb < dist:
+                    continue
+                R = (2 * NL * N[0] - L[0], 2 * NL * N[1] - L[1], 2 * NL * N[2] - L[2])
+                RV = min(1.0, _dot(R, V))
+                ph = RV ** f.n if RV > 0 else 0.0
+                for c in range(3):
+                    I[c] += f.kd * light.Ip[c] * sp.O[c] * NL + f.ks * light.Ip[c] * sp.O[c] * ph
+        if f.kt > 0 and depth + 1 <= s.max_trace_level and w * f.kt >= s.adc_bailout:
+            cos_i = min(1.0, -_dot(d, N))
+            mu = f.eta if inside else 1.0 / f.eta
+            kk = 1.0 - mu * mu * (1.0 - cos_i * cos_i)
+            if kk < 0:
+                T = (d[0] + 2 * cos_i * N[0], d[1] + 2 * cos_i * N[1], d[2] + 2 * cos_i * N[2])
+            else:
+                g = mu * cos_i - math.sqrt(kk)
+                T, _ = _unit((mu * d[0] + g * N[0], mu * d[1] + g * N[1], mu * d[2] + g * N[2]))
+            Tc = self.trace(Q, T, depth + 1, w * f.kt, k, N0)
+            for c in range(3):
+                I[c] += f.kt * Tc[c]
+        if f.kr > 0 and depth + 1 <= s.max_trace_level and w * f.kr >= s.adc_bailout:
+            dn = 2 * _dot(d, N)
+            M = (d[0] - dn * N[0], d[1] - dn * N[1], d[2] - dn * N[2])
+            Mc = self.trace(Q, M, depth + 1, w * f.kr, k, N0)
+            for c in range(3):
+                I[c] += f.kr * Mc[c]
+        return I
+
+    def image(self):
+        cam = self.s.camera
+        n, sz, E = cam.density, float(cam.screen_size), tuple(map(float, cam.location))
+        out = np.zeros((n, n, 3), np.uint8)
+        for j in range(n):
+            for i in range(n):
+                P = (-sz / 2 + (i + 0.5) * sz / n, sz / 2 - (j + 0.5) * sz / n, 0.0)
+                d, _ = _unit((P[0] - E[0], P[1] - E[1], P[2] - E[2]))
+                I = self.trace(E, d)
+                for c in range(3):
+                    out[j, i, c] = math.floor(255.0 * min(1.0, max(0.0, I[c])) + 0.5)
+        return out
+
+
+def load(path, density=DENSITY):
+    return read_file(path).scene.with_density(density)
+
+
+def agreement(a, b):
+    """Share of pixels whose every channel is within 1/255."""
+    return float((np.abs(a.astype(int) - b.astype(int)).max(axis=2) <= 1).mean())
+
+
+# ---------------------------------------------------------------------------------------
+
+def test_stress_scenes_exist_and_say_what_they_show():
+    names = {os.path.basename(p) for p in SCENES}
+    assert {"stress_ground.pov", "stress_far.pov", "stress_grazing.pov", "stress_nested.pov"} <= names
+    for p in SCENES:
+        with open(p) as fh:
+            assert fh.readline().startswith("// Stress:"), p
+
+
+@pytest.mark.parametrize("path", SCENES, ids=os.path.basename)
+def test_robust_float64_agrees_with_independent_reference(path):
+    scene = load(path)
+    ref = Reference(scene).image()
+    img = render(scene).image
+    assert agreement(img, ref) >= 0.999, agreement(img, ref)
+
+
+@pytest.mark.parametrize("path", SCENES, ids=os.path.basename)
+def test_no_nan_in_any_method_or_precision(path):
+    """Every term of every pixel finite, in each method x precision: no NaN reaches an image."""
+    scene = load(path, 32)
+    packed = pack(scene)
+    for m in (layout.ROBUST, layout.NAIVE):
+        for p in (layout.FLOAT64, layout.FLOAT32):
+            n = packed.density
+            terms = np.zeros((n, n, A_LIGHTS + packed.lights.shape[0], 3), np.float32)
+            render_terms(*packed, m, p, 0, n, terms)
+            assert np.isfinite(terms).all(), (path, m, p)
+
+
+def test_textbook_float32_breaks_up_the_far_sphere():
+    """At 4100 radii the float32 textbook quadratic loses hits and misses; the robust float32
+    render stays close to the reference."""
+    scene = load(os.path.join(HERE, "..", "scenes", "stress_far.pov"))
+    ref = render(scene).image
+    broken = render(scene, method="naive", precision="float32").image
+    robust32 = render(scene, method="robust", precision="float32").image
+    assert agreement(broken, ref) < 0.95
+    assert agreement(robust32, ref) >= 0.99
+
+
+def test_ground_sphere_robust_float32_has_no_acne():
+    scene = load(os.path.join(HERE, "..", "scenes", "stress_ground.pov"))
+    ref = render(scene).image
+    assert agreement(render(scene, precision="float32").image, ref) >= 0.99
+
+
+# ---------------------------------------------------------------------------------------
+# The shading's failure points, pixel by pixel against the mpmath oracle
+
+def scene_of(body, density=21, camera="location <0, 0, 80>  screen_size 4"):
+    return read_scene(f"camera {{ {camera}  density {density} }}\n{body}").scene
+
+
+def pixel_agrees(scene, i, j, tol=1e-9):
+    kern = inspect_pixel(scene, i, j)["unclamped"]
+    ora, _ = oracle.shade_pixel(scene, i, j)
+    assert all(math.isfinite(x) for x in kern)
+    assert max(abs(a - b) for a, b in zip(kern, ora)) <= tol, (i, j, kern, ora)
+
+
+def all_rays(tree):
+    stack = [tree["ray"]] if "ray" in tree else [tree]
+    while stack:
+        ray = stack.pop()
+        yield ray
+        stack.extend(ray.get("children", []))
+
+
+def test_total_internal_reflection_no_nan_and_mirror_direction():
+    """The eye inside a diamond sphere: rays meeting the surface beyond the critical angle
+    (24 degrees) continue in the mirror direction d + 2·cos_i·N; the pixels match the oracle."""
+    scene = scene_of("light_source { <0, 5, 5>, rgb <1, 1, 1> }\nbackground { rgb <0.3, 0.5, 0.8> }\n"
+                     "global_settings { max_trace_level 6 }\n"
+                     "sphere { <0, 0, 0>, 10 finish { ambient 0.1 diffuse 0.2 transparent 0.9 index 2.42 } }",
+                     density=15, camera="location <6, 0, 5>  screen_size 12")
+    seen = 0
+    for i in range(15):
+        tree = inspect_pixel(scene, i, 7)
+        for ray in all_rays(tree):
+            assert all(math.isfinite(x) for x in ray["direction"])
+            for child in ray.get("children", []):
+                if child["kind"] == "total internal reflection":
+                    seen += 1
+                    d, N = ray["direction"], ray["hit"]["N"]
+                    cos_i = -sum(a * b for a, b in zip(d, N))
+                    M = [a + 2 * cos_i * b for a, b in zip(d, N)]
+                    assert max(abs(a - b) for a, b in zip(M, child["direction"])) <= 1e-15
+        pixel_agrees(scene, i, 7, tol=1e-7)
+    assert seen > 0
+
+
+def test_normal_and_grazing_incidence_on_glass():
+    scene = scene_of("light_source { <10, 10, 50>, rgb <1, 1, 1> }\nbackground { rgb <0.2, 0.6, 0.3> }\n"
+                     "sphere { <0, 0, 0>, 1.9 finish { ambient 0.1 diffuse 0.5 specular 0.5 transparent 0.8 index 1.5 } }",
+                     density=41)
+    pixel_agrees(scene, 20, 20)                       # the centre: d = -N to rounding
+    for i in range(0, 41):                            # across the silhouette: grazing
+        kern = inspect_pixel(scene, i, 20)["unclamped"]
+        assert all(math.isfinite(x) for x in kern)
+    for i in (1, 2, 38, 39):
+        pixel_agrees(scene, i, 20, tol=1e-6)
+
+
+@pytest.mark.parametrize("n", [1, 10, 10.5, 1e3, 1e5, 1e6])
+def test_phong_any_exponent_in_range(n):
+    """R·V < 0 with fractional n gives no NaN (max(R·V, 0)^n), huge n no overshoot: the
+    specular term lies in [0, ks·Ip·O] and the pixel matches the oracle."""
+    scene = scene_of("light_source { <0, 0, 80>, rgb <1, 1, 1> }\nlight_source { <-60, 10, -5>, rgb <1, 1, 1> }\n"
+                     f"sphere {{ <0, 0, 0>, 1.9 finish {{ ambient 0 diffuse 0 specular 0.9 phong_size {n} }} }}",
+                     density=21)
+    for i in range(21):
+        tree = inspect_pixel(scene, i, 10)
+        for light in tree["ray"]["lights"]:
+            for c in light["specular"]:
+                assert 0.0 <= c <= 0.9
+        pixel_agrees(scene, i, 10, tol=1e-6 if n < 1e5 else 1e-4)
+
+
+LIGHT_AT_SURFACE_BUG = pytest.mark.xfail(
+    strict=True, reason="trace.trace_sample recomputes L and N·L from the offset shadow origin: a light "
+                        "closer to Q than the offset gives N·L = -1 and a negative diffuse term (report)")
+
+
+@LIGHT_AT_SURFACE_BUG
+def test_light_just_above_the_surface_lights_it():
+    """A light an ulp above the hit point: N·L = 1, lit; the kernel must not go negative."""
+    scene = scene_of("light_ambient { rgb <1, 1, 1> }\nlight_source { <0, 0, 1.0000000000000002>, rgb <1, 1, 1> }\n"
+                     "sphere { <0, 0, 0>, 1 finish { ambient 0.5 diffuse 0.4 } }", density=41)
+    pixel_agrees(scene, 20, 20)
+
+
+def test_light_on_the_surface_no_nan():
+    """A light exactly on the sphere: Q = P at the centre pixel (the zero-length L case),
+    faces away elsewhere (a chord lies inside); finite, as the oracle."""
+    scene = scene_of("light_ambient { rgb <1, 1, 1> }\nlight_source { <0, 0, 1>, rgb <1, 1, 1> }\n"
+                     "sphere { <0, 0, 0>, 1 finish { ambient 0.5 diffuse 0.4 specular 0.3 } }", density=41)
+    for i in range(12, 29):
+        pixel_agrees(scene, i, 20)
+
+
+def test_eye_inside_a_sphere():
+    scene = scene_of("light_source { <0, 3, 1>, rgb <1, 1, 1> }\n"
+                     "sphere { <0, 0, 0>, 10 finish { ambient 0.2 diffuse 0.6 specular 0.4 } }\n"
+                     "sphere { <2, 0, -5>, 1 finish { transparent 0.5 index 1.3 } }",
+                     density=15, camera="location <0, 0, 5>  screen_size 8")
+    for j in (0, 7, 14):
+        for i in range(0, 15, 2):
+            pixel_agrees(scene, i, j, tol=1e-8)
+
+
+def test_tangent_rays_hit_or_miss_finite():
+    """A sphere whose silhouette passes exactly through pixel centres (ray tangent)."""
+    # pixel centres at x = -2 + (i + 0.5)·0.2; the sphere's edge at x = 0.9 seen from far
+    scene = scene_of("light_source { <5, 5, 80>, rgb <1, 1, 1> }\n"
+                     "sphere { <0, 0, -1e6>, 12500.0 finish { ambient 0.2 diffuse 0.6 specular 0.4 } }",
+                     density=20, camera="location <0, 0, 8e6>  screen_size 4")
+    for i in range(20):
+        kern = inspect_pixel(scene, i, 10)["unclamped"]
+        assert all(math.isfinite(x) for x in kern)
