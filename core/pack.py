@@ -3,6 +3,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .bvh import build, bvh_nodes, no_bvh
 from .kernels.layout import LIGHT_W, SPHERE_W
 
 # The stack of pending rays is allocated per row with max_trace_level + 2 entries; a
@@ -11,12 +12,14 @@ MAX_TRACE_LEVEL_CAP = 1000
 
 
 class PackedScene(NamedTuple):
-    """E (3,), s, density, spheres (n, SPHERE_W), lights (m, LIGHT_W), Ia (3,), bg (3,),
-    max_level, bailout: the kernels' scene arguments, in their order."""
+    """E (3,), s, density, spheres (n, SPHERE_W), nodes (BVH nodes, NODE_W columns; none
+    below BVH_MIN_SPHERES), lights (m, LIGHT_W), Ia (3,), bg (3,), max_level, bailout:
+    the kernels' scene arguments, in their order."""
     E: np.ndarray
     s: float
     density: int
     spheres: np.ndarray
+    nodes: np.ndarray
     lights: np.ndarray
     Ia: np.ndarray
     bg: np.ndarray
@@ -24,7 +27,8 @@ class PackedScene(NamedTuple):
     bailout: float
 
 
-def pack(scene):
+def pack(scene, bvh=None):
+    """bvh: None uses the BVH from BVH_MIN_SPHERES spheres on; True or False forces it on or off."""
     spheres = np.zeros((len(scene.spheres), SPHERE_W))
     for k, sp in enumerate(scene.spheres):
         f = sp.finish
@@ -32,8 +36,12 @@ def pack(scene):
     lights = np.zeros((len(scene.lights), LIGHT_W))
     for i, light in enumerate(scene.lights):
         lights[i] = (*light.P, *light.Ip)
+    if bvh is None:
+        nodes = bvh_nodes(spheres)
+    else:
+        nodes = build(spheres[:, :3], spheres[:, 3]) if bvh and len(spheres) else no_bvh()
     c = scene.camera
     return PackedScene(np.array(c.location, dtype=np.float64), float(c.screen_size), int(c.density),
-                       spheres, lights, np.array(scene.Ia, dtype=np.float64),
+                       spheres, nodes, lights, np.array(scene.Ia, dtype=np.float64),
                        np.array(scene.background, dtype=np.float64),
                        min(int(scene.max_trace_level), MAX_TRACE_LEVEL_CAP), float(scene.adc_bailout))

@@ -53,13 +53,13 @@ def warm_up(method="robust", precision="float64"):
     render_part(pack(scene), np.zeros((1, 1, 3), np.uint8), 0, 1, 1, 1, method, precision)
 
 
-def render(scene, aa=1, method="robust", precision="float64"):
-    """The whole image of `scene` at its camera's density."""
+def render(scene, aa=1, method="robust", precision="float64", bvh=None):
+    """The whole image of `scene` at its camera's density. bvh: see pack()."""
     check_aa(aa)
     options(method, precision)
     density = scene.camera.density
     check_image_fits(density)
-    packed = pack(scene)
+    packed = pack(scene, bvh)
     image = np.zeros((density, density, 3), dtype=np.uint8)
     start = time.perf_counter()
     rays = render_part(packed, image, 0, density, 1, aa, method, precision)

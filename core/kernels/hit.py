@@ -4,6 +4,7 @@ import math
 
 from numba import njit
 
+from .bvh import bvh_nearest, bvh_occluder
 from .intersect import sphere_roots
 from .layout import CX, CY, CZ, FLOAT32, RADIUS
 from .vec import add, dot, normalize, scale, sub
@@ -22,8 +23,11 @@ def center(spheres, k):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def nearest_hit(spheres, o, d, method, precision):
-    """(k, t) of the nearest hit with t > 0, or (-1, inf)."""
+def nearest_hit(spheres, nodes, o, d, method, precision):
+    """(k, t) of the nearest hit with t > 0, or (-1, inf): through the BVH `nodes` where the
+    scene has one, else over all spheres (the lowest k wins a tie either way)."""
+    if nodes.shape[0] > 0:
+        return bvh_nearest(spheres, nodes, o, d, method, precision)
     best_k, best_t = -1, math.inf
     for k in range(spheres.shape[0]):
         t0, t1 = sphere_roots(o, d, center(spheres, k), spheres[k, RADIUS], method, precision)
@@ -34,8 +38,10 @@ def nearest_hit(spheres, o, d, method, precision):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def occluder(spheres, o, d, dist, method, precision):
+def occluder(spheres, nodes, o, d, dist, method, precision):
     """The first sphere found that the shadow ray o + t·d hits at 0 < t < dist, or -1."""
+    if nodes.shape[0] > 0:
+        return bvh_occluder(spheres, nodes, o, d, dist, method, precision)
     for k in range(spheres.shape[0]):
         t0, t1 = sphere_roots(o, d, center(spheres, k), spheres[k, RADIUS], method, precision)
         if (0 < t0 < dist) or (0 < t1 < dist):

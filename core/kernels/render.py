@@ -30,7 +30,7 @@ def clamp01(x):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                aa, j, step, out):
     """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
     Returns the rays cast."""
@@ -45,7 +45,7 @@ def render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, metho
         for q in range(aa):
             for p in range(aa):
                 d = primary_direction(E, s, density, i, j, aa, p, q)
-                r, g, b, n, _, _ = trace_sample(E, d, spheres, lights, Ia, bg, max_level, bailout,
+                r, g, b, n, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                                 method, precision, stack, rec, rec_lights, False, aux, False)
                 sr += clamp01(r)
                 sg += clamp01(g)
@@ -59,26 +59,26 @@ def render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, metho
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
-def render_rows(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                 aa, j0, j1, step, out, rays_per_row):
     """Render rows j0 <= j < j1 of the image, one pixel in `step` along both axes; each
     rendered pixel fills its step x step block of `out` (uint8, density x density x 3),
     as a mosaic preview. rays_per_row[j] receives the rays cast for row j."""
     for jb in prange((j1 - j0 + step - 1) // step):
         j = j0 + jb * step
-        rays_per_row[j] = render_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout,
+        rays_per_row[j] = render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                      method, precision, aa, j, step, out)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision, j, terms):
+def terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision, j, terms):
     stack = np.empty((max_level + 2, STACK_W))
     rec = np.empty((1, RAY_W))
     rec_lights = np.empty((1, LREC_W))
     aux = np.empty((A_LIGHTS + lights.shape[0], 3))
     for i in range(density):
         d = primary_direction(E, s, density, i, j, 1, 0, 0)
-        trace_sample(E, d, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+        trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                      stack, rec, rec_lights, False, aux, True)
         for a in range(aux.shape[0]):
             for c in range(3):
@@ -86,22 +86,22 @@ def terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
-def render_terms(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+def render_terms(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                  j0, j1, terms):
     """One centre sample per pixel, split into the teaching views' terms: terms[j, i, a, :]
     is row a of trace_sample's aux (ambient, diffuse, specular, transmitted, mirror,
     background, normal, info, then each light), unclamped, float32."""
     for j in prange(j0, j1):
-        terms_row(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision, j, terms)
+        terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision, j, terms)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def inspect_sample(E, s, density, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+def inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                    aa, i, j, p, q, rec, rec_lights):
     """Trace sample (p, q) of pixel (i, j) with the recorder on. Returns
     (r, g, b, rays, n_rec, n_rec_lights) as trace_sample does."""
     stack = np.empty((max_level + 2, STACK_W))
     aux = np.empty((1, 3))
     d = primary_direction(E, s, density, i, j, aa, p, q)
-    return trace_sample(E, d, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+    return trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                         stack, rec, rec_lights, True, aux, False)

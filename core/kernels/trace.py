@@ -71,7 +71,7 @@ def refract(d, N, inside, eta):
 # Inlined into each caller: called per sample, a separate function would take and drop
 # a reference to each of its eight arrays every time (16 atomic calls, about 150 ns).
 @njit(cache=True, error_model="numpy", nogil=True, inline="always")
-def trace_sample(origin, direction, spheres, lights, Ia, bg, max_level, bailout, method, precision,
+def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                  stack, rec, rec_lights, record, aux, want_aux):
     """Trace the ray origin + t·direction (unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
     the unclamped color, the number of rays cast (primary, shadow, secondary), and how many
@@ -96,7 +96,7 @@ def trace_sample(origin, direction, spheres, lights, Ia, bg, max_level, bailout,
             w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
             parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
         rays += 1
-        k, t = nearest_hit(spheres, o, d, method, precision)
+        k, t = nearest_hit(spheres, nodes, o, d, method, precision)
         me = -1
         if record and n_rec < rec.shape[0]:
             me = n_rec
@@ -163,7 +163,7 @@ def trace_sample(origin, direction, spheres, lights, Ia, bg, max_level, bailout,
                     L, dist = normalize(sub(P, origin))
                     NdotL = dot(Nn, L)
                     rays += 1
-                    blocker = occluder(spheres, origin, L, dist, method, precision)
+                    blocker = occluder(spheres, nodes, origin, L, dist, method, precision)
                     if blocker >= 0:
                         status = BLOCKED
                     else:

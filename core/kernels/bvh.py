@@ -1,0 +1,91 @@
+"""A bounding volume hierarchy over the spheres: built once per scene geometry (core/pack.py),
+walked without a stack (each node stores where to go when its box is missed: a "threaded" BVH).
+
+nodes[i, :] in depth-first order: the box (padded), SKIP (the next node after i's subtree),
+COUNT (0: an inner node, whose first child is i + 1; else a leaf of COUNT spheres) and the
+leaf's sphere indices. Both walks give exactly what the plain loop over all spheres gives:
+the same sphere_roots call on the same sphere yields the same t, the pad keeps every hit of a
+sphere inside its box, and ties in t go to the lower sphere index, as in the loop.
+"""
+import math
+
+from numba import njit
+
+from .intersect import sphere_roots
+from .layout import CX, CY, CZ, RADIUS
+
+BX0, BX1 = 0, 3          # box min (x, y, z), box max (x, y, z)
+SKIP, COUNT, ITEMS = 6, 7, 8
+MAX_LEAF = 4
+NODE_W = ITEMS + MAX_LEAF
+# Each box is the sphere's box grown by this share of its size and distance from the origin:
+# far more than the error of a float32 hit point, so no box ever cuts off a hit of its sphere.
+PAD_REL = 1e-4
+HUGE = 1e300             # stands in for 1/d where d is 0: no nan from 0·inf in the slab test
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def inverse(d):
+    return (1.0 / d[0] if abs(d[0]) > 1e-300 else math.copysign(HUGE, d[0]),
+            1.0 / d[1] if abs(d[1]) > 1e-300 else math.copysign(HUGE, d[1]),
+            1.0 / d[2] if abs(d[2]) > 1e-300 else math.copysign(HUGE, d[2]))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def box_hit(nodes, i, o, inv, t_max):
+    """Whether o + t·d meets node i's box for some 0 <= t <= t_max (the slab test)."""
+    t_lo, t_hi = -math.inf, t_max
+    for a in range(3):
+        t1 = (nodes[i, BX0 + a] - o[a]) * inv[a]
+        t2 = (nodes[i, BX1 + a] - o[a]) * inv[a]
+        if t1 > t2:
+            t1, t2 = t2, t1
+        if t1 > t_lo:
+            t_lo = t1
+        if t2 < t_hi:
+            t_hi = t2
+    return t_lo <= t_hi and t_hi >= 0
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def bvh_nearest(spheres, nodes, o, d, method, precision):
+    """(k, t) of the nearest hit with t > 0, or (-1, inf), as the plain loop finds it."""
+    inv = inverse(d)
+    best_k, best_t = -1, math.inf
+    i = 0
+    while i < nodes.shape[0]:
+        if box_hit(nodes, i, o, inv, best_t):
+            count = int(nodes[i, COUNT])
+            if count == 0:
+                i += 1
+                continue
+            for m in range(count):
+                k = int(nodes[i, ITEMS + m])
+                C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
+                t0, t1 = sphere_roots(o, d, C, spheres[k, RADIUS], method, precision)
+                t = t0 if t0 > 0 else t1
+                if 0 < t and (t < best_t or (t == best_t and k < best_k)):
+                    best_k, best_t = k, t
+        i = int(nodes[i, SKIP])
+    return best_k, best_t
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def bvh_occluder(spheres, nodes, o, d, dist, method, precision):
+    """A sphere that the shadow ray o + t·d hits at 0 < t < dist, or -1."""
+    inv = inverse(d)
+    i = 0
+    while i < nodes.shape[0]:
+        if box_hit(nodes, i, o, inv, dist):
+            count = int(nodes[i, COUNT])
+            if count == 0:
+                i += 1
+                continue
+            for m in range(count):
+                k = int(nodes[i, ITEMS + m])
+                C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
+                t0, t1 = sphere_roots(o, d, C, spheres[k, RADIUS], method, precision)
+                if (0 < t0 < dist) or (0 < t1 < dist):
+                    return k
+        i = int(nodes[i, SKIP])
+    return -1
