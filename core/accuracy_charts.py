@@ -148,6 +148,40 @@ def self_hit_rate(C, r, n_points, n_dirs, strategy, precision, reproject, seed):
 
 
 @njit(cache=True, error_model="numpy")
+def ground_self_hit_rate(R, patch, n_points, n_dirs, strategy, precision, seed):
+    """The same test on a ground sphere: centre (0, -R, 0), so that the surface passes
+    through the origin; hit points within `patch` of the origin, found by rays from 10 above.
+    The hit point is small here but the centre is not: what the error of f = o - C scales with."""
+    np.random.seed(seed)
+    hits = 0
+    total = 0
+    c = (0.0, -R, 0.0)
+    sph = np.zeros((1, 14))
+    sph[0, 1], sph[0, 3] = -R, R
+    for _ in range(n_points):
+        o = (np.random.uniform(-patch, patch), 10.0, np.random.uniform(-patch, patch))
+        a = np.random.normal(0.0, 1.0, 3)
+        a[1] = -abs(a[1]) - 1.0
+        a /= np.sqrt(a[0] ** 2 + a[1] ** 2 + a[2] ** 2)
+        d = (a[0], a[1], a[2])
+        t0, t1 = sphere_roots(o, d, c, R, ROBUST, precision)
+        if not t0 < math.inf:
+            continue
+        Q, N, _N, _in = interaction(sph, 0, o, d, t0)
+        for _k in range(n_dirs):
+            e = np.random.normal(0.0, 1.0, 3)
+            e /= np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2)
+            if e[0] * N[0] + e[1] * N[1] + e[2] * N[2] < 0:
+                e = -e
+            so = spawn(Q, N, R, 1.0, strategy, precision)
+            s0, s1 = sphere_roots(so, (e[0], e[1], e[2]), c, R, ROBUST, precision)
+            total += 1
+            if (0 < s0 < math.inf) or (0 < s1 < math.inf):
+                hits += 1
+    return hits / max(1, total)
+
+
+@njit(cache=True, error_model="numpy")
 def inward_chords(C, r, n_points, precision, seed):
     """Refracted rays: from n_points hit points (the kernel's record), one random inward
     direction each, spawned with the kernel's offset (side -1). Returns (n, 2): the nearest
@@ -490,14 +524,24 @@ def chart_self_hits(outdir, quick=False):
     plt = _fig()
     dist = np.logspace(0, 6, 7 if quick else 13)
     rates = sweep_self_hits(dist, n_points=60 if quick else 200, n_dirs=10 if quick else 20)
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    Rs = np.logspace(0, 6, 7 if quick else 13)
+    ground = {(st, p): [ground_self_hit_rate(R, 10.0, 60 if quick else 200, 10 if quick else 20, st, p, 1) for R in Rs]
+              for _, p in PRECISIONS for _, st in STRATEGIES}
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4), sharey=True)
     colors = ("tab:red", "tab:orange", "tab:green", "tab:blue")
     for ax, (pname, p) in zip(axes, PRECISIONS):
         for (sname, st), c in zip(STRATEGIES, colors):
             ax.semilogx(dist, 100 * np.array(rates[(st, p)]), color=c, marker="o", ms=3, label=sname,
                         ls="-" if st != INT_ULP else "--")
-        ax.set_title(f"{pname}: shadow rays re-hitting their sphere (r = 1)")
+        ax.set_title(f"{pname}: shadow rays re-hitting their sphere (r = 1)", fontsize=9)
         ax.set_xlabel("|centre| (centre at s·(0.6, 0.8, 0))")
+    for (sname, st), c in zip(STRATEGIES, colors):
+        for pname, p in PRECISIONS:
+            axes[2].semilogx(Rs, 100 * np.array(ground[(st, p)]), color=c, marker="o" if p == FLOAT64 else "s", ms=3,
+                             ls="-" if p == FLOAT64 else "--", label=f"{sname}, {pname}")
+    axes[2].set_title("ground sphere through the origin: centre (0, -R, 0)", fontsize=9)
+    axes[2].set_xlabel("R (hit points within 10 of the origin)")
+    axes[2].legend(fontsize=6)
     axes[0].set_ylabel("self-hit rate, % of spawned rays")
     axes[0].legend(fontsize=8)
     fig.tight_layout()
@@ -522,6 +566,7 @@ def chart_self_hits(outdir, quick=False):
     fig.savefig(os.path.join(outdir, "offset_size.png"), dpi=110)
     plt.close(fig)
     return {"distances": dist.tolist(), "rates": {f"{k}": v for k, v in rates.items()},
+            "ground_R": Rs.tolist(), "ground_rates": {f"{k}": v for k, v in ground.items()},
             "offset_over_r": {f"{k}": v for k, v in sizes.items()}}
 
 
@@ -571,6 +616,39 @@ def chart_phong(outdir, quick=False):
     fig.savefig(os.path.join(outdir, "phong.png"), dpi=110)
     plt.close(fig)
     return {"n": ns.tolist(), "overshoot32": over32, "overshoot64": over64, "levels32": lev32, "levels64": lev64}
+
+
+def acne_renders(scene_path, density=200):
+    """The acne figure's panels: shadow rays spawned with each offset strategy, in each
+    precision (demo_render: ambient + diffuse + shadows, the kernels' own intersection)."""
+    from .pack import pack
+    from .reader import read_file
+    pk = pack(read_file(scene_path).scene.with_density(density))
+    panels = {}
+    for sname, st in STRATEGIES:
+        for pname, p in PRECISIONS:
+            im = demo_render(pk.spheres, pk.lights, pk.E, pk.s, pk.density, pk.Ia, pk.bg, ROBUST, p, st)
+            panels[(sname, pname)] = np.floor(255.0 * np.clip(im, 0.0, 1.0) + 0.5).astype(np.uint8)
+    return panels
+
+
+def side_by_side(images, labels, path):
+    """Images (same height) next to each other with a label above each, as one PNG."""
+    from PIL import Image, ImageDraw
+    h = max(im.shape[0] for im in images)
+    w = sum(im.shape[1] for im in images) + 4 * (len(images) - 1)
+    canvas = np.full((h + 16, w, 3), 255, np.uint8)
+    x = 0
+    for im in images:
+        canvas[16:16 + im.shape[0], x:x + im.shape[1]] = im
+        x += im.shape[1] + 4
+    pil = Image.fromarray(canvas)
+    draw = ImageDraw.Draw(pil)
+    x = 0
+    for im, label in zip(images, labels):
+        draw.text((x + 3, 2), label, fill=(0, 0, 0))
+        x += im.shape[1] + 4
+    pil.save(path)
 
 
 CHARTS = (chart_t_error, chart_huge_sphere, chart_self_hits, chart_refraction, chart_phong)

@@ -15,8 +15,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from core import oracle
-from core.accuracy_charts import (ERROR_BOUND, FIXED, INT_ULP, NONE, UNIT, batch_roots,
-                                  far_sphere_rays, inward_chords, rounded, self_hit_rate)
+from core.accuracy_charts import (ERROR_BOUND, FIXED, INT_ULP, NONE, UNIT, batch_roots, far_sphere_rays,
+                                  ground_self_hit_rate, inward_chords, rounded, self_hit_rate)
 from core.kernels.hit import OFFSET_ULPS, interaction
 from core.kernels.intersect import roots_naive, roots_robust, sphere_roots
 from core.kernels.layout import FLOAT32, FLOAT64, NAIVE, ROBUST
@@ -197,6 +197,17 @@ def test_no_rehits_of_spawned_rays(s, precision):
         assert self_hit_rate(C, r, 60, 16, INT_ULP, precision, True, 7) == 0.0, r
 
 
+@pytest.mark.parametrize("precision", [FLOAT64, FLOAT32])
+def test_ground_sphere_through_the_origin_no_rehits(precision):
+    """A ground sphere, centre (0, -R, 0): hit points near the origin, centre far from it.
+    The kernel's offset scales with max|Q| + r and never re-hits; the integer-ulp offset
+    (RTG ch. 6) scales with the hit point's coordinates only and does (the reason we chose
+    the error bound, docs/accuracy.md)."""
+    for R in (1e2, 1e3, 1e4, 1e5, 1e6):
+        assert ground_self_hit_rate(R, 10.0, 60, 10, ERROR_BOUND, precision, 5) == 0.0, R
+    assert ground_self_hit_rate(1e4, 10.0, 60, 10, INT_ULP, precision, 5) > 0.05
+
+
 def test_without_offset_rays_rehit_and_fixed_epsilon_fails_far_out():
     """Notes, failure 5: no offset re-hits about half the time; a fixed 1e-4 is fine near
     the origin but fails in float32 at 1e4 and beyond."""
@@ -340,3 +351,15 @@ def test_sphere_roots_never_nan_on_extreme_input():
                 for m in (ROBUST, NAIVE):
                     t0, t1 = sphere_roots((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, D), r, m, prec)
                     assert not (math.isnan(t0) or math.isnan(t1)), (r, D, prec, m, t0, t1)
+
+
+def test_accuracy_command_draws_every_chart(tmp_path):
+    """`rayscope accuracy OUTDIR` (coarse sweeps here; the full ones in the command)."""
+    from core.accuracy_charts import run
+    figures = run(str(tmp_path), quick=True)
+    for name in ("t_error", "misclassified", "huge_sphere", "self_hits", "offset_size", "refraction", "phong"):
+        assert (tmp_path / f"{name}.png").stat().st_size > 5000, name
+    assert (tmp_path / "measurements.json").exists()
+    wrong = figures["t_error"]["wrong"][str((NAIVE, FLOAT32))]
+    assert max(wrong) > 0.01                  # the chart shows a real failure, not a flat line
+    assert max(figures["t_error"]["wrong"][str((ROBUST, FLOAT64))]) == 0.0
