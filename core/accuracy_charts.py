@@ -465,7 +465,7 @@ STYLE = {(ROBUST, FLOAT64): ("tab:blue", "-", "robust float64"), (NAIVE, FLOAT64
 def chart_t_error(outdir, quick=False):
     plt = _fig()
     ratios = np.logspace(1, 9, 9 if quick else 33)
-    err, wrong = sweep_far_sphere(ratios, n=60 if quick else 200)
+    err, wrong = sweep_far_sphere(ratios, n=60 if quick else 1000)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for key, (c, ls, label) in STYLE.items():
         y = np.clip(np.array(err[key]), 1e-20, 10)
@@ -504,7 +504,7 @@ def chart_huge_sphere(outdir, quick=False):
     plt = _fig()
     Rs = np.logspace(2, 6, 5 if quick else 17)
     h = 0.01
-    err = sweep_huge_sphere(Rs, h, n=20 if quick else 60)
+    err = sweep_huge_sphere(Rs, h, n=20 if quick else 300)
     fig, ax = plt.subplots(figsize=(7, 4))
     for key, (c, ls, label) in STYLE.items():
         ax.loglog(Rs / h, np.clip(err[key], 1e-18, 10), color=c, ls=ls, marker="o", ms=3, label=label)
@@ -523,9 +523,9 @@ def chart_huge_sphere(outdir, quick=False):
 def chart_self_hits(outdir, quick=False):
     plt = _fig()
     dist = np.logspace(0, 6, 7 if quick else 13)
-    rates = sweep_self_hits(dist, n_points=60 if quick else 200, n_dirs=10 if quick else 20)
+    rates = sweep_self_hits(dist, n_points=60 if quick else 1000, n_dirs=10 if quick else 50)
     Rs = np.logspace(0, 6, 7 if quick else 13)
-    ground = {(st, p): [ground_self_hit_rate(R, 10.0, 60 if quick else 200, 10 if quick else 20, st, p, 1) for R in Rs]
+    ground = {(st, p): [ground_self_hit_rate(R, 10.0, 60 if quick else 1000, 10 if quick else 50, st, p, 1) for R in Rs]
               for _, p in PRECISIONS for _, st in STRATEGIES}
     fig, axes = plt.subplots(1, 3, figsize=(14, 4), sharey=True)
     colors = ("tab:red", "tab:orange", "tab:green", "tab:blue")
