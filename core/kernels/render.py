@@ -5,9 +5,23 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .borrow import borrowed
 from .layout import A_LIGHTS, LREC_W, RAY_W, STACK_W
 from .trace import trace_sample
 from .vec import normalize
+
+
+@njit(cache=True, error_model="numpy")
+def spread_stride(n):
+    """A stride coprime to n near n/φ: rows (jb·stride) mod n visit every row once, and any
+    run of consecutive jb (one thread's share of the prange) spreads over the whole image,
+    so that the threads get equal shares of sky and of busy rows."""
+    if n < 3:
+        return 1
+    stride = int(n * 0.6180339887498949)
+    while math.gcd(stride, n) != 1:
+        stride += 1
+    return stride
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -34,10 +48,11 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                aa, j, step, out):
     """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
     Returns the rays cast."""
-    stack = np.empty((max_level + 2, STACK_W))
-    rec = np.empty((1, RAY_W))
-    rec_lights = np.empty((1, LREC_W))
-    aux = np.empty((1, 3))
+    stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
+                                       np.empty((1, LREC_W)), np.empty((1, 3)))
+    stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
+    E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
+                                         borrowed(Ia), borrowed(bg))
     rays = 0
     samples = aa * aa
     for i in range(0, density, step):
@@ -64,18 +79,21 @@ def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
     """Render rows j0 <= j < j1 of the image, one pixel in `step` along both axes; each
     rendered pixel fills its step x step block of `out` (uint8, density x density x 3),
     as a mosaic preview. rays_per_row[j] receives the rays cast for row j."""
-    for jb in prange((j1 - j0 + step - 1) // step):
-        j = j0 + jb * step
+    n = (j1 - j0 + step - 1) // step
+    stride = spread_stride(n)
+    for jb in prange(n):
+        j = j0 + (jb * stride) % n * step
         rays_per_row[j] = render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                      method, precision, aa, j, step, out)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision, j, terms):
-    stack = np.empty((max_level + 2, STACK_W))
-    rec = np.empty((1, RAY_W))
-    rec_lights = np.empty((1, LREC_W))
-    aux = np.empty((A_LIGHTS + lights.shape[0], 3))
+    stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
+                                       np.empty((1, LREC_W)), np.empty((A_LIGHTS + lights.shape[0], 3)))
+    stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
+    E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
+                                         borrowed(Ia), borrowed(bg))
     for i in range(density):
         d = primary_direction(E, s, density, i, j, 1, 0, 0)
         trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
