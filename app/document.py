@@ -1,0 +1,112 @@
+"""The one document the widgets share: the scene text, its last good parse, the current error,
+the file it belongs to, and the undo stack. Widgets listen to its signals and write through it."""
+import time
+
+from PySide6.QtCore import QObject, Signal
+from PySide6.QtGui import QUndoCommand, QUndoStack
+
+from core.edit import set_value
+from core.errors import SceneError
+from core.reader import read_scene
+
+TYPING_MERGE_SECONDS = 1.5      # keystrokes closer than this are one undo step
+
+
+class TextCommand(QUndoCommand):
+    """Replace the whole text; consecutive commands with the same merge key are one step."""
+
+    def __init__(self, document, old, new, key, label, source):
+        super().__init__(label)
+        self.document, self.old, self.new, self.key = document, old, new, key
+        self.source = source            # who made the edit; later redos are "redo"
+        self.stamp = time.monotonic()
+
+    def id(self):
+        return 1
+
+    def mergeWith(self, other):
+        if self.key is None or other.key != self.key:
+            return False
+        if self.key == "typing" and other.stamp - self.stamp > TYPING_MERGE_SECONDS:
+            return False
+        self.new, self.stamp = other.new, other.stamp
+        return True
+
+    def redo(self):
+        self.document._apply(self.new, self.source)
+        self.source = "redo"
+
+    def undo(self):
+        self.document._apply(self.old, "undo")
+
+
+class Document(QObject):
+    textChanged = Signal(str, str)        # text, source ("editor", "control", "undo", "redo", "load")
+    sceneChanged = Signal(object)         # core.model.Scene: the last good parse
+    errorChanged = Signal(object)         # SceneError or None
+    fileChanged = Signal(str)             # path ("" for the built-in scene)
+
+    def __init__(self, text, name="lecture.pov", path=""):
+        super().__init__()
+        self.undo_stack = QUndoStack(self)
+        self.path, self.name = path, name
+        self.text, self.parsed, self.error = text, None, None
+        self._reparse()
+        if self.error is not None:
+            self.parsed = None
+        self.undo_stack.setClean()
+
+    # -- reading ------------------------------------------------------------------
+    @property
+    def scene(self):
+        return self.parsed.scene if self.parsed else None
+
+    def is_modified(self):
+        return not self.undo_stack.isClean()
+
+    # -- writing ------------------------------------------------------------------
+    def set_text(self, text, source="editor", key="typing", label="Typing"):
+        if text == self.text:
+            return
+        self.undo_stack.push(TextCommand(self, self.text, text, key, label, source))
+
+    def set_value(self, path, value, key=None):
+        """Change one value through core.edit (only valid while the text parses)."""
+        if self.parsed is None or self.error is not None:
+            return False
+        text = set_value(self.parsed, path, value)
+        self.set_text(text, "control", key or ("control", path), f"Change {path}")
+        return True
+
+    def load(self, text, name, path):
+        self.undo_stack.clear()
+        self.path, self.name = path, name
+        self.parsed = None
+        self._apply(text, "load")
+        self.undo_stack.setClean()
+        self.fileChanged.emit(path)
+
+    def saved_as(self, path, name):
+        self.path, self.name = path, name
+        self.undo_stack.setClean()
+        self.fileChanged.emit(path)
+
+    # -- internals ----------------------------------------------------------------
+    def _apply(self, text, source):
+        self.text = text
+        self.textChanged.emit(text, source)
+        self._reparse()
+
+    def _reparse(self):
+        try:
+            parsed = read_scene(self.text, self.name)
+        except SceneError as e:
+            self.error = e
+            self.errorChanged.emit(e)
+            return
+        old = self.parsed.scene if self.parsed else None
+        self.parsed, had_error, self.error = parsed, self.error is not None, None
+        if had_error:
+            self.errorChanged.emit(None)
+        if parsed.scene != old:
+            self.sceneChanged.emit(parsed.scene)

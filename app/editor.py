@@ -1,0 +1,198 @@
+"""The scene text: a plain-text editor with line numbers, syntax colors and the error underlined.
+
+Undo lives in the document (one stack for text and controls), so the editor's own is off.
+Text set from outside (a slider, undo) replaces only the characters that changed, so the
+cursor and the scroll position stay where the user left them.
+"""
+import re
+
+from PySide6.QtCore import QRect, QSize, Qt, Signal
+from PySide6.QtGui import (QColor, QFont, QFontDatabase, QPainter, QSyntaxHighlighter, QTextCharFormat,
+                           QTextCursor, QTextFormat)
+from PySide6.QtWidgets import QLabel, QPlainTextEdit, QTextEdit, QVBoxLayout, QWidget
+
+from core import keywords as kw
+
+KEYWORDS = set(kw.STATEMENTS) | set(kw.CAMERA_FIELDS) | set(kw.FINISH_FIELDS) | set(kw.GLOBAL_FIELDS) \
+    | set(kw.SPHERE_PARTS) | {"rgb"}
+
+
+def _format(color, bold=False, italic=False):
+    f = QTextCharFormat()
+    f.setForeground(QColor(color))
+    if bold:
+        f.setFontWeight(QFont.Bold)
+    f.setFontItalic(italic)
+    return f
+
+
+class Highlighter(QSyntaxHighlighter):
+    RULES = [(re.compile(r"\b[A-Za-z_]\w*\b"), None),
+             (re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"), _format("#1a7f37")),
+             (re.compile(r"[{}<>]"), _format("#8250df"))]
+    KEYWORD, UNKNOWN = _format("#0550ae", bold=True), _format("#24292f")
+    COMMENT = _format("#6e7781", italic=True)
+
+    def highlightBlock(self, text):
+        for pattern, fmt in self.RULES:
+            for m in pattern.finditer(text):
+                if fmt is None:
+                    fmt_word = self.KEYWORD if m.group() in KEYWORDS else self.UNKNOWN
+                    self.setFormat(m.start(), m.end() - m.start(), fmt_word)
+                else:
+                    self.setFormat(m.start(), m.end() - m.start(), fmt)
+        self.setCurrentBlockState(0)
+        start = 0
+        if self.previousBlockState() != 1:
+            start = self._comments(text, 0)
+        else:
+            end = text.find("*/")
+            if end < 0:
+                self.setFormat(0, len(text), self.COMMENT)
+                self.setCurrentBlockState(1)
+                return
+            self.setFormat(0, end + 2, self.COMMENT)
+            start = self._comments(text, end + 2)
+
+    def _comments(self, text, pos):
+        while True:
+            line, block = text.find("//", pos), text.find("/*", pos)
+            if line < 0 and block < 0:
+                return pos
+            if block < 0 or 0 <= line < block:
+                self.setFormat(line, len(text) - line, self.COMMENT)
+                return len(text)
+            end = text.find("*/", block + 2)
+            if end < 0:
+                self.setFormat(block, len(text) - block, self.COMMENT)
+                self.setCurrentBlockState(1)
+                return len(text)
+            self.setFormat(block, end + 2 - block, self.COMMENT)
+            pos = end + 2
+
+
+class LineNumbers(QWidget):
+    def __init__(self, editor):
+        super().__init__(editor)
+        self.editor = editor
+
+    def sizeHint(self):
+        digits = len(str(max(1, self.editor.blockCount())))
+        return QSize(12 + self.editor.fontMetrics().horizontalAdvance("9") * max(2, digits), 0)
+
+    def paintEvent(self, event):
+        p = QPainter(self)
+        p.fillRect(event.rect(), QColor("#f3f4f6"))
+        block = self.editor.firstVisibleBlock()
+        top = self.editor.blockBoundingGeometry(block).translated(self.editor.contentOffset()).top()
+        error_line = self.editor.error_line
+        while block.isValid() and top <= event.rect().bottom():
+            height = self.editor.blockBoundingRect(block).height()
+            number = block.blockNumber() + 1
+            p.setPen(QColor("#cf222e") if number == error_line else QColor("#8c959f"))
+            p.drawText(QRect(0, int(top), self.width() - 6, int(height)), Qt.AlignRight, str(number))
+            block, top = block.next(), top + height
+
+
+class CodeEdit(QPlainTextEdit):
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        font = QFontDatabase.systemFont(QFontDatabase.FixedFont)
+        font.setPointSize(12)
+        self.setFont(font)
+        self.setLineWrapMode(QPlainTextEdit.WidgetWidth)
+        self.setUndoRedoEnabled(False)
+        self.error_line = None
+        self.numbers = LineNumbers(self)
+        self.highlighter = Highlighter(self.document())
+        self.blockCountChanged.connect(self._margin)
+        self.updateRequest.connect(self._scroll_numbers)
+        self._margin()
+
+    def _margin(self, *_):
+        self.setViewportMargins(self.numbers.sizeHint().width(), 0, 0, 0)
+
+    def _scroll_numbers(self, rect, dy):
+        if dy:
+            self.numbers.scroll(0, dy)
+        else:
+            self.numbers.update(0, rect.y(), self.numbers.width(), rect.height())
+
+    def resizeEvent(self, event):
+        super().resizeEvent(event)
+        r = self.contentsRect()
+        self.numbers.setGeometry(QRect(r.left(), r.top(), self.numbers.sizeHint().width(), r.height()))
+
+
+class Editor(QWidget):
+    textEdited = Signal(str)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.edit = CodeEdit()
+        self.status = QLabel()
+        self.status.setWordWrap(True)
+        self.status.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.edit)
+        layout.addWidget(self.status)
+        self._setting = False
+        self.edit.textChanged.connect(self._changed)
+        self.show_error(None)
+
+    def text(self):
+        return self.edit.toPlainText()
+
+    def set_text(self, text):
+        """Show `text`, replacing only the part that differs from what is shown."""
+        old = self.text()
+        if text == old:
+            return
+        start = 0
+        limit = min(len(old), len(text))
+        while start < limit and old[start] == text[start]:
+            start += 1
+        end_old, end_new = len(old), len(text)
+        while end_old > start and end_new > start and old[end_old - 1] == text[end_new - 1]:
+            end_old, end_new = end_old - 1, end_new - 1
+        cursor = QTextCursor(self.edit.document())
+        cursor.setPosition(start)
+        cursor.setPosition(end_old, QTextCursor.KeepAnchor)
+        self._setting = True
+        try:
+            cursor.insertText(text[start:end_new])
+        finally:
+            self._setting = False
+
+    def _changed(self):
+        if not self._setting:
+            self.textEdited.emit(self.text())
+
+    def show_error(self, error):
+        """Underline the error's place and show its message (None clears both)."""
+        selections = []
+        if error is not None:
+            sel = QTextEdit.ExtraSelection()
+            sel.format.setUnderlineStyle(QTextCharFormat.WaveUnderline)
+            sel.format.setUnderlineColor(QColor("#cf222e"))
+            sel.format.setBackground(QColor("#ffebe9"))
+            cursor = QTextCursor(self.edit.document())
+            n = len(self.text())
+            cursor.setPosition(min(error.offset, n))
+            cursor.setPosition(min(error.offset + error.length, n), QTextCursor.KeepAnchor)
+            sel.cursor = cursor
+            selections.append(sel)
+            line = QTextEdit.ExtraSelection()
+            line.format.setBackground(QColor("#fff8f7"))
+            line.format.setProperty(QTextFormat.FullWidthSelection, True)
+            line.cursor = QTextCursor(cursor.block())
+            selections.insert(0, line)
+            self.status.setText(f"⚠ line {error.line}, column {error.col}: {error.message}")
+            self.status.setStyleSheet("color: #cf222e; padding: 4px; font-weight: bold;")
+        else:
+            self.status.setText("✓ the scene reads without errors")
+            self.status.setStyleSheet("color: #1a7f37; padding: 4px;")
+        self.edit.error_line = error.line if error is not None else None
+        self.edit.setExtraSelections(selections)
+        self.edit.numbers.update()

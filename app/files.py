@@ -1,0 +1,116 @@
+"""Open, save, save as, recent files, export PNG, and asking about unsaved changes."""
+import os
+
+from PySide6.QtCore import QObject
+from PySide6.QtWidgets import QFileDialog, QMessageBox
+
+from core.errors import RayscopeError, SceneError
+from core.image import save_png
+
+MAX_RECENT = 8
+SCENE_FILTER = "Scenes (*.pov *.txt);;All files (*)"
+
+
+def read_text(path):
+    """The file's text, or a SceneError naming the file (the same wording as the command line)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except FileNotFoundError:
+        raise SceneError("no such file", str(path), 1, 1) from None
+    except IsADirectoryError:
+        raise SceneError("is a directory, not a scene file", str(path), 1, 1) from None
+    except UnicodeDecodeError as e:
+        raise SceneError(f"not a text file (invalid UTF-8 at byte {e.start})", str(path), 1, 1) from None
+    except OSError as e:
+        raise SceneError(f"cannot read: {e.strerror}", str(path), 1, 1) from None
+
+
+class Files(QObject):
+    def __init__(self, window, settings):
+        super().__init__(window)
+        self.window, self.settings = window, settings
+        self.document = window.document
+
+    # -- recent files -----------------------------------------------------------------
+    def recent(self):
+        value = self.settings.value("recent", [])
+        if isinstance(value, str):
+            value = [value]
+        return [p for p in (value or []) if os.path.isfile(p)]
+
+    def _remember(self, path):
+        paths = [os.path.abspath(path)] + [p for p in self.recent() if p != os.path.abspath(path)]
+        self.settings.setValue("recent", paths[:MAX_RECENT])
+
+    # -- actions ----------------------------------------------------------------------
+    def open(self):
+        if not self.maybe_save():
+            return
+        start = os.path.dirname(self.document.path) if self.document.path else os.getcwd()
+        path, _ = QFileDialog.getOpenFileName(self.window, "Open a scene", start, SCENE_FILTER)
+        if path:
+            self.open_path(path, ask=False)
+
+    def open_path(self, path, ask=True):
+        if ask and not self.maybe_save():
+            return False
+        try:
+            text = read_text(path)
+        except SceneError as e:
+            QMessageBox.warning(self.window, "Cannot open the scene", str(e))
+            return False
+        self.document.load(text, os.path.basename(path), os.path.abspath(path))
+        self._remember(path)
+        self.window.statusBar().showMessage(f"Opened {path}", 4000)
+        return True
+
+    def save(self):
+        if not self.document.path:
+            return self.save_as()
+        return self._write(self.document.path)
+
+    def save_as(self):
+        start = self.document.path or os.path.join(os.getcwd(), self.document.name)
+        path, _ = QFileDialog.getSaveFileName(self.window, "Save the scene as", start, SCENE_FILTER)
+        return self._write(path) if path else False
+
+    def _write(self, path):
+        try:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(self.document.text)
+        except OSError as e:
+            QMessageBox.warning(self.window, "Cannot save the scene", f"{path}: {e.strerror}")
+            return False
+        self.document.saved_as(os.path.abspath(path), os.path.basename(path))
+        self._remember(path)
+        self.window.statusBar().showMessage(f"Saved {path}", 4000)
+        return True
+
+    def export_png(self, path=None):
+        image = self.window.view.array()
+        if image is None:
+            return False
+        if path is None:
+            base = os.path.splitext(self.document.path or os.path.join(os.getcwd(), self.document.name))[0]
+            path, _ = QFileDialog.getSaveFileName(self.window, "Export the image", base + ".png", "PNG (*.png)")
+            if not path:
+                return False
+        try:
+            save_png(image, path)
+        except RayscopeError as e:
+            QMessageBox.warning(self.window, "Cannot export the image", str(e))
+            return False
+        self.window.statusBar().showMessage(f"Exported {path}", 4000)
+        return True
+
+    def maybe_save(self):
+        """True when it is fine to discard the document (saved, discarded or unchanged)."""
+        if not self.document.is_modified():
+            return True
+        answer = QMessageBox.question(
+            self.window, "Unsaved changes", f"Save the changes to {self.document.name}?",
+            QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel, QMessageBox.Save)
+        if answer == QMessageBox.Save:
+            return self.save()
+        return answer == QMessageBox.Discard

@@ -1,0 +1,97 @@
+"""The rendered image, scaled to fit with its aspect kept, crisp pixels when enlarged.
+
+It draws, over the image, the outline of the selected sphere and whatever the overlay paints
+(the vectors at a clicked pixel); a click reports the pixel under the mouse.
+"""
+from PySide6.QtCore import QPointF, QRectF, Qt, Signal
+from PySide6.QtGui import QColor, QImage, QPainter, QPainterPath, QPen
+from PySide6.QtWidgets import QSizePolicy, QWidget
+
+OUTLINE = QColor(255, 200, 0)
+
+
+def to_qimage(array):
+    """A QImage over a uint8 (h, w, 3) array; the caller keeps the array alive with it."""
+    h, w, _ = array.shape
+    return QImage(array.data, w, h, array.strides[0], QImage.Format_RGB888)
+
+
+class ImageView(QWidget):
+    pixelClicked = Signal(float, float)      # pixel coordinates (x, y) of the click
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.setSizePolicy(QSizePolicy.Expanding, QSizePolicy.Expanding)
+        self.setMinimumSize(200, 200)
+        self.setCursor(Qt.CrossCursor)
+        self._array = None            # keeps the QImage's memory alive
+        self._image = None
+        self.outline = []             # pixel points of the selected sphere's silhouette
+        self.overlay = None           # object with paint(painter, view) or None
+        self.message = ""             # shown centred when there is no image yet
+        self.setAutoFillBackground(True)
+        self.setStyleSheet("background: #202124;")
+
+    def set_array(self, array):
+        self._array = array
+        self._image = to_qimage(array)
+        self.update()
+
+    def array(self):
+        return self._array
+
+    def set_outline(self, points):
+        self.outline = points
+        self.update()
+
+    def set_message(self, text):
+        self.message = text
+        self.update()
+
+    # -- geometry -------------------------------------------------------------------
+    def image_rect(self):
+        """Where the image is drawn: the largest square-aspect fit, centred."""
+        if self._image is None:
+            return QRectF()
+        w, h = self._image.width(), self._image.height()
+        scale = min(self.width() / w, self.height() / h)
+        dw, dh = w * scale, h * scale
+        return QRectF((self.width() - dw) / 2, (self.height() - dh) / 2, dw, dh)
+
+    def to_widget(self, x, y):
+        """Image pixel coordinates -> widget point."""
+        r = self.image_rect()
+        return QPointF(r.left() + x * r.width() / self._image.width(),
+                       r.top() + y * r.height() / self._image.height())
+
+    def to_image(self, point):
+        r = self.image_rect()
+        return ((point.x() - r.left()) * self._image.width() / r.width(),
+                (point.y() - r.top()) * self._image.height() / r.height())
+
+    # -- events ---------------------------------------------------------------------
+    def paintEvent(self, event):
+        p = QPainter(self)
+        p.fillRect(self.rect(), QColor(32, 33, 36))
+        if self._image is None:
+            p.setPen(QColor(220, 220, 220))
+            p.drawText(self.rect(), Qt.AlignCenter, self.message)
+            return
+        p.setRenderHint(QPainter.SmoothPixmapTransform, False)
+        p.drawImage(self.image_rect(), self._image)
+        p.setRenderHint(QPainter.Antialiasing, True)
+        p.setClipRect(self.image_rect())
+        if self.outline:
+            path = QPainterPath(self.to_widget(*self.outline[0]))
+            for x, y in self.outline[1:]:
+                path.lineTo(self.to_widget(x, y))
+            p.setPen(QPen(OUTLINE, 2, Qt.DashLine))
+            p.drawPath(path)
+        if self.overlay is not None:
+            self.overlay.paint(p, self)
+
+    def mousePressEvent(self, event):
+        if self._image is None or event.button() != Qt.LeftButton:
+            return
+        if self.image_rect().contains(event.position()):
+            self.pixelClicked.emit(*self.to_image(event.position()))

@@ -1,0 +1,112 @@
+"""`rayscope [--screenshot OUT.png [--inspect I J]] [SCENE]`: the desktop program.
+
+With --screenshot the window renders offscreen when there is no display, waits for the final
+pass, saves a picture of the whole window and exits 0. Errors are one line on stderr, exit 2.
+"""
+import argparse
+import os
+import sys
+import tempfile
+
+from core.errors import RayscopeError, SceneError
+
+SCREENSHOT_TIMEOUT_MS = 180_000
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise RayscopeError(message)
+
+
+def parse_args(argv):
+    p = _Parser(prog="rayscope", description="The Rayscope desktop app.")
+    p.add_argument("scene", nargs="?", help="scene file (default: the lecture scene)")
+    p.add_argument("--screenshot", metavar="OUT.png", help="save a screenshot of the window after the final pass, then exit")
+    p.add_argument("--inspect", nargs=2, type=int, metavar=("I", "J"), help="click pixel (I, J) first (column, row)")
+    p.add_argument("--presentation", action="store_true", help="start in presentation mode (large, full screen)")
+    return p.parse_args(argv)
+
+
+def load_document_text(path):
+    from core.lecture import LECTURE_NAME, LECTURE_TEXT
+    from .files import read_text
+    if path is None:
+        return LECTURE_TEXT, LECTURE_NAME, ""
+    return read_text(path), os.path.basename(path), os.path.abspath(path)
+
+
+def run_app(argv):
+    try:
+        args = parse_args(list(argv))
+        text, name, path = load_document_text(args.scene)
+        if args.screenshot:
+            from core.reader import read_scene
+            scene = read_scene(text, args.scene or name).scene      # a broken scene cannot be shot
+            if args.inspect:
+                _check_pixel(scene, *args.inspect)
+            if not args.screenshot.lower().endswith(".png"):
+                raise RayscopeError(f"--screenshot needs a .png file name, found {args.screenshot!r}")
+    except (SceneError, RayscopeError) as e:
+        print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
+        return 2
+    if args.screenshot and not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+        os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    return _run(args, text, name, path)
+
+
+def _check_pixel(scene, i, j):
+    d = scene.camera.density
+    if not (0 <= i < d and 0 <= j < d):
+        raise RayscopeError(f"pixel ({i}, {j}) is outside the {d} x {d} image "
+                            f"(columns and rows run from 0 to {d - 1})")
+
+
+def make_app():
+    from PySide6.QtGui import QFont
+    from PySide6.QtWidgets import QApplication
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    app.setApplicationName("Rayscope")
+    app.setOrganizationName("Rayscope")
+    font = QFont(app.font())
+    font.setPointSize(max(font.pointSize(), 11))
+    app.setFont(font)
+    return app
+
+
+def _run(args, text, name, path):
+    from PySide6.QtCore import QSettings, QTimer
+    from .document import Document
+    from .window import MainWindow
+    app = make_app()
+    settings = None
+    if args.screenshot:             # a fresh layout, so handouts look the same everywhere
+        settings = QSettings(os.path.join(tempfile.mkdtemp(prefix="rayscope-"), "s.ini"), QSettings.IniFormat)
+    window = MainWindow(Document(text, name, path), settings)
+    if args.presentation and hasattr(window, "set_presentation"):
+        window.set_presentation(True)
+    window.show()
+    if not args.screenshot:
+        return app.exec()
+    result = {"code": 1}
+
+    def shoot():
+        if args.inspect and hasattr(window, "inspect_pixel"):
+            window.inspect_pixel(*args.inspect)
+        app.processEvents()
+        if window.grab().save(args.screenshot, "PNG"):
+            result["code"] = 0
+        else:
+            print(f"rayscope: {args.screenshot}: cannot write the screenshot", file=sys.stderr)
+            result["code"] = 2
+        window.document.undo_stack.setClean()
+        window.close()
+
+    def timeout():
+        print("rayscope: the render did not finish in time; no screenshot", file=sys.stderr)
+        window.document.undo_stack.setClean()
+        window.close()
+
+    window.render.finished.connect(lambda: QTimer.singleShot(50, shoot))
+    QTimer.singleShot(SCREENSHOT_TIMEOUT_MS, timeout)
+    app.exec()
+    return result["code"]

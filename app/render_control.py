@@ -1,0 +1,85 @@
+"""Between the document and the render worker: every new scene is packed and requested (the
+latest wins), and only the passes of the latest request reach the screen."""
+import time
+
+from PySide6.QtCore import QObject, Signal
+
+from core.errors import RayscopeError
+from core.limits import check_image_fits
+from core.pack import pack
+
+from .render_worker import RenderWorker
+
+
+class RenderControl(QObject):
+    imageReady = Signal(object, object)       # uint8 array, PassInfo (of the current request)
+    termsReady = Signal(object)               # float32 terms of the current scene
+    finished = Signal()                       # the last planned pass of the current scene is shown
+    status = Signal(str)                      # a sentence for the status bar
+    readyChanged = Signal(bool)
+
+    def __init__(self, document, parent=None):
+        super().__init__(parent)
+        self.document = document
+        self.worker = RenderWorker()
+        self.worker.ready.connect(self._ready)
+        self.worker.passDone.connect(self._pass_done)
+        self.worker.termsDone.connect(self._terms_done)
+        self.worker.failed.connect(self.status.emit)
+        self.generation = 0
+        self.is_ready = False
+        self.want_terms = False
+        self.done = False
+        self.requested_at = None       # perf_counter of the latest request (for the benchmark)
+        self.last_info = None
+        self.scene = None
+        document.sceneChanged.connect(self.request)
+
+    def start(self):
+        self.status.emit("Preparing the renderer… (the first start compiles it, about 20 s)")
+        self.worker.start()
+
+    def stop(self):
+        self.worker.stop()
+
+    def request(self, scene=None):
+        scene = scene if scene is not None else self.document.scene
+        if scene is None:
+            return
+        try:
+            check_image_fits(scene.camera.density)
+        except RayscopeError as e:
+            self.status.emit(str(e))
+            return
+        self.scene = scene
+        self.generation += 1
+        self.done = False
+        self.requested_at = time.perf_counter()
+        if self.is_ready:
+            self.worker.request(self.generation, pack(scene), self.want_terms)
+
+    def set_want_terms(self, on):
+        if on != self.want_terms:
+            self.want_terms = on
+            if on:
+                self.request(self.scene)
+
+    def _ready(self, seconds):
+        self.is_ready = True
+        self.readyChanged.emit(True)
+        self.status.emit(f"Renderer ready ({seconds:.1f} s to prepare)")
+        if self.scene is not None:
+            self.worker.request(self.generation, pack(self.scene), self.want_terms)
+
+    def _pass_done(self, image, info):
+        if info.generation != self.generation:
+            return                     # an old request's pass: never shown
+        self.last_info = info
+        self.imageReady.emit(image, info)
+        if info.final:
+            self.done = True
+            self.finished.emit()
+
+    def _terms_done(self, generation, terms):
+        if generation == self.generation:
+            self.termsReady.emit(terms)

@@ -1,0 +1,197 @@
+"""The main window: the image in the middle, the objects and their properties on the left,
+the scene text on the right; menus, shortcuts, status bar, drag and drop, saved layout."""
+import os
+
+from PySide6.QtCore import QSettings, Qt
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QProgressBar
+
+from .document import Document
+from .editor import Editor
+from .files import Files
+from .image_view import ImageView
+from .objects import ObjectList
+from .projection import pixel_of_canvas, sphere_outline
+from .properties import Properties
+from .render_control import RenderControl
+
+
+DEFAULT_SIZE = (1400, 860)
+
+
+class MainWindow(QMainWindow):
+    def __init__(self, document: Document, settings: QSettings = None):
+        super().__init__()
+        self.document = document
+        self.settings = settings or QSettings("Rayscope", "Rayscope")
+        self.setObjectName("rayscope")
+        self.setAcceptDrops(True)
+        self.view = ImageView()
+        self.view.set_message("Preparing the renderer…")
+        self.setCentralWidget(self.view)
+        self.editor = Editor()
+        self.editor.set_text(document.text)
+        self.objects = ObjectList(document)
+        self.properties = Properties(document)
+        self.files = Files(self, self.settings)
+        self.render = RenderControl(document, self)
+        self._docks()
+        self._status_bar()
+        self._menus()
+        self._wire()
+        self._title()
+        self.resize(*DEFAULT_SIZE)
+        self.restore_layout()
+        self.editor.show_error(document.error)
+        self.render.request()
+        self.render.start()
+        spheres = [k for k in self.objects._keys if k.startswith("sphere")]
+        self.objects.select_key(spheres[0] if spheres else "camera")
+
+    # -- building -------------------------------------------------------------------
+    def _dock(self, title, widget, area, name):
+        dock = QDockWidget(title, self)
+        dock.setObjectName(name)
+        dock.setWidget(widget)
+        self.addDockWidget(area, dock)
+        return dock
+
+    def _docks(self):
+        self.objects_dock = self._dock("Objects", self.objects, Qt.LeftDockWidgetArea, "objects")
+        self.properties_dock = self._dock("Properties", self.properties, Qt.LeftDockWidgetArea, "properties")
+        self.editor_dock = self._dock("Scene text", self.editor, Qt.RightDockWidgetArea, "editor")
+        self.resizeDocks([self.objects_dock, self.properties_dock], [180, 520], Qt.Vertical)
+        self.resizeDocks([self.objects_dock, self.editor_dock], [380, 480], Qt.Horizontal)
+
+    def _status_bar(self):
+        self.pass_label = QLabel()
+        self.progress = QProgressBar()
+        self.progress.setMaximumWidth(220)
+        self.progress.setRange(0, 0)          # busy until the renderer is ready
+        self.statusBar().addPermanentWidget(self.pass_label)
+        self.statusBar().addPermanentWidget(self.progress)
+
+    def _action(self, menu, text, slot, shortcut=None):
+        action = QAction(text, self)
+        if shortcut is not None:
+            action.setShortcut(shortcut)
+        action.triggered.connect(slot)
+        menu.addAction(action)
+        return action
+
+    def _menus(self):
+        f = self.menuBar().addMenu("&File")
+        self._action(f, "&Open…", self.files.open, QKeySequence.Open)
+        self.recent_menu = f.addMenu("Open &Recent")
+        self.recent_menu.aboutToShow.connect(self._fill_recent)
+        self._action(f, "&Save", self.files.save, QKeySequence.Save)
+        self._action(f, "Save &As…", self.files.save_as, QKeySequence.SaveAs)
+        self._action(f, "&Export Image as PNG…", lambda: self.files.export_png(), "Ctrl+E")
+        f.addSeparator()
+        self._action(f, "&Quit", self.close, QKeySequence.Quit)
+        e = self.menuBar().addMenu("&Edit")
+        undo = self.document.undo_stack.createUndoAction(self, "&Undo")
+        undo.setShortcut(QKeySequence.Undo)
+        redo = self.document.undo_stack.createRedoAction(self, "&Redo")
+        redo.setShortcut(QKeySequence.Redo)
+        e.addActions([undo, redo])
+        self.view_menu = self.menuBar().addMenu("&View")
+        for dock in (self.objects_dock, self.properties_dock, self.editor_dock):
+            self.view_menu.addAction(dock.toggleViewAction())
+
+    def _fill_recent(self):
+        self.recent_menu.clear()
+        for path in self.files.recent():
+            self._action(self.recent_menu, path, lambda checked=False, p=path: self.files.open_path(p))
+        if self.recent_menu.isEmpty():
+            self.recent_menu.addAction("(none)").setEnabled(False)
+
+    def _wire(self):
+        d = self.document
+        self.editor.textEdited.connect(d.set_text)
+        d.textChanged.connect(lambda text, source: source != "editor" and self.editor.set_text(text))
+        d.errorChanged.connect(self.editor.show_error)
+        d.errorChanged.connect(self._error_status)
+        d.undo_stack.cleanChanged.connect(self._title)
+        d.fileChanged.connect(self._title)
+        d.sceneChanged.connect(lambda scene: self._outline())
+        self.objects.selected.connect(self._select)
+        self.view.pixelClicked.connect(self.pixel_clicked)
+        self.render.imageReady.connect(self._show_image)
+        self.render.status.connect(lambda text: self.statusBar().showMessage(text))
+        self.render.readyChanged.connect(lambda ok: self.view.set_message("Rendering…"))
+
+    # -- reacting -------------------------------------------------------------------
+    def _title(self, *_):
+        star = " *" if self.document.is_modified() else ""
+        where = f" — {self.document.path}" if self.document.path else " (built-in)"
+        self.setWindowTitle(f"{self.document.name}{star}{where} — Rayscope")
+
+    def _error_status(self, error):
+        if error is not None:
+            self.statusBar().showMessage(f"{error}  — the image shows the last scene that read without errors")
+        else:
+            self.statusBar().clearMessage()
+
+    def _select(self, key):
+        self.properties.select(key)
+        self._outline()
+
+    def _outline(self):
+        key, scene = self.objects.current_key(), self.document.scene
+        points = []
+        if key and key.startswith("sphere[") and scene is not None:
+            k = int(key[7:-1])
+            if k < len(scene.spheres):
+                points = sphere_outline(scene.camera, scene.spheres[k])
+        self.view.set_outline(points)
+
+    def pixel_clicked(self, x, y):
+        """Select the sphere seen at the clicked pixel (the renderer's own answer)."""
+        scene = self.document.scene
+        if scene is None or not self.render.is_ready:
+            return
+        pixel = pixel_of_canvas(scene.camera, x, y)
+        if pixel is None:
+            return
+        from core.inspect import inspect_pixel
+        tree = inspect_pixel(scene, *pixel)
+        hit = tree["ray"]["hit"]
+        if hit is not None:
+            self.objects.select_key(f"sphere[{hit['sphere']}]")
+        self.last_tree = tree
+
+    def _show_image(self, image, info):
+        self.view.set_array(image)
+        rate = info.rays / info.seconds / 1e6 if info.seconds > 0 else 0
+        self.pass_label.setText(f"{info.label} · {info.seconds * 1000:.1f} ms · {rate:.1f} Mrays/s")
+        self.progress.setRange(0, 100)
+        self.progress.setValue(int(100 * ((info.index - 1) + info.fraction) / info.count))
+        self.progress.setVisible(not info.final)
+
+    # -- files, layout, closing -----------------------------------------------------
+    def dragEnterEvent(self, event):
+        if event.mimeData().hasUrls():
+            event.acceptProposedAction()
+
+    def dropEvent(self, event):
+        for url in event.mimeData().urls():
+            if url.isLocalFile() and os.path.isfile(url.toLocalFile()):
+                self.files.open_path(url.toLocalFile())
+                break
+
+    def restore_layout(self):
+        geometry, state = self.settings.value("geometry"), self.settings.value("state")
+        if geometry is not None:
+            self.restoreGeometry(geometry)
+        if state is not None:
+            self.restoreState(state)
+
+    def closeEvent(self, event):
+        if not self.files.maybe_save():
+            event.ignore()
+            return
+        self.settings.setValue("geometry", self.saveGeometry())
+        self.settings.setValue("state", self.saveState())
+        self.render.stop()
+        event.accept()

@@ -1,0 +1,176 @@
+"""The whole window under pytest-qt, offscreen, on small scenes."""
+import os
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from PySide6.QtCore import QSettings  # noqa: E402
+
+from app.document import Document  # noqa: E402
+from app.window import MainWindow  # noqa: E402
+
+SMALL = """\
+// a small scene for the tests
+camera { location <0, 0, 80>  screen_size 60  density 40 }
+light_ambient { rgb <0.2, 0.1, 0.1> }
+light_source { <-100, 125, 150>, rgb <1.0, 1.0, 1.0> }
+sphere { <10, 0, -20>, 35
+  color { rgb <0.0, 1.0, 0.0> }
+  finish { ambient 0.2 diffuse 0.4 specular 0.8 phong_size 90 }
+}
+"""
+WAIT_MS = 120_000      # the first test may compile the kernels
+
+
+def make_window(qtbot, tmp_path, text=SMALL, name="small.pov", path=""):
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.IniFormat)
+    window = MainWindow(Document(text, name, path), settings)
+    qtbot.addWidget(window)
+    window.show()
+    return window
+
+
+def wait_final(qtbot, window):
+    if not window.render.done:
+        qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)
+    return window.view.array().copy()
+
+
+@pytest.fixture
+def window(qtbot, tmp_path):
+    w = make_window(qtbot, tmp_path)
+    wait_final(qtbot, w)
+    yield w
+    w.document.undo_stack.setClean()      # nothing to ask about on close
+    w.close()
+
+
+def test_first_image_is_the_scene_rendered(window):
+    from core.reader import read_scene
+    from core.render import render
+    expected = render(read_scene(SMALL).scene).image
+    shown = window.view.array()
+    assert shown.shape == (40, 40, 3)
+    # the final pass may be antialiased; the full-resolution pass equals the plain render in most pixels
+    assert np.mean(np.abs(shown.astype(int) - expected.astype(int))) < 8
+    assert window.objects.current_key() == "sphere[0]"
+
+
+def test_slider_changes_that_number_in_the_text_and_the_image(qtbot, window):
+    before = window.view.array().copy()
+    row = window.properties.rows["sphere[0].finish.diffuse"]
+    row.slider.setValue(row.to_position(0.9))
+    assert "diffuse 0.9 " in window.document.text
+    assert window.editor.text() == window.document.text
+    assert window.document.text == SMALL.replace("diffuse 0.4", "diffuse 0.9")
+    after = wait_final(qtbot, window)
+    assert window.document.scene.spheres[0].finish.kd == 0.9
+    assert after.sum() > before.sum()              # more diffuse light: a brighter image
+
+
+def test_absent_field_is_added_by_its_slider(qtbot, window):
+    row = window.properties.rows["sphere[0].finish.reflection"]
+    row.spin.setValue(0.25)
+    assert "phong_size 90 reflection 0.25 }" in window.document.text
+    assert window.document.scene.spheres[0].finish.kr == 0.25
+
+
+def test_typing_re_renders(qtbot, window):
+    before = window.view.array().copy()
+    window.editor.edit.setPlainText(SMALL.replace("rgb <0.0, 1.0, 0.0>", "rgb <1.0, 0.0, 0.0>"))
+    assert window.document.scene.spheres[0].O == (1.0, 0.0, 0.0)
+    after = wait_final(qtbot, window)
+    assert after[..., 0].sum() > before[..., 0].sum() and after[..., 1].sum() < before[..., 1].sum()
+
+
+def test_broken_text_shows_the_error_and_keeps_the_last_image(qtbot, window):
+    shown = window.view.array()
+    broken = SMALL.replace("phong_size", "phong_sise")
+    window.editor.edit.setPlainText(broken)
+    assert window.document.error is not None
+    assert "did you mean 'phong_size'" in window.editor.status.text()
+    assert "line 7" in window.editor.status.text()
+    selection = window.editor.edit.extraSelections()[-1].cursor
+    assert selection.selectedText() == "phong_sise"
+    assert window.document.text == broken and window.editor.text() == broken
+    qtbot.wait(200)
+    assert window.view.array() is shown                # no render of a broken scene
+    # a slider cannot edit a scene that does not read; fixing the text renders again
+    window.editor.edit.setPlainText(broken.replace("phong_sise", "phong_size").replace("0.4", "0.5"))
+    assert window.document.error is None
+    assert window.editor.status.text().startswith("✓")
+    wait_final(qtbot, window)
+    assert window.view.array() is not shown
+
+
+def test_an_edit_during_a_render_cancels_it(qtbot, window):
+    seen = []
+    window.render.worker.passDone.connect(lambda image, info: seen.append(info))
+    big = SMALL.replace("density 40", "density 600").replace("phong_size 90", "phong_size 90 transparent 0.8 index 1.4")
+    window.editor.edit.setPlainText(big)
+    first = window.render.generation
+    qtbot.waitUntil(lambda: any(i.generation == first for i in seen), timeout=WAIT_MS)
+    window.properties.rows["sphere[0].finish.specular"].spin.setValue(0.3)     # a new edit, mid-render
+    wait_final(qtbot, window)
+    assert window.render.generation == first + 1
+    assert not any(i.generation == first and i.final for i in seen)       # the old render stopped
+    assert window.render.last_info.generation == first + 1 and window.render.last_info.final
+
+
+def test_one_slider_drag_is_one_undo_step(qtbot, window):
+    row = window.properties.rows["sphere[0].finish.phong_size"]
+    stack = window.document.undo_stack
+    count = stack.count()
+    row.slider.setSliderDown(True)
+    row._pressed()
+    for position in (500, 600, 700, 800):
+        row.slider.setValue(position)
+    row.slider.setSliderDown(False)
+    row._released()
+    dragged = window.document.text
+    assert stack.count() == count + 1
+    assert f"phong_size {row.to_value(800):g}" in dragged.replace(".0 ", " ")
+    stack.undo()
+    assert window.document.text == SMALL and window.editor.text() == SMALL
+    assert row.spin.value() == 90                     # the control follows the undo
+    stack.redo()
+    assert window.document.text == dragged and window.editor.text() == dragged
+
+
+def test_open_and_save_round_trip(qtbot, window, tmp_path):
+    source = tmp_path / "in.pov"
+    source.write_text(SMALL.replace("density 40", "density 32"))
+    assert window.files.open_path(str(source), ask=False)
+    assert window.document.scene.camera.density == 32
+    assert window.editor.text() == source.read_text()
+    assert not window.document.is_modified()
+    window.properties.select("camera")
+    window.properties.rows["camera.screen_size"].spin.setValue(50)
+    assert window.document.is_modified() and "*" in window.windowTitle()
+    assert window.files.save()
+    assert source.read_text() == window.document.text
+    assert "screen_size 50 " in source.read_text()
+    assert not window.document.is_modified() and "*" not in window.windowTitle()
+    png = tmp_path / "out.png"
+    wait_final(qtbot, window)
+    assert window.files.export_png(str(png))
+    from PIL import Image
+    assert Image.open(png).size == (32, 32)
+
+
+def test_clicking_a_sphere_selects_it(qtbot, window):
+    window.objects.select_key("camera")
+    assert window.objects.current_key() == "camera"
+    window.pixel_clicked(30.5, 20.5)                   # on the sphere (centre x = 10 of 60)
+    assert window.objects.current_key() == "sphere[0]"
+    assert window.view.outline                         # and it is outlined
+
+
+def test_layout_is_restored(qtbot, tmp_path):
+    w = make_window(qtbot, tmp_path)
+    w.editor_dock.hide()
+    w.close()
+    again = make_window(qtbot, tmp_path)
+    assert again.editor_dock.isHidden()
+    again.close()
