@@ -320,3 +320,21 @@ def test_tangent_rays_hit_or_miss_finite():
     for i in range(20):
         kern = inspect_pixel(scene, i, 10)["unclamped"]
         assert all(math.isfinite(x) for x in kern)
+
+
+@pytest.mark.parametrize("path", SCENES + [os.path.join(HERE, "..", "scenes", "lecture.pov")], ids=os.path.basename)
+def test_whole_pixel_shading_matches_the_oracle(path):
+    """SPEC section 3 in full (shadows, transmission, total internal reflection, mirror, depth
+    and weight rules): the kernel's unclamped sample equals the mpmath oracle's on the same
+    rounded primary ray, for 30 pixels of each stress scene."""
+    scene = load(path)
+    rng = np.random.default_rng(7)
+    for _ in range(30):
+        i, j = (int(x) for x in rng.integers(0, DENSITY, 2))
+        pixel_agrees(scene, i, j, tol=1e-9)
+
+
+def test_eye_on_the_canvas_plane_is_refused():
+    from core.errors import SceneError
+    with pytest.raises(SceneError):
+        read_scene("camera { location <0, 0, 0> }")
