@@ -53,13 +53,20 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
+    # primary_direction's arithmetic, with what does not change along the row taken out of the loop
+    sub_, ys_ = np.empty(aa), np.empty(aa)
+    sub, ys = borrowed(sub_), borrowed(ys_)
+    for q in range(aa):
+        sub[q] = (q + 0.5) / aa
+        ys[q] = s / 2 - (j + sub[q]) * s / density
     rays = 0
     samples = aa * aa
     for i in range(0, density, step):
         sr = sg = sb = 0.0
         for q in range(aa):
             for p in range(aa):
-                d = primary_direction(E, s, density, i, j, aa, p, q)
+                x = -s / 2 + (i + sub[p]) * s / density
+                d, _ = normalize((x - E[0], ys[q] - E[1], -E[2]))
                 r, g, b, n, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                                 method, precision, stack, rec, rec_lights, False, aux, False)
                 sr += clamp01(r)
