@@ -271,12 +271,15 @@ def test_phong_any_exponent_in_range(n):
     scene = scene_of("light_source { <0, 0, 80>, rgb <1, 1, 1> }\nlight_source { <-60, 10, -5>, rgb <1, 1, 1> }\n"
                      f"sphere {{ <0, 0, 0>, 1.9 finish {{ ambient 0 diffuse 0 specular 0.9 phong_size {n} }} }}",
                      density=21)
+    negative = 0
     for i in range(21):
         tree = inspect_pixel(scene, i, 10)
         for light in tree["ray"]["lights"]:
+            negative += light["status"] == "reaches" and light["RdotV"] < 0
             for c in light["specular"]:
                 assert 0.0 <= c <= 0.9
         pixel_agrees(scene, i, 10, tol=1e-6 if n < 1e5 else 1e-4)
+    assert negative > 0                                # the R·V < 0 case did occur
 
 
 LIGHT_AT_SURFACE_BUG = pytest.mark.xfail(
