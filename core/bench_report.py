@@ -1,0 +1,78 @@
+"""The benchmark's table (text) and chart (PNG: log time against log error, the Pareto front)."""
+ERROR_FLOOR = 1e-5       # an error of 0 (the point equals the reference) is drawn here
+
+
+def pareto(points):
+    """The points that no other point beats in both time and error, by increasing time."""
+    front, best = [], float("inf")
+    for p in sorted(points, key=lambda p: (p["ms"], p["rmse"])):
+        if p["rmse"] < best:
+            front.append(p)
+            best = p["rmse"]
+    return front
+
+
+def table(rows, goals, cross):
+    out = ["Method sweep (time: median kernel ms; error against the float64 robust 8x8 reference at depth 8,",
+           "bailout 0; off: share of pixels with a channel more than 1/255 off; * on the Pareto front)", ""]
+    for scene in dict.fromkeys(r["scene"] for r in rows):
+        mine = [r for r in rows if r["scene"] == scene]
+        front = {id(p) for p in pareto(mine)}
+        out.append(f"{scene} at density {mine[0]['density']}:")
+        out.append(f"  {'method':16s} {'ms':>9s} {'rmse':>9s} {'off':>7s}   against the default: {'rmse':>9s} {'off':>7s}")
+        for r in mine:
+            mark = "*" if id(r) in front else " "
+            out.append(f"{mark} {r['method']:16s} {r['ms']:9.2f} {r['rmse']:9.2e} {r['share_off']:7.2%}"
+                       f"   {'':21s}{r['rmse_vs_default']:9.2e} {r['share_off_vs_default']:7.2%}")
+        out.append("")
+    out.append("Targets, 1 sample per pixel (float32 error against float64 at the same settings):")
+    out.append(f"  {'scene':10s} {'density':>7s} {'target':>7s} {'float64':>9s} {'float32':>9s} {'f32 rmse':>9s}"
+               f" {'f32 off':>8s} {'POV-Ray s':>9s} {'ratio':>6s} {'numpy x':>8s}")
+    for g in goals:
+        pov = f"{g['povray_s']:9.3f} {g['povray_ratio']:6.3f}" if g["povray_s"] != "" else f"{'-':>9s} {'-':>6s}"
+        npx = f"{1 / g['numpy_ratio']:8.0f}" if g["numpy_ratio"] != "" else f"{'':>8s}"
+        out.append(f"  {g['scene']:10s} {g['density']:7d} {g['target_ms']:7d} {g['float64_ms']:9.1f} "
+                   f"{g['float32_ms']:9.1f} {g['float32_rmse']:9.2e} {g['float32_share_off']:8.3%} {pov} {npx}")
+    out.append("  (ratio: Rayscope's kernel time over POV-Ray's printed trace time; numpy x: how many times")
+    out.append("   faster than the plain numpy renderer, at a small density)")
+    out.append("")
+    out.append("BVH crossover (random scenes, kernel ms):")
+    for c in cross:
+        out.append(f"  {c['spheres']:4d} spheres at {c['density']}: loop {c['loop_ms']:8.2f}  bvh {c['bvh_ms']:8.2f}")
+    return "\n".join(out) + "\n"
+
+
+def chart(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    scenes = list(dict.fromkeys(r["scene"] for r in rows))
+    fig, axes = plt.subplots(2, len(scenes), figsize=(6.5 * len(scenes), 11), squeeze=False)
+    groups = list(dict.fromkeys(r["group"] for r in rows))
+    colors = dict(zip(groups, plt.cm.tab10.colors))
+    panels = (("rmse", "RMSE against float64 robust 8x8, depth 8, bailout 0", groups),
+              ("rmse_vs_default", "RMSE against the default (float64 robust, 1 sample)",
+               [g for g in groups if g != "antialiasing"]))
+    for axrow, (key, ylabel, shown) in zip(axes, panels):
+        for ax, scene in zip(axrow, scenes):
+            mine = [r for r in rows if r["scene"] == scene and r["group"] in shown]
+            for g in shown:
+                pts = [r for r in mine if r["group"] == g]
+                ax.scatter([r["ms"] for r in pts], [max(r[key], ERROR_FLOOR) for r in pts],
+                           color=colors[g], label=g, s=22, zorder=3)
+            for r in mine:
+                ax.annotate(r["method"], (r["ms"], max(r[key], ERROR_FLOOR)), fontsize=6.5,
+                            xytext=(3, 2), textcoords="offset points")
+            front = pareto([dict(r, rmse=r[key]) for r in mine])
+            ax.step([r["ms"] for r in front], [max(r["rmse"], ERROR_FLOOR) for r in front], where="post",
+                    color="black", lw=1, alpha=0.6, label="Pareto front", zorder=2)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("kernel time, ms (median, after compilation)")
+            ax.set_ylabel(ylabel + f"\n(0 drawn at {ERROR_FLOOR:g})", fontsize=8)
+            ax.set_title(f"{scene}, {mine[0]['density']} x {mine[0]['density']}")
+            ax.grid(True, which="both", alpha=0.25)
+        axrow[0].legend(fontsize=8, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,51 @@
+"""The benchmark: every method measured, errors against the reference, the Pareto front, the files."""
+import csv
+
+import numpy as np
+
+from core import bench, povray
+from core.bench_report import pareto
+
+
+def test_pareto_front_keeps_only_unbeaten_points():
+    pts = [dict(ms=1, rmse=0.5), dict(ms=2, rmse=0.6), dict(ms=3, rmse=0.1), dict(ms=4, rmse=0.1),
+           dict(ms=0.5, rmse=0.9)]
+    assert [(p["ms"], p["rmse"]) for p in pareto(pts)] == [(0.5, 0.9), (1, 0.5), (3, 0.1)]
+
+
+def test_errors_rmse_and_share_off():
+    a = np.zeros((2, 2, 3), np.uint8)
+    b = a.copy()
+    b[0, 0, 1] = 2                      # more than one level off
+    b[1, 1, 0] = 1                      # one level: within 1/255
+    rmse, off = bench.errors(b, a)
+    assert off == 0.25
+    assert np.isclose(rmse, np.sqrt((4 + 1) / 12) / 255)
+
+
+def test_methods_cover_every_setting():
+    labels = [label for _, label, _ in bench.methods()]
+    assert labels[0] == "float64 robust"        # the default comes first
+    for label in ("float32 naive", "aa 8x8", "pass 1/8", "level 1", "level 8", "bailout 0", "bailout 1/16"):
+        assert label in labels
+
+
+def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
+    monkeypatch.setattr(bench, "SWEEP", [("lecture", "lecture.pov", 12), ("cover_500", "cover_500.pov", 10)])
+    monkeypatch.setattr(bench, "TARGETS", [("lecture", "lecture.pov", 12, 10)])
+    monkeypatch.setattr(bench, "REPEATS", 1)
+    monkeypatch.setattr(bench, "NUMPY_DENSITY", 8)
+    monkeypatch.setattr(povray, "povray_path", lambda: None)
+    real = bench.crossover
+    monkeypatch.setattr(bench, "crossover", lambda log: real(log, density=8, counts=(1, 9)))
+    bench.run(str(tmp_path))
+    with open(tmp_path / "bench.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 2 * len(bench.methods())
+    assert all(float(r["ms"]) > 0 and float(r["rmse"]) >= 0 for r in rows)
+    text = (tmp_path / "bench.txt").read_text()
+    assert "float64 robust" in text and "Targets" in text and "BVH crossover" in text
+    assert (tmp_path / "bench.png").stat().st_size > 10_000
+    with open(tmp_path / "targets.csv") as f:
+        target = next(csv.DictReader(f))
+    assert float(target["numpy_ratio"]) > 0 and target["povray_s"] == ""
