@@ -58,7 +58,7 @@ def with_settings(scene, st):
 
 
 def timed(scene, st, repeats=REPEATS):
-    """(median kernel seconds, image) of `repeats` runs after one untimed run."""
+    """(median kernel seconds, image, fastest run's seconds) of `repeats` runs after one untimed run."""
     packed = pack(with_settings(scene, st))
     d = packed.density
     image = np.zeros((d, d, 3), np.uint8)
@@ -68,7 +68,7 @@ def timed(scene, st, repeats=REPEATS):
         render_part(packed, image, 0, d, st["step"], st["aa"], st["method"], st["precision"])
         if n:
             times.append(time.perf_counter() - start)
-    return statistics.median(times), image
+    return statistics.median(times), image, min(times)
 
 
 def errors(image, reference):
@@ -81,15 +81,15 @@ def sweep(log):
     rows = []
     for name, file, density in SWEEP:
         scene = load(file, density)
-        _, reference = timed(scene, REFERENCE, 1)
+        _, reference, _ = timed(scene, REFERENCE, 1)
         default = None
         for group, label, st in methods():
-            seconds, image = timed(scene, st)
+            seconds, image, best = timed(scene, st)
             default = image if default is None else default       # the first method is the default
             rmse, off = errors(image, reference)
             own, own_off = errors(image, default)
             rows.append(dict(scene=name, density=density, group=group, method=label, ms=seconds * 1e3,
-                             rmse=rmse, share_off=off, rmse_vs_default=own, share_off_vs_default=own_off))
+                             min_ms=best * 1e3, rmse=rmse, share_off=off, rmse_vs_default=own, share_off_vs_default=own_off))
             log(f"  {name:10s} {label:16s} {seconds * 1e3:9.2f} ms  rmse {rmse:.2e}  off {off:6.2%}"
                 f"  against the default: rmse {own:.2e} off {own_off:6.2%}")
     return rows
@@ -98,13 +98,14 @@ def sweep(log):
 def targets(out_dir, log):
     from .numpy_reference import render_numpy
     from .povray import export, povray_path, run_povray
-    rows = []
+    rows, numpy_s = [], {}
     for name, file, density, goal in TARGETS:
         scene = load(file, density)
-        t64, img64 = timed(scene, dict(REFERENCE, aa=1, max_level=None, bailout=None))
-        t32, img32 = timed(scene, dict(REFERENCE, aa=1, precision="float32", max_level=None, bailout=None))
+        t64, img64, best64 = timed(scene, dict(REFERENCE, aa=1, max_level=None, bailout=None))
+        t32, img32, best32 = timed(scene, dict(REFERENCE, aa=1, precision="float32", max_level=None, bailout=None))
         rmse32, off32 = errors(img32, img64)
         row = dict(scene=name, density=density, target_ms=goal, float64_ms=t64 * 1e3, float32_ms=t32 * 1e3,
+                   float64_min_ms=best64 * 1e3, float32_min_ms=best32 * 1e3,
                    float32_rmse=rmse32, float32_share_off=off32, povray_s="", povray_ratio="",
                    numpy_s="", numpy_ratio="")
         if povray_path():
@@ -113,17 +114,16 @@ def targets(out_dir, log):
             pov_s = run_povray(pov, pov[:-4] + "_povray.png", density)
             if pov_s:
                 row.update(povray_s=pov_s, povray_ratio=t64 / pov_s)
-        if name not in {r["scene"] for r in rows}:          # once per scene, at a small size
-            small = scene.with_density(NUMPY_DENSITY)
+        if name not in numpy_s:          # once per scene, at a small size: numpy is slow
             start = time.perf_counter()
-            render_numpy(small)
-            numpy_s = time.perf_counter() - start
-            ours, _ = timed(small, dict(REFERENCE, aa=1, max_level=None, bailout=None))
-            row.update(numpy_s=numpy_s, numpy_ratio=ours / numpy_s)
+            render_numpy(scene.with_density(NUMPY_DENSITY))
+            numpy_s[name] = time.perf_counter() - start
+        scaled = numpy_s[name] * (density / NUMPY_DENSITY) ** 2     # numpy's time is per pixel
+        row.update(numpy_s=scaled, numpy_ratio=t64 / scaled)
         rows.append(row)
         pov = f"POV-Ray {row['povray_s']:.3f} s, ratio {row['povray_ratio']:.3f}" if row["povray_s"] else "no POV-Ray"
-        npy = f"numpy ratio {row['numpy_ratio']:.4f} at {NUMPY_DENSITY}" if row["numpy_s"] else ""
-        log(f"  {name:10s} {density:5d}  float64 {t64 * 1e3:8.1f} ms (target {goal} ms)  float32 {t32 * 1e3:8.1f} ms"
+        npy = f"numpy ratio {row['numpy_ratio']:.4f}"
+        log(f"  {name:10s} {density:5d}  float64 {t64 * 1e3:8.1f} ms (min {best64 * 1e3:.1f}; target {goal} ms)  float32 {t32 * 1e3:8.1f} ms"
             f"  (rmse {rmse32:.1e})  {pov}  {npy}")
     return rows
 
@@ -147,8 +147,9 @@ def crossover(log, density=300, counts=(1, 2, 4, 6, 8, 12, 16, 24, 32, 64)):
     rows = []
     for n in counts:
         scene = random_scene(n, density)
-        loop = statistics.median(render(scene, bvh=False).seconds for _ in range(REPEATS))
-        tree = statistics.median(render(scene, bvh=True).seconds for _ in range(REPEATS))
+        runs = [(render(scene, bvh=False).seconds, render(scene, bvh=True).seconds) for _ in range(REPEATS + 1)]
+        loop = statistics.median(a for a, _ in runs[1:])
+        tree = statistics.median(b for _, b in runs[1:])
         rows.append(dict(spheres=n, density=density, loop_ms=loop * 1e3, bvh_ms=tree * 1e3))
         log(f"  {n:4d} spheres  loop {loop * 1e3:7.2f} ms  bvh {tree * 1e3:7.2f} ms")
     return rows

@@ -19,22 +19,24 @@ def table(rows, goals, cross):
         mine = [r for r in rows if r["scene"] == scene]
         front = {id(p) for p in pareto(mine)}
         out.append(f"{scene} at density {mine[0]['density']}:")
-        out.append(f"  {'method':16s} {'ms':>9s} {'rmse':>9s} {'off':>7s}   against the default: {'rmse':>9s} {'off':>7s}")
+        out.append(f"  {'method':16s} {'ms':>9s} {'min':>8s} {'rmse':>9s} {'off':>7s}   against the default: {'rmse':>9s} {'off':>7s}")
         for r in mine:
             mark = "*" if id(r) in front else " "
-            out.append(f"{mark} {r['method']:16s} {r['ms']:9.2f} {r['rmse']:9.2e} {r['share_off']:7.2%}"
+            out.append(f"{mark} {r['method']:16s} {r['ms']:9.2f} {r['min_ms']:8.2f} {r['rmse']:9.2e} {r['share_off']:7.2%}"
                        f"   {'':21s}{r['rmse_vs_default']:9.2e} {r['share_off_vs_default']:7.2%}")
         out.append("")
     out.append("Targets, 1 sample per pixel (float32 error against float64 at the same settings):")
-    out.append(f"  {'scene':10s} {'density':>7s} {'target':>7s} {'float64':>9s} {'float32':>9s} {'f32 rmse':>9s}"
-               f" {'f32 off':>8s} {'POV-Ray s':>9s} {'ratio':>6s} {'numpy x':>8s}")
+    out.append(f"  {'scene':10s} {'density':>7s} {'target':>7s} {'float64':>9s} {'(min)':>7s} {'float32':>9s}"
+               f" {'f32 rmse':>9s} {'f32 off':>8s} {'POV-Ray s':>9s} {'ratio':>6s} {'numpy x':>8s}")
     for g in goals:
         pov = f"{g['povray_s']:9.3f} {g['povray_ratio']:6.3f}" if g["povray_s"] != "" else f"{'-':>9s} {'-':>6s}"
-        npx = f"{1 / g['numpy_ratio']:8.0f}" if g["numpy_ratio"] != "" else f"{'':>8s}"
+        npx = f"{1 / g['numpy_ratio']:8.0f}"
         out.append(f"  {g['scene']:10s} {g['density']:7d} {g['target_ms']:7d} {g['float64_ms']:9.1f} "
+                   f"{g['float64_min_ms']:7.1f} "
                    f"{g['float32_ms']:9.1f} {g['float32_rmse']:9.2e} {g['float32_share_off']:8.3%} {pov} {npx}")
-    out.append("  (ratio: Rayscope's kernel time over POV-Ray's printed trace time; numpy x: how many times")
-    out.append("   faster than the plain numpy renderer, at a small density)")
+    out.append("  (ms: median, min: fastest run; ratio: Rayscope's median kernel time over POV-Ray's printed")
+    out.append("   trace time; numpy x: how many times faster than core/numpy_reference.py, whose time is")
+    out.append("   measured at a small density and scaled by the pixel count)")
     out.append("")
     out.append("BVH crossover (random scenes, kernel ms):")
     for c in cross:

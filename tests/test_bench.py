@@ -49,3 +49,4 @@ def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
     with open(tmp_path / "targets.csv") as f:
         target = next(csv.DictReader(f))
     assert float(target["numpy_ratio"]) > 0 and target["povray_s"] == ""
+    assert float(target["float64_min_ms"]) <= float(target["float64_ms"])
