@@ -12,6 +12,20 @@ def pareto(points):
     return front
 
 
+def label_groups(points, key, near=1.15):
+    """One label for the points that fall on the same spot (equal error, times within 15%)."""
+    groups = []
+    order = {id(p): n for n, p in enumerate(points)}             # the default first within a spot
+    for p in sorted(points, key=lambda p: (p[key], p["ms"])):
+        y = max(p[key], ERROR_FLOOR)
+        if groups and groups[-1][0][1] == y and p["ms"] <= groups[-1][0][0] * near:
+            groups[-1][1].append(p["method"])
+        else:
+            groups.append([(p["ms"], y), [p["method"]]])
+    rank = {p["method"]: order[id(p)] for p in points}
+    return [(xy, sorted(names, key=rank.get)) for xy, names in groups]
+
+
 def table(rows, goals, cross):
     out = ["Method sweep (time: median kernel ms; error against the float64 robust 8x8 reference at depth 8,",
            "bailout 0; off: share of pixels with a channel more than 1/255 off; * on the Pareto front)", ""]
@@ -62,9 +76,9 @@ def chart(rows, path):
                 pts = [r for r in mine if r["group"] == g]
                 ax.scatter([r["ms"] for r in pts], [max(r[key], ERROR_FLOOR) for r in pts],
                            color=colors[g], label=g, s=22, zorder=3)
-            for r in mine:
-                ax.annotate(r["method"], (r["ms"], max(r[key], ERROR_FLOOR)), fontsize=6.5,
-                            xytext=(3, 2), textcoords="offset points")
+            for (x, y), names in label_groups(mine, key):
+                text = ", ".join(names[:2]) + (f" +{len(names) - 2} more (see the table)" if len(names) > 2 else "")
+                ax.annotate(text, (x, y), fontsize=6.5, xytext=(3, 2), textcoords="offset points")
             front = pareto([dict(r, rmse=r[key]) for r in mine])
             ax.step([r["ms"] for r in front], [max(r["rmse"], ERROR_FLOOR) for r in front], where="post",
                     color="black", lw=1, alpha=0.6, label="Pareto front", zorder=2)
