@@ -381,6 +381,6 @@ def random_scene(seed, density=24):
 
 @pytest.mark.parametrize("seed", range(20))
 def test_random_stress_scenes_agree_with_independent_reference(seed):
-    """600 such scenes agreed in every pixel when this test was written; 20 run in CI."""
+    """200 such scenes agreed in every pixel when this test was written; 20 run in CI."""
     scene = random_scene(seed)
     assert agreement(render(scene).image, Reference(scene).image()) >= 0.999
