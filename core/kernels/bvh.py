@@ -47,7 +47,10 @@ def box_hit(nodes, i, o, inv, t_max):
     return t_lo <= t_hi and t_hi >= 0
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+# Not inlined, unlike the plain loop: one compiled copy keeps the kernels' compile time as it
+# was, and a call costs a few ns against a walk of many boxes (the callers pass borrowed views,
+# so the call takes no reference counts).
+@njit(cache=True, error_model="numpy", nogil=True)
 def bvh_nearest(spheres, nodes, o, d, method, precision):
     """(k, t) of the nearest hit with t > 0, or (-1, inf), as the plain loop finds it."""
     inv = inverse(d)
@@ -70,7 +73,7 @@ def bvh_nearest(spheres, nodes, o, d, method, precision):
     return best_k, best_t
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy", nogil=True)
 def bvh_occluder(spheres, nodes, o, d, dist, method, precision):
     """A sphere that the shadow ray o + t·d hits at 0 < t < dist, or -1."""
     inv = inverse(d)
