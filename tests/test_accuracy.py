@@ -308,11 +308,7 @@ def test_refracted_cosine_near_critical_angle_is_renormalized():
 # ---------------------------------------------------------------------------------------
 # 5. Normalization of tiny and huge vectors; the reader's NaN and infinity
 
-SUBNORMAL_BUG = pytest.mark.xfail(strict=True, reason="vec.normalize: 1/m overflows to inf for a subnormal "
-                                  "largest component m; divide by m instead (see the accuracy report)")
-
-
-@pytest.mark.parametrize("m", [pytest.param(1e-320, marks=SUBNORMAL_BUG), 1e-300, 1e-200, 1e-162, 1e-20, 1.0, 1e20, 1e154, 1e200, 1e300, 1.7e308])
+@pytest.mark.parametrize("m", [1e-320, 1e-300, 1e-200, 1e-162, 1e-20, 1.0, 1e20, 1e154, 1e200, 1e300, 1.7e308])
 def test_normalize_tiny_and_huge(m):
     for v in ((1.0, 2.0, -2.0), (1.0, 0.0, 0.0), (0.5, 1e-3, 0.25)):
         a = tuple(m * x for x in v)

@@ -282,12 +282,6 @@ def test_phong_any_exponent_in_range(n):
     assert negative > 0                                # the R·V < 0 case did occur
 
 
-LIGHT_AT_SURFACE_BUG = pytest.mark.xfail(
-    strict=True, reason="trace.trace_sample recomputes L and N·L from the offset shadow origin: a light "
-                        "closer to Q than the offset gives N·L = -1 and a negative diffuse term (report)")
-
-
-@LIGHT_AT_SURFACE_BUG
 def test_light_just_above_the_surface_lights_it():
     """A light an ulp above the hit point: N·L = 1, lit; the kernel must not go negative."""
     scene = scene_of("light_ambient { rgb <1, 1, 1> }\nlight_source { <0, 0, 1.0000000000000002>, rgb <1, 1, 1> }\n"

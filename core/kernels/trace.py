@@ -159,11 +159,12 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                 elif NdotL <= 0:
                     status = FACES_AWAY
                 else:
+                    # L and N·L are those at Q (SPEC 3); the shadow ray starts just off the surface
                     origin = offset_origin(Q, Nn, r, 1.0, precision)
-                    L, dist = normalize(sub(P, origin))
-                    NdotL = dot(Nn, L)
+                    Ls, dist = normalize(sub(P, origin))
                     rays += 1
-                    blocker = occluder(spheres, nodes, origin, L, dist, method, precision)
+                    if dot(Nn, Ls) > 0:                      # else the light lies within the offset of Q
+                        blocker = occluder(spheres, nodes, origin, Ls, dist, method, precision)
                     if blocker >= 0:
                         status = BLOCKED
                     else:

@@ -47,8 +47,7 @@ def normalize(a):
     m = max(abs(a[0]), abs(a[1]), abs(a[2]))
     if m == 0.0 or not math.isfinite(m):
         return (0.0, 0.0, 0.0), 0.0
-    inv_m = 1.0 / m
-    b = (a[0] * inv_m, a[1] * inv_m, a[2] * inv_m)
+    b = (a[0] / m, a[1] / m, a[2] / m)          # not a·(1/m): 1/m overflows for a subnormal m
     lb = math.sqrt(dot(b, b))
     inv_lb = 1.0 / lb
     return (b[0] * inv_lb, b[1] * inv_lb, b[2] * inv_lb), lb * m
