@@ -31,6 +31,7 @@ class Files(QObject):
         super().__init__(window)
         self.window, self.settings = window, settings
         self.document = window.document
+        self.ask = QMessageBox.question       # replaceable, so tests never block on a dialog
 
     # -- recent files -----------------------------------------------------------------
     def recent(self):
@@ -108,9 +109,8 @@ class Files(QObject):
         """True when it is fine to discard the document (saved, discarded or unchanged)."""
         if not self.document.is_modified():
             return True
-        answer = QMessageBox.question(
-            self.window, "Unsaved changes", f"Save the changes to {self.document.name}?",
-            QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel, QMessageBox.Save)
+        answer = self.ask(self.window, "Unsaved changes", f"Save the changes to {self.document.name}?",
+                          QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel, QMessageBox.Save)
         if answer == QMessageBox.Save:
             return self.save()
         return answer == QMessageBox.Discard

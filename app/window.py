@@ -23,6 +23,7 @@ class MainWindow(QMainWindow):
     def __init__(self, document: Document, settings: QSettings = None):
         super().__init__()
         self.document = document
+        document.setParent(self)              # one lifetime: the window owns its document
         self.settings = settings or QSettings("Rayscope", "Rayscope")
         self.setObjectName("rayscope")
         self.setAcceptDrops(True)

@@ -6,6 +6,7 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from PySide6.QtCore import QSettings  # noqa: E402
+from PySide6.QtWidgets import QMessageBox  # noqa: E402
 
 from app.document import Document  # noqa: E402
 from app.window import MainWindow  # noqa: E402
@@ -27,6 +28,8 @@ def make_window(qtbot, tmp_path, text=SMALL, name="small.pov", path=""):
     settings = QSettings(str(tmp_path / "settings.ini"), QSettings.IniFormat)
     window = MainWindow(Document(text, name, path), settings)
     qtbot.addWidget(window)
+    window.asked = []
+    window.files.ask = lambda *args: window.asked.append(args[2]) or QMessageBox.Discard
     window.show()
     return window
 
@@ -42,7 +45,6 @@ def window(qtbot, tmp_path):
     w = make_window(qtbot, tmp_path)
     wait_final(qtbot, w)
     yield w
-    w.document.undo_stack.setClean()      # nothing to ask about on close
     w.close()
 
 
@@ -91,8 +93,8 @@ def test_broken_text_shows_the_error_and_keeps_the_last_image(qtbot, window):
     assert window.document.error is not None
     assert "did you mean 'phong_size'" in window.editor.status.text()
     assert "line 7" in window.editor.status.text()
-    selection = window.editor.edit.extraSelections()[-1].cursor
-    assert selection.selectedText() == "phong_sise"
+    selections = window.editor.edit.extraSelections()
+    assert selections[-1].cursor.selectedText() == "phong_sise"
     assert window.document.text == broken and window.editor.text() == broken
     qtbot.wait(200)
     assert window.view.array() is shown                # no render of a broken scene
@@ -174,3 +176,15 @@ def test_layout_is_restored(qtbot, tmp_path):
     again = make_window(qtbot, tmp_path)
     assert again.editor_dock.isHidden()
     again.close()
+
+
+def test_unsaved_changes_are_asked_about_on_close(qtbot, window):
+    window.close()
+    assert window.asked == []                          # nothing changed: no question
+    window.show()
+    window.properties.rows["sphere[0].radius"].spin.setValue(20)
+    window.files.ask = lambda *args: window.asked.append(args[2]) or QMessageBox.Cancel
+    assert not window.close()
+    assert window.asked == ["Save the changes to small.pov?"] and window.isVisible()
+    window.files.ask = lambda *args: QMessageBox.Discard
+    assert window.close()

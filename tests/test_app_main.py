@@ -1,0 +1,46 @@
+"""`rayscope [--screenshot OUT.png [--inspect I J]] [SCENE]`: arguments, errors, screenshots."""
+import os
+import subprocess
+import sys
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+from PIL import Image  # noqa: E402
+
+from app.main import run_app  # noqa: E402
+from app.window import DEFAULT_SIZE  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE = "camera { density 40 }\nlight_source { <0, 50, 50>, rgb <1, 1, 1> }\nsphere { <0, 0, 0>, 20 }\n"
+
+
+def rayscope(*args):
+    env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
+    return subprocess.run([sys.executable, "-m", "core.cli", *args], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_screenshot_writes_a_png_of_the_window_size(tmp_path):
+    scene = tmp_path / "s.pov"
+    scene.write_text(SCENE)
+    out = tmp_path / "shot.png"
+    result = rayscope("--screenshot", str(out), str(scene))
+    assert result.returncode == 0, result.stderr
+    image = Image.open(out)
+    assert image.size == DEFAULT_SIZE
+    assert len(set(image.convert("L").getdata())) > 50          # a picture, not a blank
+
+
+def test_errors_are_one_line_and_exit_2(tmp_path, capsys):
+    assert run_app([str(tmp_path / "missing.pov")]) == 2
+    err = capsys.readouterr().err
+    assert err.strip().endswith("no such file") and err.count("\n") == 1
+    bad = tmp_path / "bad.pov"
+    bad.write_text("sphere { <0, 0, 0>, -1 }\n")
+    assert run_app(["--screenshot", str(tmp_path / "x.png"), str(bad)]) == 2
+    assert "radius must be > 0" in capsys.readouterr().err
+    assert run_app(["--bogus"]) == 2
+    assert "unrecognized arguments" in capsys.readouterr().err
+    assert run_app(["--screenshot", str(tmp_path / "x.png"), "--inspect", "300", "0"]) == 2
+    assert "outside the 300 x 300 image" in capsys.readouterr().err
+    assert not (tmp_path / "x.png").exists()
