@@ -6,7 +6,8 @@ adc_bailout 0: the RMSE of the 8-bit values (in units of the full scale 1) and t
 pixels with a channel off by more than one level (1/255). At one sample a pixel the aliasing
 error hides the smaller ones, so each method's error against the default render (float64,
 robust, 1 sample, the scene's depth and bailout) is given too: the error of the method alone. Writes bench.txt, bench.csv,
-targets.csv, crossover.csv and bench.png into the output folder.
+targets.csv, crossover.csv and bench.png into the output folder, and POV-Ray's scenes and
+images, where it is installed, into its povray/ folder.
 """
 import csv
 import os
@@ -109,7 +110,8 @@ def targets(out_dir, log):
                    float32_rmse=rmse32, float32_share_off=off32, povray_s="", povray_ratio="",
                    numpy_s="", numpy_ratio="")
         if povray_path():
-            pov = os.path.join(out_dir, f"{name}_{density}.pov")
+            os.makedirs(os.path.join(out_dir, "povray"), exist_ok=True)
+            pov = os.path.join(out_dir, "povray", f"{name}_{density}.pov")
             export(scene, pov)
             pov_s = run_povray(pov, pov[:-4] + "_povray.png", density)
             if pov_s:
