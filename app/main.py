@@ -64,6 +64,7 @@ def _check_pixel(scene, i, j):
 def make_app():
     from PySide6.QtGui import QFont
     from PySide6.QtWidgets import QApplication
+    sys.setswitchinterval(0.001)      # hand the GIL to the render thread within 1 ms, not 5
     app = QApplication.instance() or QApplication(sys.argv[:1])
     app.setApplicationName("Rayscope")
     app.setOrganizationName("Rayscope")

@@ -27,6 +27,7 @@ class RenderControl(QObject):
         self.worker.termsDone.connect(self._terms_done)
         self.worker.failed.connect(self.status.emit)
         self.generation = 0
+        self.shown_generation = 0
         self.is_ready = False
         self.want_terms = False
         self.done = False
@@ -72,11 +73,15 @@ class RenderControl(QObject):
             self.worker.request(self.generation, pack(self.scene), self.want_terms)
 
     def _pass_done(self, image, info):
-        if info.generation != self.generation:
-            return                     # an old request's pass: never shown
+        # A pass of a request older than the image on screen is never shown; one of a newer
+        # request than that is, even when later edits are already queued (a drag shows the
+        # freshest full image there is rather than waiting for the last event's).
+        if info.generation < self.shown_generation:
+            return
+        self.shown_generation = info.generation
         self.last_info = info
         self.imageReady.emit(image, info)
-        if info.final:
+        if info.final and info.generation == self.generation:
             self.done = True
             self.finished.emit()
 

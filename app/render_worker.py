@@ -20,6 +20,8 @@ MIN_BAND_ROWS = 32          # fewer, larger kernel calls: each parallel launch c
 FAST_FULL_SECONDS = 0.040   # a full pass this fast follows the mosaic at once (no 4, 2 steps)
 PARTIAL_EMIT_SECONDS = 0.1  # during a long pass, show the rows done so far this often
 AA_BUDGET_SECONDS = 2.0     # antialiasing passes are added while they stay within this
+FINISH_FULL_SECONDS = 0.15  # a full-resolution pass this short is finished before a newer request
+                            # is taken, so a drag shows full images instead of only mosaics
 
 
 @dataclass
@@ -53,6 +55,7 @@ class RenderWorker(QThread):
         self._pending = None                 # (generation, packed, want_terms)
         self._stop = False
         self.sample_seconds = None           # measured seconds per primary sample (aa 1)
+        self.interrupted = False             # the last render was cancelled by a newer request
 
     # -- GUI thread -----------------------------------------------------------------
     def request(self, generation, packed, want_terms=False):
@@ -69,11 +72,15 @@ class RenderWorker(QThread):
     # -- worker thread --------------------------------------------------------------
     def run(self):
         start = time.perf_counter()
+        before = _threads()
         try:
             warm_up()
         except Exception as e:                # a broken install: say so in the window
             self.failed.emit(f"the renderer could not start: {e}")
             return
+        # The render threads (this one and the kernel's pool, born in warm_up) yield to the GUI
+        # thread: on two cores they would otherwise slow every paint and slider event.
+        _lower_priority((_threads() - before) | {threading.get_native_id()})
         self.ready.emit(time.perf_counter() - start)
         while True:
             with self._cv:
@@ -83,16 +90,20 @@ class RenderWorker(QThread):
                     return
                 job, self._pending = self._pending, None
             try:
-                self._render(*job)
+                self.interrupted = not self._render(*job, interrupted=self.interrupted)
             except Exception as e:
                 self.failed.emit(f"render failed: {e}")
 
     def _cancelled(self):
         return self._pending is not None or self._stop
 
-    def plan(self, density):
-        """(step, aa) passes: the mosaic, the refinements, then what antialiasing fits the budget."""
+    def plan(self, density, interrupted=False):
+        """(step, aa) passes: the mosaic, the refinements, then what antialiasing fits the budget.
+        Right after an interrupted render (a slider being dragged), a fast scene goes straight to
+        full resolution: otherwise a stream of edits would only ever show mosaics."""
         full = self.sample_seconds * density * density if self.sample_seconds else None
+        if interrupted and full is not None and full < FINISH_FULL_SECONDS:
+            return [(1, 1)] + self.aa_passes(density)
         passes = [(8, 1)] if density > 8 else []
         if full is not None and full < FAST_FULL_SECONDS:
             passes.append((1, 1))
@@ -106,23 +117,26 @@ class RenderWorker(QThread):
         full = self.sample_seconds * density * density
         return [(1, aa) for aa in (2, 3) if full * aa * aa <= AA_BUDGET_SECONDS]
 
-    def _render(self, generation, packed, want_terms):
+    def _render(self, generation, packed, want_terms, interrupted=False):
+        """Render every planned pass; False when a newer request cancelled it."""
         d = packed.density
         image = np.zeros((d, d, 3), np.uint8)
         rays_per_row = np.zeros(d, np.int64)
-        passes = self.plan(d)
+        passes = self.plan(d, interrupted)
         index = 0
         while index < len(passes):
             step, aa = passes[index]
             index += 1
             t0 = time.perf_counter()
             last_emit, rays, j = t0, 0, 0
+            finish = (step, aa) == (1, 1) and self.sample_seconds is not None \
+                and self.sample_seconds * d * d < FINISH_FULL_SECONDS
             while j < d:
                 j1 = min(d, j + self._band_rows(d, step, aa))
                 rays += R.render_part(packed, image, j, j1, step, aa, rays_per_row=rays_per_row)
                 j = j1
-                if self._cancelled():
-                    return
+                if not finish and self._cancelled():
+                    return False
                 now = time.perf_counter()
                 if now - last_emit > PARTIAL_EMIT_SECONDS and j < d:
                     last_emit = now
@@ -137,8 +151,9 @@ class RenderWorker(QThread):
                                                       rays, index == len(passes)))
             if (step, aa) == (1, 1) and want_terms:
                 self._terms(generation, packed)
-                if self._cancelled():
-                    return
+            if self._cancelled():
+                return False
+        return True
 
     def _band_rows(self, d, step, aa):
         if not self.sample_seconds:
@@ -154,6 +169,26 @@ class RenderWorker(QThread):
         terms = np.zeros((d, d, 8 + packed.lights.shape[0], 3), np.float32)
         render_terms(*packed, m, p, 0, d, terms)
         self.termsDone.emit(generation, terms)
+
+
+RENDER_NICE = 5
+
+
+def _threads():
+    try:
+        import os
+        return {int(t) for t in os.listdir("/proc/self/task")}
+    except OSError:                  # not Linux: leave the priorities alone
+        return set()
+
+
+def _lower_priority(tids):
+    import os
+    for tid in tids:
+        try:
+            os.setpriority(os.PRIO_PROCESS, tid, RENDER_NICE)
+        except (OSError, AttributeError):
+            pass
 
 
 def warm_up():

@@ -1,6 +1,7 @@
 """The main window: the image in the middle, the objects and their properties on the left,
 the scene text on the right; menus, shortcuts, status bar, drag and drop, saved layout."""
 import os
+import time
 
 from PySide6.QtCore import QSettings, Qt
 from PySide6.QtGui import QAction, QKeySequence
@@ -17,6 +18,7 @@ from .render_control import RenderControl
 
 
 DEFAULT_SIZE = (1400, 860)
+LONG_RENDER_SECONDS = 0.5
 
 
 class MainWindow(QMainWindow):
@@ -66,6 +68,7 @@ class MainWindow(QMainWindow):
 
     def _status_bar(self):
         self.pass_label = QLabel()
+        self.pass_label.setMinimumWidth(420)          # no status-bar relayout per pass
         self.progress = QProgressBar()
         self.progress.setMaximumWidth(220)
         self.progress.setRange(0, 0)          # busy until the renderer is ready
@@ -120,13 +123,17 @@ class MainWindow(QMainWindow):
         self.view.pixelClicked.connect(self.pixel_clicked)
         self.render.imageReady.connect(self._show_image)
         self.render.status.connect(lambda text: self.statusBar().showMessage(text))
-        self.render.readyChanged.connect(lambda ok: self.view.set_message("Rendering…"))
+        self.render.readyChanged.connect(self._ready)
 
     # -- reacting -------------------------------------------------------------------
     def _title(self, *_):
         star = " *" if self.document.is_modified() else ""
         where = f" — {self.document.path}" if self.document.path else " (built-in)"
         self.setWindowTitle(f"{self.document.name}{star}{where} — Rayscope")
+
+    def _ready(self, ok):
+        self.view.set_message("Rendering…")
+        self.progress.hide()
 
     def _error_status(self, error):
         if error is not None:
@@ -166,9 +173,14 @@ class MainWindow(QMainWindow):
         self.view.set_array(image)
         rate = info.rays / info.seconds / 1e6 if info.seconds > 0 else 0
         self.pass_label.setText(f"{info.label} · {info.seconds * 1000:.1f} ms · {rate:.1f} Mrays/s")
-        self.progress.setRange(0, 100)
-        self.progress.setValue(int(100 * ((info.index - 1) + info.fraction) / info.count))
-        self.progress.setVisible(not info.final)
+        # a progress bar only for a long render: updating it costs more than a fast pass
+        long_render = time.perf_counter() - self.render.requested_at > LONG_RENDER_SECONDS
+        if info.final or not long_render:
+            self.progress.hide()
+        else:
+            self.progress.setRange(0, 100)
+            self.progress.setValue(int(100 * ((info.index - 1) + info.fraction) / info.count))
+            self.progress.show()
 
     # -- files, layout, closing -----------------------------------------------------
     def dragEnterEvent(self, event):

@@ -1,0 +1,167 @@
+"""Time the real window on the lecture scene: `python3 -m app.bench_gui [--seconds 3]`.
+
+Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
+image painted, (3) full-resolution images painted per second while a slider is dragged at
+60 events per second, (4) the longest the event loop was blocked meanwhile; and where the
+time goes: kernel, conversion to QImage, painting. Prints a Markdown table.
+"""
+import argparse
+import os
+import statistics
+import sys
+import time
+
+
+def main(argv=None):
+    args = argparse.ArgumentParser(description=__doc__).parse_known_args(argv)[0]
+    from PySide6.QtCore import QSettings, QTimer
+    from core.lecture import LECTURE_NAME, LECTURE_TEXT
+    from .document import Document
+    from .main import make_app
+    from .window import MainWindow
+    import tempfile
+    app = make_app()
+    settings = QSettings(os.path.join(tempfile.mkdtemp(), "s.ini"), QSettings.IniFormat)
+    w = MainWindow(Document(LECTURE_TEXT, LECTURE_NAME), settings)
+    w.show()
+    probe = Probe(app, w)
+    probe.wait(lambda: w.render.done, timeout=300)
+    row = w.properties.rows["sphere[0].finish.phong_size"]
+    coarse, full, handled, arrived = [], [], [], []
+    for k in range(30):                               # single slider moves, settled in between
+        t0 = time.perf_counter()
+        row.slider.setValue(300 + 10 * k)
+        handled.append(time.perf_counter() - t0)
+        gen = w.render.generation
+        probe.wait(lambda: probe.painted_step(gen, 8) or probe.painted_step(gen, 1))
+        coarse.append(probe.first_paint(gen) - t0)
+        arrived.append(min(t for g, t in probe.arrivals if g == gen) - t0)
+        probe.wait(lambda: probe.painted_step(gen, 1))
+        full.append(probe.full_paint(gen) - t0)
+        probe.wait(lambda: w.render.done)
+    settled_infos = list(probe.infos)
+    # a drag: one slider event per display frame for 3 s, while a 1 ms timer watches the loop
+    probe.reset()
+    events, start = [], time.perf_counter()
+    timer = QTimer()
+    timer.setInterval(16)
+    row.slider.setSliderDown(True)
+
+    def move():
+        row.slider.setValue(200 + len(events) % 600)
+        events.append(w.render.generation)
+    timer.timeout.connect(move)
+    timer.start()
+    probe.watch_loop(True)
+    probe.wait(lambda: time.perf_counter() - start > 3.0, timeout=10)
+    timer.stop()
+    probe.watch_loop(False)
+    row.slider.setSliderDown(False)
+    seconds = time.perf_counter() - start
+    full_frames = {g for g, step, aa in probe.paints if step == 1}
+    shown = len(full_frames & set(events)) / max(1, len(events))
+    kernel = [info.seconds for info in probe.infos if info.step == 1 and info.aa == 1 and info.final is not None]
+    passes = {}
+    for info in settled_infos:
+        passes.setdefault((info.step, info.aa), []).append(info.seconds * 1000)
+    print("passes (step, aa): median ms, count:",
+          {k: (round(statistics.median(v), 1), len(v)) for k, v in sorted(passes.items())})
+    print(f"slider event handled in the GUI thread: {statistics.median(handled) * 1000:.1f} ms; "
+          f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
+    report(coarse, full, len(full_frames) / seconds, len(events) / seconds, shown, probe.max_gap,
+           kernel, probe.convert, probe.paint_ms)
+    w.document.undo_stack.setClean()
+    w.close()
+    return 0
+
+
+class Probe:
+    """Records when each pass reaches the screen, and how long the event loop goes unserved."""
+
+    def __init__(self, app, window):
+        self.app, self.w = app, window
+        self.paints, self.paint_times, self.infos, self.arrivals = [], {}, [], []
+        self.convert, self.paint_ms = [], []
+        self.current = None
+        self.max_gap, self._last_tick = 0.0, None
+        self.ticker = None
+        window.render.imageReady.connect(self._image)
+        view = window.view
+        original = view.paintEvent
+
+        def paint(event):
+            t = time.perf_counter()
+            original(event)
+            done = time.perf_counter()
+            self.paint_ms.append((done - t) * 1000)
+            if self.current is not None:
+                self.paints.append(self.current)
+                self.paint_times.setdefault(self.current, done)
+                self.current = None
+        view.paintEvent = paint
+        set_array = view.set_array
+
+        def timed(array):
+            t = time.perf_counter()
+            set_array(array)
+            self.convert.append((time.perf_counter() - t) * 1000)
+        view.set_array = timed
+
+    def _image(self, image, info):
+        self.infos.append(info)
+        self.arrivals.append((info.generation, time.perf_counter()))
+        self.current = (info.generation, info.step, info.aa)
+
+    def reset(self):
+        self.paints, self.paint_times, self.infos = [], {}, []
+
+    def painted_step(self, gen, step):
+        return any(g == gen and s == step for g, s, _ in self.paints)
+
+    def first_paint(self, gen):
+        return min(t for (g, _, _), t in self.paint_times.items() if g == gen)
+
+    def full_paint(self, gen):
+        return min(t for (g, s, _), t in self.paint_times.items() if g == gen and s == 1)
+
+    def wait(self, condition, timeout=30):
+        """Run the event loop (sleeping when idle, as the app does) until condition() holds."""
+        from PySide6.QtCore import QEventLoop, QTimer
+        if condition():
+            return
+        loop, end = QEventLoop(), time.perf_counter() + timeout
+        check = QTimer()
+        check.setInterval(1)
+        check.timeout.connect(lambda: (self._tick(), (condition() or time.perf_counter() > end) and loop.quit()))
+        check.start()
+        loop.exec()
+        check.stop()
+
+    def watch_loop(self, on):
+        self._last_tick = time.perf_counter() if on else None
+
+    def _tick(self):
+        """Called by a 1 ms timer: the gap between two calls is how long the loop was busy."""
+        if self._last_tick is not None:
+            now = time.perf_counter()
+            self.max_gap = max(self.max_gap, now - self._last_tick)
+            self._last_tick = now
+
+
+def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint):
+    ms = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median), {max(xs) * 1000:.1f} ms (max)"
+    print("| measure | result | target |")
+    print("|---|---|---|")
+    print(f"| slider move -> first coarse image painted | {ms(coarse)} | 16 ms |")
+    print(f"| slider move -> full 300 x 300 image painted | {ms(full)} | 50 ms |")
+    print(f"| full-resolution images painted per second while dragging | {fps:.1f} (slider events {event_rate:.1f}/s) | 30, goal 60 |")
+    print(f"| slider events shown at full resolution | {100 * shown:.0f} % | 100 % |")
+    print(f"| longest event-loop block while rendering | {gap * 1000:.1f} ms | 20 ms |")
+    if kernel:
+        print(f"| kernel, full-resolution pass | {statistics.median(kernel) * 1000:.1f} ms (median) | |")
+    print(f"| numpy -> QImage | {statistics.median(convert):.3f} ms (median) | |")
+    print(f"| painting the image view | {statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max) | |")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
