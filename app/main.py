@@ -83,7 +83,7 @@ def _run(args, text, name, path):
     if args.screenshot:             # a fresh layout, so handouts look the same everywhere
         settings = QSettings(os.path.join(tempfile.mkdtemp(prefix="rayscope-"), "s.ini"), QSettings.IniFormat)
     window = MainWindow(Document(text, name, path), settings)
-    if args.presentation and hasattr(window, "set_presentation"):
+    if args.presentation:
         window.set_presentation(True)
     window.show()
     if not args.screenshot:
@@ -91,7 +91,7 @@ def _run(args, text, name, path):
     result = {"code": 1}
 
     def shoot():
-        if args.inspect and hasattr(window, "inspect_pixel"):
+        if args.inspect:
             window.inspect_pixel(*args.inspect)
         app.processEvents()
         if window.grab().save(args.screenshot, "PNG"):

@@ -33,6 +33,7 @@ class RenderControl(QObject):
         self.done = False
         self.requested_at = None       # perf_counter of the latest request (for the benchmark)
         self.last_info = None
+        self.last_image = None
         self.scene = None
         document.sceneChanged.connect(self.request)
 
@@ -79,7 +80,7 @@ class RenderControl(QObject):
         if info.generation < self.shown_generation:
             return
         self.shown_generation = info.generation
-        self.last_info = info
+        self.last_info, self.last_image = info, image
         self.imageReady.emit(image, info)
         if info.final and info.generation == self.generation:
             self.done = True

@@ -12,9 +12,10 @@ from .editor import Editor
 from .files import Files
 from .image_view import ImageView
 from .objects import ObjectList
-from .projection import pixel_of_canvas, sphere_outline
+from .projection import sphere_outline
 from .properties import Properties
 from .render_control import RenderControl
+from .teaching import Teaching
 
 
 DEFAULT_SIZE = (1400, 860)
@@ -41,6 +42,7 @@ class MainWindow(QMainWindow):
         self._docks()
         self._status_bar()
         self._menus()
+        self.teaching = Teaching(self)
         self._wire()
         self._title()
         self.resize(*DEFAULT_SIZE)
@@ -155,22 +157,27 @@ class MainWindow(QMainWindow):
         self.view.set_outline(points)
 
     def pixel_clicked(self, x, y):
-        """Select the sphere seen at the clicked pixel (the renderer's own answer)."""
-        scene = self.document.scene
-        if scene is None or not self.render.is_ready:
+        """Inspect the clicked pixel and select the sphere it sees (the renderer's own answer)."""
+        if self.document.scene is None or not self.render.is_ready:
             return
-        pixel = pixel_of_canvas(scene.camera, x, y)
-        if pixel is None:
-            return
-        from core.inspect import inspect_pixel
-        tree = inspect_pixel(scene, *pixel)
-        hit = tree["ray"]["hit"]
+        if self.teaching.click(x, y) is not None:
+            self._select_hit()
+
+    def inspect_pixel(self, i, j):
+        self.teaching.inspect(i, j)
+        self._select_hit()
+
+    def _select_hit(self):
+        hit = self.teaching.tree["ray"]["hit"]
         if hit is not None:
             self.objects.select_key(f"sphere[{hit['sphere']}]")
-        self.last_tree = tree
+
+    def set_presentation(self, on):
+        self.teaching.presentation.setChecked(on)
 
     def _show_image(self, image, info):
-        self.view.set_array(image)
+        if not self.teaching.showing_terms():
+            self.view.set_array(image)
         rate = info.rays / info.seconds / 1e6 if info.seconds > 0 else 0
         self.pass_label.setText(f"{info.label} · {info.seconds * 1000:.1f} ms · {rate:.1f} Mrays/s")
         # a progress bar only for a long render: updating it costs more than a fast pass
