@@ -2,7 +2,7 @@
 following every edit), the term views, and presentation mode."""
 from PySide6.QtCore import QObject, Qt
 from PySide6.QtGui import QAction, QFont, QKeySequence
-from PySide6.QtWidgets import QApplication, QComboBox, QLabel
+from PySide6.QtWidgets import QComboBox, QLabel
 
 from core.inspect import inspect_pixel
 
@@ -119,19 +119,26 @@ class Teaching(QObject):
 
     # -- presentation mode ------------------------------------------------------------------
     def set_presentation(self, on):
-        app = QApplication.instance()
         if on:
-            self._normal_font = QFont(app.font())
-            big = QFont(app.font())
-            big.setPointSize(PRESENTATION_POINTS)
-            app.setFont(big)
+            self._normal_font = QFont(self.w.font())
+            big = QFont(self.w.font())
+            big.setPointSize(max(PRESENTATION_POINTS, big.pointSize()))
+            self.w.setFont(big)
+            self._text_points = self.inspector.text.font().pointSize()
+            self._set_text_points(PRESENTATION_POINTS - 2)
             self._hidden = [d for d in (self.w.editor_dock, self.w.objects_dock) if d.isVisible()]
             for d in self._hidden:
                 d.hide()
             self.w.showFullScreen()
         else:
             if self._normal_font is not None:
-                app.setFont(self._normal_font)
+                self.w.setFont(self._normal_font)
+                self._set_text_points(self._text_points)
             for d in getattr(self, "_hidden", []):
                 d.show()
             self.w.showNormal()
+
+    def _set_text_points(self, points):
+        font = QFont(self.inspector.text.font())
+        font.setPointSize(points)
+        self.inspector.text.setFont(font)

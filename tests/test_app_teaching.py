@@ -1,0 +1,132 @@
+"""The clicked pixel (inspector and vectors), the term views, presentation mode."""
+import json
+import os
+import subprocess
+import sys
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from PySide6.QtCore import QSettings  # noqa: E402
+from PySide6.QtWidgets import QMessageBox  # noqa: E402
+
+from app.document import Document  # noqa: E402
+from app.overlay import arrows  # noqa: E402
+from app.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
+from app.window import MainWindow  # noqa: E402
+from core.inspect import format_tree, inspect_pixel  # noqa: E402
+from core.reader import read_scene  # noqa: E402
+from core.render import render  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE = """\
+camera { location <0, 0, 80>  screen_size 60  density 40 }
+light_ambient { rgb <0.2, 0.2, 0.2> }
+light_source { <-60, 80, 60>, rgb <1, 1, 1> }
+light_source { <60, 20, 40>, rgb <0.5, 0.5, 0.8> }
+sphere { <0, 0, 0>, 14  color { rgb <1, 1, 1> }
+  finish { ambient 0.1 diffuse 0.3 specular 0.8 phong_size 60 transparent 0.6 index 1.4 reflection 0.2 } }
+sphere { <-14, 12, -30>, 10  color { rgb <1, 0.2, 0.2> } }
+sphere { <-25, 30, 45>, 3 }
+"""
+WAIT_MS = 120_000
+
+
+@pytest.fixture
+def window(qtbot, tmp_path):
+    settings = QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat)
+    w = MainWindow(Document(SCENE, "t.pov"), settings)
+    qtbot.addWidget(w)
+    w.files.ask = lambda *args: QMessageBox.Discard
+    w.show()
+    qtbot.waitUntil(lambda: w.render.done, timeout=WAIT_MS)
+    yield w
+    w.close()
+
+
+def test_clicking_a_pixel_shows_what_rayscope_inspect_prints(qtbot, window, tmp_path):
+    window.pixel_clicked(20.3, 20.7)                          # pixel (20, 20): the glass sphere
+    tree = window.teaching.tree
+    assert tree["pixel"] == [20, 20]
+    assert window.objects.current_key() == "sphere[0]"
+    path = tmp_path / "t.pov"
+    path.write_text(SCENE)
+    out = subprocess.run([sys.executable, "-m", "core.cli", "inspect", str(path), "20", "20", "--json"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(json.dumps(tree)) == json.loads(out.stdout)
+    assert window.teaching.inspector.text.toPlainText() == format_tree(tree)
+    assert "8-bit" in window.teaching.inspector.heading.text()
+    assert window.view.overlay is not None
+
+
+def project(E, X):
+    """The canvas point of X seen from E, in pixels of the 40 x 40, 60-wide canvas (by hand)."""
+    t = E[2] / (E[2] - X[2])
+    x, y = E[0] + t * (X[0] - E[0]), E[1] + t * (X[1] - E[1])
+    return np.array([(x + 30) / 60 * 40, (30 - y) / 60 * 40])
+
+
+def test_each_arrow_starts_at_q_and_points_along_its_projected_vector(window):
+    scene = window.document.scene
+    tree = inspect_pixel(scene, 22, 15)
+    hit = tree["ray"]["hit"]
+    E = np.array(scene.camera.location)
+    Q = np.array(hit["Q"])
+    drawn = {name: (np.array(a), np.array(b)) for name, a, b in arrows(scene, tree)}
+    vectors = {"N": hit["N"], "V": hit["V"]}
+    for light in tree["ray"]["lights"]:
+        vectors[f"L{light['light']}"] = light["L"]
+        if light["NdotL"] > 0:
+            vectors[f"R{light['light']}"] = light["R"]
+    assert set(drawn) == set(vectors) and {"N", "V", "L0", "R0"} <= set(drawn)
+    for name, v in vectors.items():
+        a, b = drawn[name]
+        assert np.allclose(a, project(E, Q), atol=1e-9)
+        along = project(E, Q + 1e-4 * np.array(v)) - project(E, Q)        # the vector's projection
+        if np.linalg.norm(along) < 1e-9:                                  # V is seen end-on
+            assert np.linalg.norm(b - a) < 1e-6
+            continue
+        u, w = (b - a) / np.linalg.norm(b - a), along / np.linalg.norm(along)
+        assert np.dot(u, w) > 0.999, name
+
+
+def test_a_slider_move_updates_the_inspector(qtbot, window):
+    window.inspect_pixel(18, 17)
+    before = window.teaching.inspector.text.toPlainText()
+    n_before = window.teaching.tree["ray"]["hit"]["finish"]["n"]
+    window.properties.select("sphere[0]")
+    window.properties.rows["sphere[0].finish.phong_size"].spin.setValue(5)
+    after = window.teaching.tree
+    assert n_before == 60 and after["ray"]["hit"]["finish"]["n"] == 5
+    assert after == inspect_pixel(window.document.scene, 18, 17)
+    assert window.teaching.inspector.text.toPlainText() != before
+    assert "^5.000" in window.teaching.inspector.text.toPlainText()
+
+
+def test_term_views_sum_to_the_full_image(qtbot, window):
+    with qtbot.waitSignal(window.render.termsReady, timeout=WAIT_MS):
+        window.teaching.views.setCurrentText("diffuse term")
+    terms = window.teaching.terms
+    scene = window.document.scene
+    assert terms.shape == (40, 40, 8 + 2, 3)
+    assert np.array_equal(to_8bit(unclamped(terms)), render(scene).image) or \
+        np.mean(to_8bit(unclamped(terms)) != render(scene).image) < 0.01        # float32 terms
+    for i, j in [(20, 20), (5, 5), (24, 14), (14, 10)]:
+        expected = inspect_pixel(scene, i, j)["unclamped"]
+        assert np.allclose(unclamped(terms)[j, i], expected, atol=1e-5)
+    assert np.array_equal(window.view.array(), view(terms, "diffuse term"))
+    window.teaching.views.setCurrentText("shadow mask")
+    mask = window.view.array()
+    assert mask.max() == 255 and mask[0, 0].sum() == 0            # lit by both somewhere; a miss is black
+    window.teaching.views.setCurrentText(FULL)
+    assert window.view.array() is window.render.last_image
+
+
+def test_presentation_mode_enlarges_the_fonts_and_hides_the_text(qtbot, window):
+    size = window.font().pointSize()
+    window.set_presentation(True)
+    assert window.font().pointSize() > size and window.editor_dock.isHidden()
+    window.set_presentation(False)
+    assert window.font().pointSize() == size and not window.editor_dock.isHidden()
