@@ -142,6 +142,9 @@ class Overlay:
         p.drawText(QPointF(at.x() + 1, at.y()), text)
 
     def _legend(self, p, view):
+        font = QFont(p.font())
+        font.setPointSize(10)
+        p.setFont(font)
         r = view.image_rect()
         y = r.bottom() - 8 - 20 * (len(LEGEND) - 1)
         for key, text in LEGEND:

@@ -139,7 +139,7 @@ class MainWindow(QMainWindow):
 
     def _error_status(self, error):
         if error is not None:
-            self.statusBar().showMessage(f"{error}  — the image shows the last scene that read without errors")
+            self.statusBar().showMessage(f"line {error.line}: {error.message} — showing the last good image")
         else:
             self.statusBar().clearMessage()
 
