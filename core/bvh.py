@@ -10,7 +10,7 @@ import numpy as np
 
 from .kernels.bvh import COUNT, ITEMS, MAX_LEAF, NODE_W, PAD_REL, SKIP
 
-BVH_MIN_SPHERES = 6
+BVH_MIN_SPHERES = 8
 TRAVERSAL_COST = 4.0     # a box test, in units of a sphere test (measured: larger leaves pay)
 
 
