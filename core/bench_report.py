@@ -12,8 +12,8 @@ def pareto(points):
     return front
 
 
-def label_groups(points, key, near=1.15):
-    """One label for the points that fall on the same spot (equal error, times within 15%)."""
+def label_groups(points, key, near=1.5):
+    """One label for the points that fall on the same spot (equal error, times within 50%)."""
     groups = []
     order = {id(p): n for n, p in enumerate(points)}             # the default first within a spot
     for p in sorted(points, key=lambda p: (p[key], p["ms"])):

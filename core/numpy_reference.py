@@ -78,16 +78,17 @@ def shade(P, o, d, w, depth):
         local = sp[:, 7:8] * P.Ia * O
         need = (sp[:, 8] != 0) | (sp[:, 9] != 0)
         for i in range(len(L)):
-            Ld, dist = unit(L[i, 0:3] - Q)
-            lit = need & (dist > 0) & (np.einsum("ij,ij->i", N, Ld) > 0)
-            so = offset(Q, N, sp[:, 3], 1.0)
-            Ld2, dist2 = unit(L[i, 0:3] - so)
-            NL = np.einsum("ij,ij->i", N, Ld2)
-            if lit.any():
+            Ld, dist = unit(L[i, 0:3] - Q)                  # L and N·L at Q
+            NL = np.einsum("ij,ij->i", N, Ld)
+            lit = need & (dist > 0) & (NL > 0)
+            so = offset(Q, N, sp[:, 3], 1.0)                # the shadow ray starts off the surface
+            Ls, dist_s = unit(L[i, 0:3] - so)
+            test = lit & (np.einsum("ij,ij->i", N, Ls) > 0)
+            if test.any():
                 blocked = np.zeros(len(Q), bool)
-                blocked[lit] = nearest(so[lit], Ld2[lit], C, r, dist2[lit])
+                blocked[test] = nearest(so[test], Ls[test], C, r, dist_s[test])
                 lit &= ~blocked
-            R = N * (2.0 * NL)[:, None] - Ld2
+            R = N * (2.0 * NL)[:, None] - Ld
             phong = np.clip(np.einsum("ij,ij->i", R, -d), 0.0, 1.0) ** sp[:, 10]
             term = (sp[:, 8] * NL)[:, None] * L[i, 3:6] * O + (sp[:, 9] * phong)[:, None] * L[i, 3:6] * O
             local += np.where(lit[:, None], term, 0.0)

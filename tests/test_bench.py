@@ -50,3 +50,12 @@ def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
         target = next(csv.DictReader(f))
     assert float(target["numpy_ratio"]) > 0 and target["povray_s"] == ""
     assert float(target["float64_min_ms"]) <= float(target["float64_ms"])
+
+
+def test_numpy_reference_renders_our_image():
+    from core.numpy_reference import render_numpy
+    from core.render import render
+    for seed in (1, 2):
+        scene = bench.random_scene(10, 24, seed)
+        diff = np.abs(render_numpy(scene).astype(int) - render(scene).image.astype(int)).max(axis=2)
+        assert diff.max() <= 1 and np.mean(diff > 0) < 0.01
