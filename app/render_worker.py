@@ -151,7 +151,7 @@ class RenderWorker(QThread):
                                                       rays, index == len(passes)))
             if (step, aa) == (1, 1) and want_terms:
                 self._terms(generation, packed)
-            if self._cancelled():
+            if index < len(passes) and self._cancelled():
                 return False
         return True
 
