@@ -9,6 +9,7 @@ from core.inspect import inspect_pixel
 from .inspector import Inspector
 from .overlay import Overlay
 from .projection import pixel_of_canvas
+from .side_view import SideView
 from .term_views import FULL, view, view_names
 
 PRESENTATION_POINTS = 18
@@ -25,6 +26,11 @@ class Teaching(QObject):
         self.dock = window._dock("Inspector: the ray tree of the clicked pixel", self.inspector,
                                  Qt.RightDockWidgetArea, "inspector")
         window.splitDockWidget(window.editor_dock, self.dock, Qt.Vertical)
+        self.side = SideView()
+        self.side_dock = window._dock("Side view: the plane of the clicked ray", self.side,
+                                      Qt.RightDockWidgetArea, "side")
+        window.tabifyDockWidget(self.dock, self.side_dock)
+        self.dock.raise_()
         self.views = QComboBox()
         self.views.setMinimumWidth(200)
         self.views.setToolTip("Show the full image or one term of the lighting model")
@@ -40,6 +46,7 @@ class Teaching(QObject):
         window.view_menu.addSeparator()
         window.view_menu.addAction(self.presentation)
         window.view_menu.addAction(self.dock.toggleViewAction())
+        window.view_menu.addAction(self.side_dock.toggleViewAction())
         self._normal_font = None
         self._fill_views(window.document.scene)
         self.views.currentTextChanged.connect(self._view_changed)
@@ -62,6 +69,7 @@ class Teaching(QObject):
         self.pixel = (i, j)
         self.tree = inspect_pixel(scene, i, j)
         self.inspector.show_tree(self.tree)
+        self.side.show_tree(scene, self.tree)
         self.w.view.overlay = Overlay(scene, self.tree)
         self.w.view.update()
         self.dock.show()

@@ -130,3 +130,22 @@ def test_presentation_mode_enlarges_the_fonts_and_hides_the_text(qtbot, window):
     assert window.font().pointSize() > size and window.editor_dock.isHidden()
     window.set_presentation(False)
     assert window.font().pointSize() == size and not window.editor_dock.isHidden()
+
+
+def test_side_view_draws_the_ray_in_its_plane(window):
+    from app.side_view import plane_axes, side_geometry
+    scene = window.document.scene
+    tree = inspect_pixel(scene, 20, 20)
+    g = side_geometry(scene, tree)
+    kind, start, end, hit = g["segments"][0]
+    assert kind == "primary" and hit and start == pytest.approx((0.0, 0.0), abs=1e-9)
+    assert end[1] == pytest.approx(0.0, abs=1e-9)                 # the primary ray lies on the axis
+    assert end[0] == pytest.approx(tree["ray"]["hit"]["t"])        # at distance t from the eye
+    k, centre, r = next(c for c in g["circles"] if c[0] == tree["ray"]["hit"]["sphere"])
+    assert np.hypot(end[0] - centre[0], end[1] - centre[1]) == pytest.approx(r)   # Q on the cut circle
+    assert len(g["segments"]) > 2                                  # refracted and mirror rays follow
+    assert len(g["canvas"]) > 10
+    E = scene.camera.location
+    u, w = plane_axes(tree["ray"]["direction"])
+    for a, b in g["canvas"][::50]:                                 # canvas points lie in z = 0
+        assert E[2] + a * u[2] + b * w[2] == pytest.approx(0.0, abs=1e-9)
