@@ -147,6 +147,7 @@ def test_open_and_save_round_trip(qtbot, window, tmp_path):
     assert window.document.scene.camera.density == 32
     assert window.editor.text() == source.read_text()
     assert not window.document.is_modified()
+    assert window.files.recent()[0] == str(source)
     window.properties.select("camera")
     window.properties.rows["camera.screen_size"].spin.setValue(50)
     assert window.document.is_modified() and "*" in window.windowTitle()
