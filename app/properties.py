@@ -156,6 +156,10 @@ class Properties(QScrollArea):
         self.setWidget(body)
         self.refresh(scene)
 
+    def dragging(self):
+        """True while one of the sliders is held down."""
+        return any(isinstance(w, NumberRow) and w.slider.isSliderDown() for w in self.rows.values())
+
     def _edit(self, path, value, drag):
         key = ("control", path) + (drag or ())
         self.document.set_value(path, value, key)

@@ -3,7 +3,7 @@ the scene text on the right; menus, shortcuts, status bar, drag and drop, saved 
 import os
 import time
 
-from PySide6.QtCore import QSettings, Qt
+from PySide6.QtCore import QSettings, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QProgressBar
 
@@ -20,6 +20,7 @@ from .teaching import Teaching
 
 DEFAULT_SIZE = (1400, 860)
 LONG_RENDER_SECONDS = 0.5
+EDITOR_DRAG_DELAY_MS = 150
 
 
 class MainWindow(QMainWindow):
@@ -35,6 +36,10 @@ class MainWindow(QMainWindow):
         self.setCentralWidget(self.view)
         self.editor = Editor()
         self.editor.set_text(document.text)
+        self._editor_timer = QTimer(self)
+        self._editor_timer.setSingleShot(True)
+        self._editor_timer.setInterval(EDITOR_DRAG_DELAY_MS)
+        self._editor_timer.timeout.connect(lambda: self.editor.set_text(self.document.text))
         self.objects = ObjectList(document)
         self.properties = Properties(document)
         self.files = Files(self, self.settings)
@@ -115,7 +120,7 @@ class MainWindow(QMainWindow):
     def _wire(self):
         d = self.document
         self.editor.textEdited.connect(d.set_text)
-        d.textChanged.connect(lambda text, source: source != "editor" and self.editor.set_text(text))
+        d.textChanged.connect(self._text_changed)
         d.errorChanged.connect(self.editor.show_error)
         d.errorChanged.connect(self._error_status)
         d.undo_stack.cleanChanged.connect(self._title)
@@ -128,6 +133,17 @@ class MainWindow(QMainWindow):
         self.render.readyChanged.connect(self._ready)
 
     # -- reacting -------------------------------------------------------------------
+    def _text_changed(self, text, source):
+        """Show edits made elsewhere in the editor; during a slider drag, once the drag pauses
+        (repainting the editor on every slider event would delay the image)."""
+        if source == "editor":
+            return
+        if source == "control" and self.properties.dragging():
+            self._editor_timer.start()
+        else:
+            self._editor_timer.stop()
+            self.editor.set_text(text)
+
     def _title(self, *_):
         star = " *" if self.document.is_modified() else ""
         where = f" — {self.document.path}" if self.document.path else " (built-in)"

@@ -131,6 +131,7 @@ def test_one_slider_drag_is_one_undo_step(qtbot, window):
     row.slider.setSliderDown(False)
     row._released()
     dragged = window.document.text
+    qtbot.waitUntil(lambda: window.editor.text() == dragged, timeout=2000)   # the editor catches up
     assert stack.count() == count + 1
     assert f"phong_size {row.to_value(800):g}" in dragged.replace(".0 ", " ")
     stack.undo()
