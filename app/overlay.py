@@ -59,7 +59,12 @@ class Overlay:
         p.setBrush(Qt.NoBrush)
         p.drawRect(QRectF(view.to_widget(i, j), view.to_widget(i + 1, j + 1)))
         if ray["hit"] is None:
-            self._label(p, view.to_widget(i + 1.5, j), "miss: the background", QColor(255, 255, 255))
+            at = view.to_widget(i + 1, j + 1) + QPointF(6, 18)
+            if at.x() > view.image_rect().center().x():      # keep the label inside the image
+                at -= QPointF(p.fontMetrics().horizontalAdvance("miss: the background") + 18, 0)
+            if at.y() > view.image_rect().center().y():
+                at -= QPointF(0, 30)
+            self._label(p, at, "miss: the background", QColor(255, 255, 255))
             self._legend(p, view)
             return
         self._secondary(p, view, ray)

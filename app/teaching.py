@@ -63,7 +63,7 @@ class Teaching(QObject):
             self.inspect(*pixel)
         return pixel
 
-    def inspect(self, i, j):
+    def inspect(self, i, j, show_panel=True):
         """Show pixel (i, j)'s ray tree in the panel and its vectors over the image."""
         scene = self.w.document.scene
         self.pixel = (i, j)
@@ -72,7 +72,9 @@ class Teaching(QObject):
         self.side.show_tree(scene, self.tree)
         self.w.view.overlay = Overlay(scene, self.tree)
         self.w.view.update()
-        self.dock.show()
+        if show_panel:
+            self.dock.show()
+            self.dock.raise_()
         return self.tree
 
     def _scene_changed(self, scene):
@@ -81,7 +83,7 @@ class Teaching(QObject):
             return
         d = scene.camera.density
         if self.pixel[0] < d and self.pixel[1] < d:
-            self.inspect(*self.pixel)             # the panel follows the sliders
+            self.inspect(*self.pixel, show_panel=False)     # the panel follows the sliders
         else:
             self.pixel, self.tree, self.w.view.overlay = None, None, None
             self.inspector.clear("The clicked pixel is outside the new image; click again.")

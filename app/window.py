@@ -150,7 +150,8 @@ class MainWindow(QMainWindow):
         self.setWindowTitle(f"{self.document.name}{star}{where} — Rayscope")
 
     def _ready(self, ok):
-        self.view.set_message("Rendering…")
+        self.view.set_message("Rendering…" if self.document.scene is not None else
+                              "The scene does not read yet: the error is shown under the scene text.")
         self.progress.hide()
 
     def _error_status(self, error):
