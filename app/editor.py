@@ -6,9 +6,9 @@ cursor and the scroll position stay where the user left them.
 """
 import re
 
-from PySide6.QtCore import QRect, QSize, Qt, Signal
-from PySide6.QtGui import (QColor, QFont, QFontDatabase, QPainter, QSyntaxHighlighter, QTextCharFormat,
-                           QTextCursor, QTextFormat)
+from PySide6.QtCore import QEvent, QRect, QSize, Qt, Signal
+from PySide6.QtGui import (QColor, QFont, QFontDatabase, QKeySequence, QPainter, QSyntaxHighlighter,
+                           QTextCharFormat, QTextCursor, QTextFormat)
 from PySide6.QtWidgets import QLabel, QPlainTextEdit, QTextEdit, QVBoxLayout, QWidget
 
 from core import keywords as kw
@@ -95,6 +95,7 @@ class LineNumbers(QWidget):
 
 
 class CodeEdit(QPlainTextEdit):
+    historyRequested = Signal(bool)      # True: undo, False: redo
     def __init__(self, parent=None):
         super().__init__(parent)
         font = QFontDatabase.systemFont(QFontDatabase.FixedFont)
@@ -108,6 +109,19 @@ class CodeEdit(QPlainTextEdit):
         self.blockCountChanged.connect(self._margin)
         self.updateRequest.connect(self._scroll_numbers)
         self._margin()
+
+    def event(self, e):
+        # Undo and redo belong to the document's stack: let the window's shortcuts have them
+        if e.type() == QEvent.ShortcutOverride and (e.matches(QKeySequence.Undo) or e.matches(QKeySequence.Redo)):
+            e.ignore()
+            return True
+        return super().event(e)
+
+    def keyPressEvent(self, e):
+        if e.matches(QKeySequence.Undo) or e.matches(QKeySequence.Redo):
+            self.historyRequested.emit(e.matches(QKeySequence.Undo))   # when no shortcut took it
+            return
+        super().keyPressEvent(e)
 
     def _margin(self, *_):
         self.setViewportMargins(self.numbers.sizeHint().width(), 0, 0, 0)

@@ -120,6 +120,7 @@ class MainWindow(QMainWindow):
     def _wire(self):
         d = self.document
         self.editor.textEdited.connect(d.set_text)
+        self.editor.edit.historyRequested.connect(lambda undo: d.undo_stack.undo() if undo else d.undo_stack.redo())
         d.textChanged.connect(self._text_changed)
         d.errorChanged.connect(self.editor.show_error)
         d.errorChanged.connect(self._error_status)
@@ -155,6 +156,7 @@ class MainWindow(QMainWindow):
         self.progress.hide()
 
     def _error_status(self, error):
+        self.properties.setEnabled(error is None)        # controls edit only a scene that reads
         if error is not None:
             self.statusBar().showMessage(f"line {error.line}: {error.message} — showing the last good image")
         else:

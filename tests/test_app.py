@@ -5,7 +5,7 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from PySide6.QtCore import QSettings  # noqa: E402
+from PySide6.QtCore import QSettings, Qt  # noqa: E402
 from PySide6.QtWidgets import QMessageBox  # noqa: E402
 
 from app.document import Document  # noqa: E402
@@ -190,3 +190,20 @@ def test_unsaved_changes_are_asked_about_on_close(qtbot, window):
     assert window.asked == ["Save the changes to small.pov?"] and window.isVisible()
     window.files.ask = lambda *args: QMessageBox.Discard
     assert window.close()
+
+
+def test_ctrl_z_in_the_editor_undoes_through_the_document(qtbot, window):
+    window.editor.edit.setFocus()
+    qtbot.keyClicks(window.editor.edit, "// hi")
+    assert window.document.text.endswith("// hi")
+    qtbot.keyClick(window.editor.edit, Qt.Key_Z, Qt.ControlModifier)
+    assert window.document.text == SMALL and window.editor.text() == SMALL
+    qtbot.keyClick(window.editor.edit, Qt.Key_Z, Qt.ControlModifier | Qt.ShiftModifier)
+    assert window.document.text.endswith("// hi")
+
+
+def test_controls_are_disabled_while_the_text_has_an_error(qtbot, window):
+    window.editor.edit.setPlainText(SMALL.replace("radius", "").replace("35", "-35"))
+    assert window.document.error is not None and not window.properties.isEnabled()
+    window.editor.edit.setPlainText(SMALL)
+    assert window.properties.isEnabled()
