@@ -30,7 +30,7 @@ class NumberRow(QWidget):
         self.spin.setDecimals(param.decimals)
         self.spin.setRange(param.spin_lo, param.spin_hi)
         self.spin.setKeyboardTracking(False)
-        self.spin.setMinimumWidth(96)
+        self.spin.setFixedWidth(92)                # every slider gets the same length
         self.spin.setSingleStep(1 if param.integer or param.log else (param.hi - param.lo) / 100)
         layout = QHBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)

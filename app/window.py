@@ -71,7 +71,7 @@ class MainWindow(QMainWindow):
         self.properties_dock = self._dock("Properties", self.properties, Qt.LeftDockWidgetArea, "properties")
         self.editor_dock = self._dock("Scene text", self.editor, Qt.RightDockWidgetArea, "editor")
         self.resizeDocks([self.objects_dock, self.properties_dock], [180, 520], Qt.Vertical)
-        self.resizeDocks([self.objects_dock, self.editor_dock], [380, 480], Qt.Horizontal)
+        self.resizeDocks([self.objects_dock, self.editor_dock], [340, 440], Qt.Horizontal)
 
     def _status_bar(self):
         self.pass_label = QLabel()
@@ -130,7 +130,8 @@ class MainWindow(QMainWindow):
         self.objects.selected.connect(self._select)
         self.view.pixelClicked.connect(self.pixel_clicked)
         self.render.imageReady.connect(self._show_image)
-        self.render.status.connect(lambda text: self.statusBar().showMessage(text))
+        self.render.status.connect(lambda text: self.statusBar().showMessage(
+            text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
 
     # -- reacting -------------------------------------------------------------------
