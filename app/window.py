@@ -20,7 +20,8 @@ from .teaching import Teaching
 
 DEFAULT_SIZE = (1400, 860)
 LONG_RENDER_SECONDS = 0.5
-EDITOR_DRAG_DELAY_MS = 150
+EDITOR_DRAG_DELAY_MS = 150     # a control's edit reaches the editor this much later while dragging,
+EDITOR_DELAY_MS = 30           # or after a single move: the first image is painted before the editor
 
 
 class MainWindow(QMainWindow):
@@ -136,12 +137,12 @@ class MainWindow(QMainWindow):
 
     # -- reacting -------------------------------------------------------------------
     def _text_changed(self, text, source):
-        """Show edits made elsewhere in the editor; during a slider drag, once the drag pauses
-        (repainting the editor on every slider event would delay the image)."""
+        """Show edits made elsewhere in the editor; a control's edit a moment later, and during a
+        slider drag once the drag pauses (the editor's repaint would delay the image)."""
         if source == "editor":
             return
-        if source == "control" and self.properties.dragging():
-            self._editor_timer.start()
+        if source == "control":
+            self._editor_timer.start(EDITOR_DRAG_DELAY_MS if self.properties.dragging() else EDITOR_DELAY_MS)
         else:
             self._editor_timer.stop()
             self.editor.set_text(text)

@@ -64,7 +64,7 @@ def test_slider_changes_that_number_in_the_text_and_the_image(qtbot, window):
     row = window.properties.rows["sphere[0].finish.diffuse"]
     row.slider.setValue(row.to_position(0.9))
     assert "diffuse 0.9 " in window.document.text
-    assert window.editor.text() == window.document.text
+    qtbot.waitUntil(lambda: window.editor.text() == window.document.text, timeout=1000)
     assert window.document.text == SMALL.replace("diffuse 0.4", "diffuse 0.9")
     after = wait_final(qtbot, window)
     assert window.document.scene.spheres[0].finish.kd == 0.9

@@ -69,3 +69,11 @@ def test_absent_statements_are_created():
 def test_unknown_object_is_a_user_error():
     with pytest.raises(RayscopeError):
         set_value(read_scene(LECTURE_TEXT), "sphere[3].finish.ambient", 0.1)
+
+
+def test_the_model_side_of_the_app_never_imports_qt():
+    import subprocess
+    import sys
+    code = ("import sys, core.edit, app.params, app.projection, app.term_views; "
+            "sys.exit('PySide6' in sys.modules)")
+    assert subprocess.run([sys.executable, "-c", code], cwd=__file__.rsplit("/tests/", 1)[0]).returncode == 0
