@@ -207,3 +207,16 @@ def test_controls_are_disabled_while_the_text_has_an_error(qtbot, window):
     assert window.document.error is not None and not window.properties.isEnabled()
     window.editor.edit.setPlainText(SMALL)
     assert window.properties.isEnabled()
+
+
+def test_a_scene_that_does_not_read_opens_with_its_error_and_renders_once_fixed(qtbot, tmp_path):
+    broken = SMALL.replace("phong_size 90", "phong_size nan")
+    w = make_window(qtbot, tmp_path, text=broken)
+    assert w.document.scene is None and w.objects.count() == 0
+    assert "numbers must be finite" in w.editor.status.text()
+    qtbot.waitUntil(lambda: w.render.is_ready, timeout=WAIT_MS)
+    assert w.view.array() is None and "does not read" in w.view.message
+    w.editor.edit.setPlainText(SMALL)
+    wait_final(qtbot, w)
+    assert w.view.array().shape == (40, 40, 3) and w.objects.count() == 6
+    w.close()
