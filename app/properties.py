@@ -6,7 +6,7 @@ One slider drag is one undo step (the drag's merge key).
 import itertools
 import math
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QEvent, Qt, Signal
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton,
                                QScrollArea, QSlider, QVBoxLayout, QWidget)
@@ -30,7 +30,7 @@ class NumberRow(QWidget):
         self.spin.setDecimals(param.decimals)
         self.spin.setRange(param.spin_lo, param.spin_hi)
         self.spin.setKeyboardTracking(False)
-        self.spin.setFixedWidth(92)                # every slider gets the same length
+        self._fit_spin()
         self.spin.setSingleStep(1 if param.integer or param.log else (param.hi - param.lo) / 100)
         layout = QHBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
@@ -42,6 +42,15 @@ class NumberRow(QWidget):
         self.slider.valueChanged.connect(self._slid)
         self.spin.valueChanged.connect(self._spun)
         self.setToolTip(param.tip)
+
+    def _fit_spin(self):
+        """Every number field the same width (so every slider the same length), fitting -999.999."""
+        self.spin.setFixedWidth(self.spin.fontMetrics().horizontalAdvance("-999.999") + 34)
+
+    def changeEvent(self, event):
+        super().changeEvent(event)
+        if event.type() == QEvent.FontChange:      # presentation mode: larger fields
+            self._fit_spin()
 
     # slider position <-> value
     def to_value(self, position):
@@ -122,8 +131,6 @@ class Properties(QScrollArea):
         self.setWidgetResizable(True)
         self.key = None
         self.rows = {}            # full path -> NumberRow or ColorButton
-        self.heading = QLabel()
-        self.heading.setStyleSheet("font-weight: bold; font-size: 15pt; padding: 4px 0;")
         document.sceneChanged.connect(self.refresh)
         self.select(None)
 
@@ -134,7 +141,9 @@ class Properties(QScrollArea):
         outer = QVBoxLayout(body)
         self.heading = QLabel(title(key) if key else "Select an object in the list or click the image")
         self.heading.setWordWrap(True)
-        self.heading.setStyleSheet("font-weight: bold; padding: 4px 0;")
+        bold = self.heading.font()
+        bold.setBold(True)
+        self.heading.setFont(bold)
         outer.addWidget(self.heading)
         form = QFormLayout()
         form.setFieldGrowthPolicy(QFormLayout.AllNonFixedFieldsGrow)

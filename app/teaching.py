@@ -140,6 +140,12 @@ class Teaching(QObject):
             for d in self._hidden:
                 d.hide()
             self.w.showFullScreen()
+            if self.tree is None:                 # nothing clicked yet: the room goes to the image
+                for d in (self.dock, self.side_dock):
+                    if d.isVisible():
+                        self._hidden.append(d)
+                        d.hide()
+            self.w.resizeDocks([self.w.properties_dock, self.dock], [440, 400], Qt.Horizontal)
         else:
             if self._normal_font is not None:
                 self.w.setFont(self._normal_font)
