@@ -1,11 +1,10 @@
-"""Time the real window on the lecture scene: `python3 -m app.bench_gui [--seconds 3]`.
+"""Time the real window on the lecture scene: `python3 -m app.bench_gui` (under a display or xvfb-run).
 
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
 60 events per second, (4) the longest the event loop was blocked meanwhile; and where the
 time goes: kernel, conversion to QImage, painting. Prints a Markdown table.
 """
-import argparse
 import os
 import statistics
 import sys
@@ -13,7 +12,6 @@ import time
 
 
 def main(argv=None):
-    args = argparse.ArgumentParser(description=__doc__).parse_known_args(argv)[0]
     from PySide6.QtCore import QSettings, QTimer
     from core.lecture import LECTURE_NAME, LECTURE_TEXT
     from .document import Document

@@ -4,72 +4,11 @@ Undo lives in the document (one stack for text and controls), so the editor's ow
 Text set from outside (a slider, undo) replaces only the characters that changed, so the
 cursor and the scroll position stay where the user left them.
 """
-import re
-
 from PySide6.QtCore import QEvent, QRect, QSize, Qt, Signal
-from PySide6.QtGui import (QColor, QFont, QFontDatabase, QKeySequence, QPainter, QSyntaxHighlighter,
-                           QTextCharFormat, QTextCursor, QTextFormat)
+from PySide6.QtGui import QColor, QFontDatabase, QKeySequence, QPainter, QTextCharFormat, QTextCursor, QTextFormat
 from PySide6.QtWidgets import QLabel, QPlainTextEdit, QTextEdit, QVBoxLayout, QWidget
 
-from core import keywords as kw
-
-KEYWORDS = set(kw.STATEMENTS) | set(kw.CAMERA_FIELDS) | set(kw.FINISH_FIELDS) | set(kw.GLOBAL_FIELDS) \
-    | set(kw.SPHERE_PARTS) | {"rgb"}
-
-
-def _format(color, bold=False, italic=False):
-    f = QTextCharFormat()
-    f.setForeground(QColor(color))
-    if bold:
-        f.setFontWeight(QFont.Bold)
-    f.setFontItalic(italic)
-    return f
-
-
-class Highlighter(QSyntaxHighlighter):
-    RULES = [(re.compile(r"\b[A-Za-z_]\w*\b"), None),
-             (re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"), _format("#1a7f37")),
-             (re.compile(r"[{}<>]"), _format("#8250df"))]
-    KEYWORD, UNKNOWN = _format("#0550ae", bold=True), _format("#24292f")
-    COMMENT = _format("#6e7781", italic=True)
-
-    def highlightBlock(self, text):
-        for pattern, fmt in self.RULES:
-            for m in pattern.finditer(text):
-                if fmt is None:
-                    fmt_word = self.KEYWORD if m.group() in KEYWORDS else self.UNKNOWN
-                    self.setFormat(m.start(), m.end() - m.start(), fmt_word)
-                else:
-                    self.setFormat(m.start(), m.end() - m.start(), fmt)
-        self.setCurrentBlockState(0)
-        start = 0
-        if self.previousBlockState() != 1:
-            start = self._comments(text, 0)
-        else:
-            end = text.find("*/")
-            if end < 0:
-                self.setFormat(0, len(text), self.COMMENT)
-                self.setCurrentBlockState(1)
-                return
-            self.setFormat(0, end + 2, self.COMMENT)
-            start = self._comments(text, end + 2)
-
-    def _comments(self, text, pos):
-        while True:
-            line, block = text.find("//", pos), text.find("/*", pos)
-            if line < 0 and block < 0:
-                return pos
-            if block < 0 or 0 <= line < block:
-                self.setFormat(line, len(text) - line, self.COMMENT)
-                return len(text)
-            end = text.find("*/", block + 2)
-            if end < 0:
-                self.setFormat(block, len(text) - block, self.COMMENT)
-                self.setCurrentBlockState(1)
-                return len(text)
-            self.setFormat(block, end + 2 - block, self.COMMENT)
-            pos = end + 2
-
+from .highlighter import Highlighter
 
 class LineNumbers(QWidget):
     def __init__(self, editor):

@@ -48,7 +48,6 @@ class Overlay:
         self.scene, self.tree = scene, tree
 
     def paint(self, p, view):
-        cam = self.scene.camera
         ray = self.tree["ray"]
         font = QFont(p.font())
         font.setPointSize(12)

@@ -3,7 +3,7 @@ the vertical, with the eye, the canvas, the spheres cut as circles, the lights (
 plane), and the pixel's ray tree with N, L and R at the first hit."""
 import math
 
-from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtCore import QPointF, Qt
 from PySide6.QtGui import QColor, QPainter, QPen
 from PySide6.QtWidgets import QWidget
 

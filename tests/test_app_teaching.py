@@ -16,7 +16,6 @@ from app.overlay import arrows  # noqa: E402
 from app.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
 from app.window import MainWindow  # noqa: E402
 from core.inspect import format_tree, inspect_pixel  # noqa: E402
-from core.reader import read_scene  # noqa: E402
 from core.render import render  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
