@@ -220,3 +220,16 @@ def test_a_scene_that_does_not_read_opens_with_its_error_and_renders_once_fixed(
     wait_final(qtbot, w)
     assert w.view.array().shape == (40, 40, 3) and w.objects.count() == 6
     w.close()
+
+
+def test_dropping_a_scene_file_opens_it(qtbot, window, tmp_path):
+    from PySide6.QtCore import QMimeData, QPointF, QUrl
+    from PySide6.QtGui import QDropEvent
+    path = tmp_path / "dropped.pov"
+    path.write_text(SMALL.replace("density 40", "density 24"))
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(str(path))])
+    event = QDropEvent(QPointF(10, 10), Qt.CopyAction, mime, Qt.LeftButton, Qt.NoModifier)
+    window.dropEvent(event)
+    assert window.document.path == str(path) and window.document.scene.camera.density == 24
+    assert "dropped.pov" in window.windowTitle()
