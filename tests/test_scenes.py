@@ -1,0 +1,38 @@
+"""Every scene shipped in scenes/ reads, says what it shows, and renders as an independent
+float64 implementation of SPEC.md does (the check the issue names: 99.9 % of pixels within 1)."""
+import glob
+import os
+
+import numpy as np
+import pytest
+
+from core.reader import read_file
+from core.render import render
+from reference_tracer import Reference
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENES = sorted(glob.glob(os.path.join(HERE, "..", "scenes", "*.pov")))
+BIG = {"cover_500.pov": 12, "bench_100.pov": 16}        # the plain-Python tracer is slow
+
+
+def test_the_classroom_set_is_there():
+    names = {os.path.basename(p) for p in SCENES}
+    assert {"lecture.pov", "ambient.pov", "diffuse.pov", "specular_small_n.pov", "specular_large_n.pov",
+            "lights.pov", "shadows.pov", "refraction.pov", "total_internal_reflection.pov", "mirror.pov"} <= names
+
+
+@pytest.mark.parametrize("path", SCENES, ids=os.path.basename)
+def test_each_scene_starts_with_a_comment_and_reads(path):
+    with open(path) as f:
+        assert f.readline().startswith("//")
+    assert read_file(path).scene.camera.density >= 1
+
+
+@pytest.mark.parametrize("path", SCENES, ids=os.path.basename)
+def test_each_scene_agrees_with_the_independent_tracer(path):
+    scene = read_file(path).scene.with_density(BIG.get(os.path.basename(path), 32))
+    ours = render(scene).image.astype(int)
+    reference = Reference(scene).image().astype(int)
+    agree = (np.abs(ours - reference).max(axis=2) <= 1).mean()
+    assert agree >= 0.999, f"{agree:.4%} of pixels agree"
+    assert ours.any()                                  # not a black image agreeing with a black image
