@@ -6,24 +6,10 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from core.errors import RayscopeError, SceneError
 from core.image import save_png
+from core.reader import read_text
 
 MAX_RECENT = 8
 SCENE_FILTER = "Scenes (*.pov *.txt);;All files (*)"
-
-
-def read_text(path):
-    """The file's text, or a SceneError naming the file (the same wording as the command line)."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            return f.read()
-    except FileNotFoundError:
-        raise SceneError("no such file", str(path), 1, 1) from None
-    except IsADirectoryError:
-        raise SceneError("is a directory, not a scene file", str(path), 1, 1) from None
-    except UnicodeDecodeError as e:
-        raise SceneError(f"not a text file (invalid UTF-8 at byte {e.start})", str(path), 1, 1) from None
-    except OSError as e:
-        raise SceneError(f"cannot read: {e.strerror}", str(path), 1, 1) from None
 
 
 class Files(QObject):

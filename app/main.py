@@ -29,7 +29,7 @@ def parse_args(argv):
 
 def load_document_text(path):
     from core.lecture import LECTURE_NAME, LECTURE_TEXT
-    from .files import read_text
+    from core.reader import read_text
     if path is None:
         return LECTURE_TEXT, LECTURE_NAME, ""
     return read_text(path), os.path.basename(path), os.path.abspath(path)

@@ -19,7 +19,7 @@ import os
 import numpy as np
 from numba import njit
 
-from .kernels.hit import OFFSET_ULPS, U32, U64, interaction, offset_origin
+from .kernels.hit import U32, U64, interaction, offset_origin
 from .kernels.intersect import sphere_roots
 from .kernels.layout import FLOAT32, FLOAT64, NAIVE, ROBUST
 

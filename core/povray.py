@@ -44,7 +44,7 @@ def to_pov(scene, name="scene.pov"):
     s = c.screen_size
     E = c.location
     stem = name[:-4] if name.endswith(".pov") else name
-    lines = [f"// Written by `rayscope export-pov` (POV-Ray 3.7).",
+    lines = ["// Written by `rayscope export-pov` (POV-Ray 3.7).",
              DIFFERENCES.format(name=name, stem=stem, d=c.density).rstrip("\n"),
              "#version 3.7;",
              "global_settings {",

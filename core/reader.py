@@ -27,11 +27,11 @@ def read_scene(text, filename="<text>"):
     return _Reader(source).scene()
 
 
-def read_file(path):
-    """Read a scene file; a missing or unreadable file is a SceneError too."""
+def read_text(path):
+    """A scene file's text; a missing or unreadable file is a SceneError naming it."""
     try:
         with open(path, encoding="utf-8") as f:
-            text = f.read()
+            return f.read()
     except FileNotFoundError:
         raise SceneError("no such file", str(path), 1, 1) from None
     except IsADirectoryError:
@@ -40,7 +40,10 @@ def read_file(path):
         raise SceneError(f"not a text file (invalid UTF-8 at byte {e.start})", str(path), 1, 1) from None
     except OSError as e:
         raise SceneError(f"cannot read: {e.strerror}", str(path), 1, 1) from None
-    return read_scene(text, str(path))
+
+
+def read_file(path):
+    return read_scene(read_text(path), str(path))
 
 
 def suggestion(word, choices):
