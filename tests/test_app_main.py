@@ -28,7 +28,7 @@ def test_screenshot_writes_a_png_of_the_window_size(tmp_path):
     assert result.returncode == 0, result.stderr
     image = Image.open(out)
     assert image.size == DEFAULT_SIZE
-    assert len(set(image.convert("L").getdata())) > 50          # a picture, not a blank
+    assert len(image.convert("L").getcolors(1 << 16) or ()) > 50         # a picture, not a blank
 
 
 def test_errors_are_one_line_and_exit_2(tmp_path, capsys):
