@@ -8,7 +8,7 @@ import math
 
 from PySide6.QtCore import QEvent, Qt, Signal
 from PySide6.QtGui import QColor
-from PySide6.QtWidgets import (QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton,
+from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton,
                                QScrollArea, QSlider, QVBoxLayout, QWidget)
 
 from .params import TABLE, kind_of, title, value_at
@@ -32,6 +32,9 @@ class NumberRow(QWidget):
         self.spin.setKeyboardTracking(False)
         self._fit_spin()
         self.spin.setSingleStep(1 if param.integer or param.log else (param.hi - param.lo) / 100)
+        for w in (self.slider, self.spin):         # the wheel scrolls the panel, not the values,
+            w.setFocusPolicy(Qt.StrongFocus)       # unless the control was clicked first
+            w.installEventFilter(self)
         layout = QHBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.slider, 1)
@@ -46,6 +49,16 @@ class NumberRow(QWidget):
     def _fit_spin(self):
         """Every number field the same width (so every slider the same length), fitting -999.999."""
         self.spin.setFixedWidth(self.spin.fontMetrics().horizontalAdvance("-999.999") + 34)
+
+    def eventFilter(self, obj, event):
+        if event.type() == QEvent.Wheel and not obj.hasFocus():
+            area = self.parentWidget()
+            while area is not None and not isinstance(area, QScrollArea):
+                area = area.parentWidget()
+            if area is not None:                   # scroll the panel instead
+                QApplication.sendEvent(area.verticalScrollBar(), event)
+            return True
+        return super().eventFilter(obj, event)
 
     def changeEvent(self, event):
         super().changeEvent(event)

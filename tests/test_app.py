@@ -6,7 +6,7 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from PySide6.QtCore import QSettings, Qt  # noqa: E402
-from PySide6.QtWidgets import QMessageBox  # noqa: E402
+from PySide6.QtWidgets import QApplication, QMessageBox  # noqa: E402
 
 from app.document import Document  # noqa: E402
 from app.window import MainWindow  # noqa: E402
@@ -233,3 +233,17 @@ def test_dropping_a_scene_file_opens_it(qtbot, window, tmp_path):
     window.dropEvent(event)
     assert window.document.path == str(path) and window.document.scene.camera.density == 24
     assert "dropped.pov" in window.windowTitle()
+
+
+def test_the_wheel_does_not_change_a_value_it_passes_over(qtbot, window):
+    from PySide6.QtCore import QPoint, QPointF
+    from PySide6.QtGui import QWheelEvent
+    row = window.properties.rows["sphere[0].finish.diffuse"]
+    before = window.document.text
+    wheel = QWheelEvent(QPointF(5, 5), QPointF(5, 5), QPoint(0, 0), QPoint(0, 120), Qt.NoButton,
+                        Qt.NoModifier, Qt.NoScrollPhase, False)
+    QApplication.sendEvent(row.slider, wheel)
+    assert window.document.text == before
+    row.slider.setFocus()
+    QApplication.sendEvent(row.slider, wheel)
+    assert window.document.text != before                  # once clicked (focused), it does
