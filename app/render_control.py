@@ -26,6 +26,8 @@ class RenderControl(QObject):
         self.worker.passDone.connect(self._pass_done)
         self.worker.termsDone.connect(self._terms_done)
         self.worker.failed.connect(self.status.emit)
+        self.worker.preparing.connect(lambda k, n, what: self.status.emit(
+            f"Preparing the renderer… step {k} of {n}: {what} (the first start compiles it, about 20 s)"))
         self.generation = 0
         self.shown_generation = 0
         self.is_ready = False

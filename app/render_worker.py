@@ -45,6 +45,7 @@ class PassInfo:
 
 class RenderWorker(QThread):
     ready = Signal(float)                    # warm-up seconds
+    preparing = Signal(int, int, str)        # warm-up step, of steps, what
     passDone = Signal(object, object)        # image (uint8 copy), PassInfo
     termsDone = Signal(int, object)          # generation, terms (float32 density x density x k x 3)
     failed = Signal(str)
@@ -74,7 +75,7 @@ class RenderWorker(QThread):
         start = time.perf_counter()
         before = _threads()
         try:
-            warm_up()
+            warm_up(lambda k, n, what: self.preparing.emit(k, n, what))
         except Exception as e:                # a broken install: say so in the window
             self.failed.emit(f"the renderer could not start: {e}")
             return
@@ -191,14 +192,17 @@ def _lower_priority(tids):
             pass
 
 
-def warm_up():
+def warm_up(progress=lambda step, steps, what: None):
     """Compile or load every kernel the app calls: the render, the terms and the inspector."""
     from core.inspect import inspect_pixel
     from core.model import Camera, Light, Scene, Sphere
     from core.pack import pack
+    progress(1, 3, "the render kernel")
     R.warm_up()
     scene = Scene(Camera(density=1), lights=(Light((0.0, 10.0, 10.0), (1.0, 1.0, 1.0)),),
                   spheres=(Sphere((0.0, 0.0, 0.0), 1.0),))
     m, p = R.options("robust", "float64")
+    progress(2, 3, "the term views' kernel")
     render_terms(*pack(scene), m, p, 0, 1, np.zeros((1, 1, 9, 3), np.float32))
+    progress(3, 3, "the inspector's kernel")
     inspect_pixel(scene, 0, 0)

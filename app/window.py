@@ -134,6 +134,8 @@ class MainWindow(QMainWindow):
         self.render.status.connect(lambda text: self.statusBar().showMessage(
             text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
+        self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
+            f"Preparing the renderer…\nstep {k} of {n}: {what}"))
 
     # -- reacting -------------------------------------------------------------------
     def _text_changed(self, text, source):
