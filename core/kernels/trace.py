@@ -13,7 +13,7 @@ import math
 from numba import njit
 
 from .hit import interaction, nearest_hit, occluder, offset_origin
-from .layout import (A_AMBIENT, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL,
+from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL,
                      A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, IR,
                      KA, KD, KR, KS, KT, L_BLOCKER, L_DIFFUSE, L_DIST, L_L, L_LIGHT, L_NDOTL,
                      L_ORIGIN, L_R, L_RAY, L_RDOTV, L_SPECULAR, L_STATUS, LIGHT_AT_Q,
@@ -124,6 +124,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
 
         Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
         r = spheres[k, RADIUS]
+        C = get3(spheres, k, CX)
         O = get3(spheres, k, OR)
         ka, kd, ks, n = spheres[k, KA], spheres[k, KD], spheres[k, KS], spheres[k, N]
         kt, eta, kr = spheres[k, KT], spheres[k, ETA], spheres[k, KR]
@@ -159,12 +160,16 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                 elif NdotL <= 0:
                     status = FACES_AWAY
                 else:
-                    # L and N·L are those at Q (SPEC 3); the shadow ray starts just off the surface
+                    # L and N·L are those at Q (SPEC 3); the shadow ray starts just off the
+                    # surface and aims at the light, so that near the light it runs where Q→P does
                     origin = offset_origin(Q, Nn, r, 1.0, precision)
-                    Ls, dist = normalize(sub(P, origin))
                     rays += 1
-                    if dot(Nn, Ls) > 0:                      # else the light lies within the offset of Q
-                        blocker = occluder(spheres, nodes, origin, Ls, dist, method, precision)
+                    if inside and dot(sub(P, C), sub(P, C)) > r * r:
+                        blocker = k                          # from inside, Q's own sphere hides an outside light
+                    else:
+                        Ls, dist_s = normalize(sub(P, origin))
+                        if dot(Nn, Ls) > 0:                  # else the light lies within the offset of Q
+                            blocker = occluder(spheres, nodes, origin, Ls, dist_s, method, precision)
                     if blocker >= 0:
                         status = BLOCKED
                     else:
