@@ -1,6 +1,5 @@
-"""`rayscope`: the desktop app with no command, or one of the commands below.
+"""The commands of `rayscope` (app/launch.py opens the window when no command is named):
 
-    rayscope [SCENE]                          open the app (on the lecture scene by default)
     rayscope render SCENE -o OUT.png          render to PNG  (--default for the lecture scene)
     rayscope inspect SCENE I J                the ray tree behind pixel (I, J)
     rayscope accuracy OUTDIR                  the accuracy charts
@@ -165,10 +164,9 @@ def parser():
 def main(argv=None):
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        if not argv or argv[0] not in COMMANDS and not argv[0] in ("-h", "--help"):
-            from app.main import run_app       # the desktop program
-            return run_app(argv)
         args = parser().parse_args(argv)
+        if args.command is None:
+            raise RayscopeError(f"name a command: {', '.join(COMMANDS)} (the window is `rayscope` itself)")
         args.run(args)
         return 0
     except (SceneError, RayscopeError) as e:

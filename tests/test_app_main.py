@@ -16,7 +16,7 @@ SCENE = "camera { density 40 }\nlight_source { <0, 50, 50>, rgb <1, 1, 1> }\nsph
 
 def rayscope(*args):
     env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
-    return subprocess.run([sys.executable, "-m", "core.cli", *args], cwd=ROOT, env=env,
+    return subprocess.run([sys.executable, "-m", "app.launch", *args], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=300)
 
 
