@@ -5,7 +5,7 @@ are the scene's vectors projected through the eye onto the canvas (app.projectio
 from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QFont, QPainterPath, QPen, QPolygonF
 
-from .projection import sphere_outline, to_pixel
+from core.projection import sphere_outline, to_pixel
 
 COLORS = {"N": QColor(80, 160, 255), "V": QColor(255, 255, 255), "L": QColor(255, 220, 0),
           "R": QColor(255, 90, 200), "shadow": QColor(255, 220, 0), "refracted": QColor(0, 230, 230),

@@ -8,9 +8,9 @@ from core.inspect import inspect_pixel
 
 from .inspector import Inspector
 from .overlay import Overlay
-from .projection import pixel_of_canvas
+from core.projection import pixel_of_canvas
 from .side_view import SideView
-from .term_views import FULL, view, view_names
+from core.term_views import FULL, view, view_names
 
 PRESENTATION_POINTS = 18
 

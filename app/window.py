@@ -12,7 +12,7 @@ from .editor import Editor
 from .files import Files
 from .image_view import ImageView
 from .objects import ObjectList
-from .projection import sphere_outline
+from core.projection import sphere_outline
 from .properties import Properties
 from .render_control import RenderControl
 from .teaching import Teaching

@@ -18,7 +18,7 @@ from core import oracle
 from core.accuracy_charts import (ERROR_BOUND, FIXED, INT_ULP, NONE, UNIT, batch_roots, far_sphere_rays,
                                   ground_self_hit_rate, inward_chords, rounded, self_hit_rate)
 from core.kernels.hit import OFFSET_ULPS, interaction
-from core.kernels.intersect import roots_naive, roots_robust, sphere_roots
+from core.kernels.intersect import sphere_roots
 from core.kernels.layout import FLOAT32, FLOAT64, NAIVE, ROBUST
 from core.kernels.trace import refract
 from core.kernels.vec import normalize

@@ -13,7 +13,7 @@ from PySide6.QtWidgets import QMessageBox  # noqa: E402
 
 from app.document import Document  # noqa: E402
 from app.overlay import arrows  # noqa: E402
-from app.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
+from core.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
 from app.window import MainWindow  # noqa: E402
 from core.inspect import format_tree, inspect_pixel  # noqa: E402
 from core.render import render  # noqa: E402

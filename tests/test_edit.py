@@ -74,6 +74,6 @@ def test_unknown_object_is_a_user_error():
 def test_the_model_side_of_the_app_never_imports_qt():
     import subprocess
     import sys
-    code = ("import sys, core.edit, app.params, app.projection, app.term_views; "
+    code = ("import sys, core.edit, app.params, core.projection, core.term_views; "
             "sys.exit('PySide6' in sys.modules)")
     assert subprocess.run([sys.executable, "-c", code], cwd=__file__.rsplit("/tests/", 1)[0]).returncode == 0
