@@ -21,12 +21,12 @@ def load(args):
     """The scene a command names: a file, or the lecture scene with --default."""
     from .lecture import LECTURE_NAME, LECTURE_TEXT
     from .reader import read_file, read_scene
-    if getattr(args, "default", False) or args.scene is None:
+    if getattr(args, "default", False):
         if args.scene is not None:
             raise RayscopeError("give either a scene file or --default, not both")
-        if not getattr(args, "default", False):
-            raise RayscopeError("no scene given (name a scene file, or use --default for the lecture scene)")
         return read_scene(LECTURE_TEXT, LECTURE_NAME).scene
+    if args.scene is None:
+        raise RayscopeError("no scene given (name a scene file, or use --default for the lecture scene)")
     return read_file(args.scene).scene
 
 
@@ -50,7 +50,7 @@ def check_writable(path):
 def say_if_compiling(kernel):
     from .kernel_cache import is_cached
     if not is_cached(kernel):
-        print("rayscope: compiling the render kernels (first run only, about 20 s)...", file=sys.stderr, flush=True)
+        print("rayscope: compiling the render kernels (first run only, about 30 s)...", file=sys.stderr, flush=True)
 
 
 def cmd_render(args):
