@@ -462,6 +462,13 @@ STYLE = {(ROBUST, FLOAT64): ("tab:blue", "-", "robust float64"), (NAIVE, FLOAT64
          (ROBUST, FLOAT32): ("tab:blue", "--", "robust float32"), (NAIVE, FLOAT32): ("tab:orange", "--", "textbook float32")}
 
 
+def _save(fig, outdir, name):
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, name), dpi=110)
+    plt.close(fig)
+
+
 def chart_t_error(outdir, quick=False):
     plt = _fig()
     ratios = np.logspace(1, 9, 9 if quick else 33)
@@ -480,9 +487,7 @@ def chart_t_error(outdir, quick=False):
     ax.set_ylabel("|t - t*| / r, 90th percentile (10: a lost hit)")
     ax.set_title("Error of the hit distance: textbook quadratic vs robust (RTG ch. 7)")
     ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "t_error.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, outdir, "t_error.png")
 
     fig, ax = plt.subplots(figsize=(7, 4))
     for key, (c, ls, label) in STYLE.items():
@@ -493,9 +498,7 @@ def chart_t_error(outdir, quick=False):
     ax.set_ylabel("hit/miss answers wrong, % (outside the tangent band)")
     ax.set_title("Hit or miss misclassified: rays aimed within 1.2 r of the centre")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "misclassified.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, outdir, "misclassified.png")
     return {"ratios": ratios.tolist(), "err": {f"{k}": v for k, v in err.items()},
             "wrong": {f"{k}": v for k, v in wrong.items()}}
 
@@ -514,9 +517,7 @@ def chart_huge_sphere(outdir, quick=False):
     ax.set_ylabel("median relative error of t")
     ax.set_title("A hit close to the origin on a huge sphere")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "huge_sphere.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, outdir, "huge_sphere.png")
     return {"R_over_h": (Rs / h).tolist(), "err": {f"{k}": v for k, v in err.items()}}
 
 
@@ -544,9 +545,7 @@ def chart_self_hits(outdir, quick=False):
     axes[2].legend(fontsize=6)
     axes[0].set_ylabel("self-hit rate, % of spawned rays")
     axes[0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "self_hits.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, outdir, "self_hits.png")
 
     # what each offset costs: how far it moves the origin, against the radius
     sizes = {}
@@ -562,9 +561,7 @@ def chart_self_hits(outdir, quick=False):
         ax.set_xlabel("|centre|")
     axes[0].set_ylabel("mean |spawned origin - Q| / r")
     axes[0].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "offset_size.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, outdir, "offset_size.png")
     return {"distances": dist.tolist(), "rates": {f"{k}": v for k, v in rates.items()},
             "ground_R": Rs.tolist(), "ground_rates": {f"{k}": v for k, v in ground.items()},
             "offset_over_r": {f"{k}": v for k, v in sizes.items()}}
@@ -583,9 +580,7 @@ def chart_refraction(outdir, quick=False):
     ax.set_ylabel("median relative error of cos_t")
     ax.set_title("Refraction near the critical angle")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "refraction.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, outdir, "refraction.png")
     return {"k": ks.tolist(), "err64": err[FLOAT64], "err32": err[FLOAT32]}
 
 
@@ -612,9 +607,7 @@ def chart_phong(outdir, quick=False):
     axes[1].set_ylabel("distinct 8-bit levels of the highlight")
     axes[1].set_title("Banding: levels a highlight can take")
     axes[1].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(outdir, "phong.png"), dpi=110)
-    plt.close(fig)
+    _save(fig, outdir, "phong.png")
     return {"n": ns.tolist(), "overshoot32": over32, "overshoot64": over64, "levels32": lev32, "levels64": lev64}
 
 

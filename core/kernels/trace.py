@@ -68,8 +68,9 @@ def refract(d, N, inside, eta):
     return T, False, mu, cos_i, k
 
 
-# Inlined into each caller: called per sample, a separate function would take and drop
-# a reference to each of its eight arrays every time (16 atomic calls, about 150 ns).
+# Inlined into each caller: called per sample, a separate function would take and drop a
+# reference to each of its arrays every time (atomic calls, about 150 ns a sample, measured);
+# the callers also pass borrowed views (borrow.py) so the inlined copy takes none either.
 @njit(cache=True, error_model="numpy", nogil=True, inline="always")
 def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                  stack, rec, rec_lights, record, aux, want_aux):
