@@ -64,8 +64,8 @@ def refract(d, N, inside, eta):
     k = 1.0 - mu * mu * (1.0 - cos_i * cos_i)
     if k < 0:                                # total internal reflection: the mirror direction
         return add(d, scale(N, 2.0 * cos_i)), True, mu, cos_i, k
-    T, _ = normalize(add(scale(d, mu), scale(N, mu * cos_i - math.sqrt(k))))
-    return T, False, mu, cos_i, k
+    # unit to rounding for unit d and N, as SPEC writes it: no normalize (a sqrt and a division)
+    return add(scale(d, mu), scale(N, mu * cos_i - math.sqrt(k))), False, mu, cos_i, k
 
 
 # Inlined into each caller: called per sample, a separate function would take and drop a
@@ -73,10 +73,10 @@ def refract(d, N, inside, eta):
 # the callers also pass borrowed views (borrow.py) so the inlined copy takes none either.
 @njit(cache=True, error_model="numpy", nogil=True, inline="always")
 def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                 stack, rec, rec_lights, record, aux, want_aux):
+                 stack, rec, rec_lights, record, aux, want_aux, k0=-2, t0=0.0):
     """Trace the ray origin + t·direction (unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
     the unclamped color, the number of rays cast (primary, shadow, secondary), and how many
-    rows of rec and rec_lights were written."""
+    rows of rec and rec_lights were written. k0 > -2: the ray's nearest hit (k0, t0) is known."""
     o = (origin[0], origin[1], origin[2])
     d = (direction[0], direction[1], direction[2])
     if want_aux:
@@ -96,8 +96,11 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             d = get3(stack, top, S_D)
             w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
             parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
+        if rays == 0 and k0 > -2:
+            k, t = k0, t0
+        else:
+            k, t = nearest_hit(spheres, nodes, o, d, method, precision)
         rays += 1
-        k, t = nearest_hit(spheres, nodes, o, d, method, precision)
         me = -1
         if record and n_rec < rec.shape[0]:
             me = n_rec
@@ -151,8 +154,11 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             specular = (0.0, 0.0, 0.0)
             Ip = get3(lights, i, IR)
             P = get3(lights, i, PX)
+            light_outside = dot(sub(P, C), sub(P, C)) > r * r
             if kd == 0 and ks == 0:                          # no shadow ray where it cannot matter
                 status = NOT_NEEDED_LIGHT
+            elif inside and light_outside and not record:    # hidden by Q's own sphere (below): adds 0
+                rays += 1
             else:
                 L, dist = normalize(sub(P, Q))
                 NdotL = dot(Nn, L)
@@ -165,9 +171,11 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                     # surface and aims at the light, so that near the light it runs where Q→P does
                     origin = offset_origin(Q, Nn, r, 1.0, precision)
                     rays += 1
-                    if inside and dot(sub(P, C), sub(P, C)) > r * r:
+                    if inside and light_outside:
                         blocker = k                          # from inside, Q's own sphere hides an outside light
-                    else:
+                    elif spheres.shape[0] > 1:
+                        # (alone, Q's own sphere could block nothing: convex, it meets neither a ray
+                        # leaving it outward nor a chord to a light inside it)
                         Ls, dist_s = normalize(sub(P, origin))
                         if dot(Nn, Ls) > 0:                  # else the light lies within the offset of Q
                             blocker = occluder(spheres, nodes, origin, Ls, dist_s, method, precision)
@@ -176,7 +184,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                     else:
                         R = sub(scale(Nn, 2.0 * NdotL), L)                 # R = 2N(N·L) - L
                         RdotV = dot(R, V)
-                        phong = max(0.0, min(1.0, RdotV)) ** n              # max(R·V, 0)^n, R·V <= 1
+                        phong = min(1.0, RdotV) ** n if RdotV > 0 else 0.0  # max(R·V, 0)^n (n > 0), R·V <= 1
                         diffuse = (kd * Ip[0] * O[0] * NdotL, kd * Ip[1] * O[1] * NdotL, kd * Ip[2] * O[2] * NdotL)
                         specular = (ks * Ip[0] * O[0] * phong, ks * Ip[1] * O[1] * phong, ks * Ip[2] * O[2] * phong)
                         lr += diffuse[0] + specular[0]
@@ -220,7 +228,8 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
         next_kind = -1
         if kt > 0:                                           # transmission, or total internal reflection
             verdict = child_verdict(w * kt, depth + 1, max_level, bailout)
-            T, tir, mu, cos_i, kk = refract(d, Nn, inside, eta)
+            if verdict == TRACED or me >= 0:
+                T, tir, mu, cos_i, kk = refract(d, Nn, inside, eta)
             if verdict == TRACED:
                 side = 1.0 if tir else -1.0                 # a refracted ray crosses the surface
                 next_o, next_d, next_w = offset_origin(Q, Nn, r, side, precision), T, w * kt
