@@ -6,7 +6,8 @@ import numpy as np
 from numba import njit, prange
 
 from .borrow import borrowed
-from .layout import A_LIGHTS, LREC_W, RAY_W, STACK_W
+from .layout import A_LIGHTS, FLOAT64, LREC_W, RAY_W, ROBUST, STACK_W
+from .primary import row_directions, row_hits
 from .trace import trace_sample
 from .vec import normalize
 
@@ -48,32 +49,49 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                aa, j, step, out):
     """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
     Returns the rays cast."""
+    count = (density + step - 1) // step
+    n = count * aa                                  # samples along one sub-row
     stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
                                        np.empty((1, LREC_W)), np.empty((1, 3)))
     stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
+    xs_, dx_, dy_, dz_, best_k_, best_t_ = (np.empty(n), np.empty(n), np.empty(n), np.empty(n),
+                                            np.empty(n, np.int64), np.empty(n))
+    xs, dx, dy, dz, best_k, best_t = (borrowed(xs_), borrowed(dx_), borrowed(dy_), borrowed(dz_),
+                                      borrowed(best_k_), borrowed(best_t_))
+    acc_ = np.zeros((count, 3))
+    acc = borrowed(acc_)
     # primary_direction's arithmetic, with what does not change along the row taken out of the loop
-    sub_, ys_ = np.empty(aa), np.empty(aa)
-    sub, ys = borrowed(sub_), borrowed(ys_)
-    for q in range(aa):
-        sub[q] = (q + 0.5) / aa
-        ys[q] = s / 2 - (j + sub[q]) * s / density
+    for c in range(count):
+        for p in range(aa):
+            xs[c * aa + p] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
+    # all of a row's primary rays at once (primary.py) for the reference method; the others
+    # (float32, the textbook roots) keep the one-ray path that they are measured by
+    rowwise = method == ROBUST and precision == FLOAT64
     rays = 0
+    for q in range(aa):
+        y = s / 2 - (j + (q + 0.5) / aa) * s / density
+        if rowwise:
+            row_directions(E, xs, y, dx, dy, dz)
+            row_hits(E, y, spheres, dx, dy, dz, best_k, best_t)
+        for m in range(n):
+            if rowwise:
+                d, k0, t0 = (dx[m], dy[m], dz[m]), best_k[m], best_t[m]
+            else:
+                (d, _), k0, t0 = normalize((xs[m] - E[0], y - E[1], -E[2])), -2, 0.0
+            r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
+                                             method, precision, stack, rec, rec_lights, False, aux, False,
+                                             k0, t0)
+            c = m // aa
+            acc[c, 0] += clamp01(r)
+            acc[c, 1] += clamp01(g)
+            acc[c, 2] += clamp01(b)
+            rays += nr
     samples = aa * aa
-    for i in range(0, density, step):
-        sr = sg = sb = 0.0
-        for q in range(aa):
-            for p in range(aa):
-                x = -s / 2 + (i + sub[p]) * s / density
-                d, _ = normalize((x - E[0], ys[q] - E[1], -E[2]))
-                r, g, b, n, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
-                                                method, precision, stack, rec, rec_lights, False, aux, False)
-                sr += clamp01(r)
-                sg += clamp01(g)
-                sb += clamp01(b)
-                rays += n
-        R, G, B = to_8bit(sr / samples), to_8bit(sg / samples), to_8bit(sb / samples)
+    for c in range(count):
+        R, G, B = to_8bit(acc[c, 0] / samples), to_8bit(acc[c, 1] / samples), to_8bit(acc[c, 2] / samples)
+        i = c * step
         for y in range(j, min(j + step, density)):
             for x in range(i, min(i + step, density)):
                 out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
