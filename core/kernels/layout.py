@@ -47,3 +47,11 @@ A_AMBIENT, A_DIFFUSE, A_SPECULAR, A_TRANSMITTED, A_MIRROR, A_BACKGROUND = 0, 1, 
 A_NORMAL = 6        # N at the primary hit (0 on a miss)
 A_INFO = 7          # (lights reaching the primary hit, deepest depth traced, primary hit: 1 or 0)
 A_LIGHTS = 8        # row A_LIGHTS + i: light i's diffuse + specular over the whole tree
+
+# hit0[:, m] : the primary hit of sample m of a row, found by the row pass (primary.py)
+H_K, H_T, H_Q, H_N0, H_N, H_INSIDE = 0, 1, 2, 5, 8, 11
+HIT_W = 12
+
+# light0[i, :, m] : light i at that hit
+G_L, G_DIST, G_NDOTL = 0, 3, 4
+LIGHT0_W = 5

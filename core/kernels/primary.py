@@ -1,24 +1,31 @@
-"""A row's primary rays, all at once: their directions and their nearest hits.
+"""A row's primary rays, all at once: their directions, their nearest hits, the interaction
+records of those hits, and each light's L there.
 
-Every primary ray starts at the eye, so per sphere f = E - C and c = f·f - r² are the same
-for the whole row, and the loops over the row's samples have no branches: LLVM turns them
-into SIMD code, several square roots and divisions in flight instead of one after another.
-The arithmetic is that of normalize() and roots_robust(), operation for operation, so each
-(k, t) is exactly what nearest_hit() gives for the same ray (the tests hold them to it).
+The loops over a row's samples have no branches, so LLVM turns them into SIMD code: several
+square roots and divisions in flight instead of one after another (a lane that has nothing to
+compute computes anyway, and its result is not read). Every primary ray starts at the eye, so
+per sphere f = E - C and c = f·f - r² are the same for the whole row. The arithmetic is that of
+normalize(), roots_robust() and interaction(), operation for operation, so that trace_sample()
+goes on from exactly what it would have computed itself, and the inspector (which runs the
+one-ray path) shows the renderer's numbers; tests/test_primary.py holds them to it.
+
+These functions are not inlined: inlined into the row loop, LLVM leaves their loops scalar.
+A call costs a few ns a row (the caller passes borrowed views: no reference counts).
 """
 import math
 
 from numba import njit
 
-from .layout import CX, CY, CZ, RADIUS
-from .vec import normalize
+from .hit import interaction
+from .layout import CX, CY, CZ, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, PX, PY, PZ, RADIUS
+from .vec import dot, normalize
 
 # A sphere farther than this share of (r + |C - E|) beyond the plane of a row's rays is hit
 # by none of them: far more than the rounding of the directions, so the cull is exact.
 PLANE_PAD = 1e-6
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy", nogil=True)
 def row_directions(E, xs, y, dx, dy, dz):
     """dx, dy, dz[m] = normalize((xs[m], y, 0) - E)."""
     ay, az = y - E[1], -E[2]
@@ -34,7 +41,7 @@ def row_directions(E, xs, y, dx, dy, dz):
             (dx[m], dy[m], dz[m]), _ = normalize((ax, ay, az))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy", nogil=True)
 def row_hits(E, y, spheres, dx, dy, dz, best_k, best_t):
     """best_k, best_t[m]: the nearest hit of the ray E + t·d[m] (-1, inf on a miss), lowest k on a tie."""
     for m in range(dx.shape[0]):
@@ -48,16 +55,86 @@ def row_hits(E, y, spheres, dx, dy, dz, best_k, best_t):
         ff = fx * fx + fy * fy + fz * fz
         if abs(fy * nrm_y + fz * nrm_z) > (r + PLANE_PAD * (r + math.sqrt(ff))) * nrm:
             continue                                  # the row's plane passes clear of sphere k
-        c = ff - r * r
-        for m in range(dx.shape[0]):
-            b = fx * dx[m] + fy * dy[m] + fz * dz[m]
-            lx, ly, lz = fx - b * dx[m], fy - b * dy[m], fz - b * dz[m]
-            disc = r * r - (lx * lx + ly * ly + lz * lz)
-            root = math.sqrt(disc)                    # nan on a miss; the lane is masked below
-            q = -(b + root) if b >= 0 else -(b - root)
-            t0 = c / q
-            lo, hi = (t0, q) if t0 <= q else (q, t0)
-            t = lo if lo > 0 else hi
-            hit = (not (c > 0 and b > 0)) and disc >= 0 and q != 0 and t0 == t0 and 0 < t < best_t[m]
-            best_t[m] = t if hit else best_t[m]
-            best_k[m] = k if hit else best_k[m]
+        hits_from_eye(fx, fy, fz, r, ff - r * r, k, dx, dy, dz, best_k, best_t)
+
+
+# A function of its own, called once per sphere and row: LLVM vectorizes the loop only so.
+@njit(cache=True, error_model="numpy", nogil=True)
+def hits_from_eye(fx, fy, fz, r, c, k, dx, dy, dz, best_k, best_t):
+    """Sphere k (f = E - C, c = f·f - r²) against each ray E + t·d[m]: where it is hit nearer than best_t[m]."""
+    for m in range(dx.shape[0]):
+        b = fx * dx[m] + fy * dy[m] + fz * dz[m]
+        lx, ly, lz = fx - b * dx[m], fy - b * dy[m], fz - b * dz[m]
+        disc = r * r - (lx * lx + ly * ly + lz * lz)
+        root = math.sqrt(disc)                        # nan on a miss; the lane is masked below
+        q = -(b + root) if b >= 0 else -(b - root)
+        t0 = c / q
+        lo, hi = (t0, q) if t0 <= q else (q, t0)
+        t = lo if lo > 0 else hi
+        hit = (not (c > 0 and b > 0)) and disc >= 0 and q != 0 and t0 == t0 and 0 < t < best_t[m]
+        best_t[m] = t if hit else best_t[m]
+        best_k[m] = k if hit else best_k[m]
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_interactions(E, spheres, dx, dy, dz, best_k, best_t, hit0):
+    """hit0[:, m]: k, t, Q, N0, N and inside of sample m's hit, as interaction() gives them."""
+    for m in range(dx.shape[0]):                     # each hit's sphere (a miss: sphere 0, unread)
+        k = max(best_k[m], 0)
+        hit0[H_K, m], hit0[H_T, m] = best_k[m], best_t[m]
+        hit0[H_Q, m], hit0[H_Q + 1, m], hit0[H_Q + 2, m] = spheres[k, CX], spheres[k, CY], spheres[k, CZ]
+        hit0[H_INSIDE, m] = spheres[k, RADIUS]
+    interactions_from_eye(E, dx, dy, dz, hit0)
+    for m in range(dx.shape[0]):                     # where normalize() takes its guarded form
+        k = best_k[m]
+        if k >= 0:
+            t = best_t[m]
+            a = ((E[0] + dx[m] * t) - spheres[k, CX], (E[1] + dy[m] * t) - spheres[k, CY],
+                 (E[2] + dz[m] * t) - spheres[k, CZ])
+            if not 1e-290 < dot(a, a) < 1e290:
+                Q, N0, N, inside = interaction(spheres, k, (E[0], E[1], E[2]), (dx[m], dy[m], dz[m]), t)
+                for c in range(3):
+                    hit0[H_Q + c, m], hit0[H_N0 + c, m], hit0[H_N + c, m] = Q[c], N0[c], N[c]
+                hit0[H_INSIDE, m] = inside
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def interactions_from_eye(E, dx, dy, dz, hit0):
+    """interaction()'s arithmetic on each sample, its sphere's C and r taken from the Q and
+    inside rows of hit0 (where row_interactions put them) and replaced by the results."""
+    for m in range(dx.shape[0]):
+        cx, cy, cz, r, t = hit0[H_Q, m], hit0[H_Q + 1, m], hit0[H_Q + 2, m], hit0[H_INSIDE, m], hit0[H_T, m]
+        ax, ay, az = (E[0] + dx[m] * t) - cx, (E[1] + dy[m] * t) - cy, (E[2] + dz[m] * t) - cz
+        inv = 1.0 / math.sqrt(ax * ax + ay * ay + az * az)
+        n0x, n0y, n0z = ax * inv, ay * inv, az * inv
+        inside = dx[m] * n0x + dy[m] * n0y + dz[m] * n0z >= 0
+        s = -1.0 if inside else 1.0
+        hit0[H_INSIDE, m] = 1.0 if inside else 0.0
+        hit0[H_Q, m], hit0[H_Q + 1, m], hit0[H_Q + 2, m] = cx + n0x * r, cy + n0y * r, cz + n0z * r
+        hit0[H_N0, m], hit0[H_N0 + 1, m], hit0[H_N0 + 2, m] = n0x, n0y, n0z
+        hit0[H_N, m], hit0[H_N + 1, m], hit0[H_N + 2, m] = n0x * s, n0y * s, n0z * s
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_lights(lights, hit0, light0):
+    """light0[i, :, m]: L, |P - Q| and N·L of light i at sample m's hit."""
+    for i in range(lights.shape[0]):
+        px, py, pz = lights[i, PX], lights[i, PY], lights[i, PZ]
+        for m in range(hit0.shape[1]):
+            ax, ay, az = px - hit0[H_Q, m], py - hit0[H_Q + 1, m], pz - hit0[H_Q + 2, m]
+            la = math.sqrt(ax * ax + ay * ay + az * az)
+            inv = 1.0 / la
+            lx, ly, lz = ax * inv, ay * inv, az * inv
+            light0[i, G_L, m], light0[i, G_L + 1, m], light0[i, G_L + 2, m] = lx, ly, lz
+            light0[i, G_DIST, m] = la
+            light0[i, G_NDOTL, m] = hit0[H_N, m] * lx + hit0[H_N + 1, m] * ly + hit0[H_N + 2, m] * lz
+        for m in range(hit0.shape[1]):
+            if hit0[H_K, m] >= 0:
+                a = (px - hit0[H_Q, m], py - hit0[H_Q + 1, m], pz - hit0[H_Q + 2, m])
+                if not 1e-290 < dot(a, a) < 1e290:
+                    L, dist = normalize(a)
+                    for c in range(3):
+                        light0[i, G_L + c, m] = L[c]
+                    light0[i, G_DIST, m] = dist
+                    light0[i, G_NDOTL, m] = (hit0[H_N, m] * L[0] + hit0[H_N + 1, m] * L[1]
+                                             + hit0[H_N + 2, m] * L[2])

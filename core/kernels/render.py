@@ -5,9 +5,9 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .borrow import borrowed
-from .layout import A_LIGHTS, FLOAT64, LREC_W, RAY_W, ROBUST, STACK_W
-from .primary import row_directions, row_hits
+from .borrow import borrowed, keep_alive
+from .layout import A_LIGHTS, FLOAT64, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
+from .primary import row_directions, row_hits, row_interactions, row_lights
 from .trace import trace_sample
 from .vec import normalize
 
@@ -49,6 +49,9 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                aa, j, step, out):
     """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
     Returns the rays cast."""
+    # all of a row's primary rays at once (primary.py) for the reference method; the others
+    # (float32, the textbook roots) keep the one-ray path that they are measured by
+    rowwise = method == ROBUST and precision == FLOAT64
     count = (density + step - 1) // step
     n = count * aa                                  # samples along one sub-row
     stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
@@ -60,29 +63,31 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                                             np.empty(n, np.int64), np.empty(n))
     xs, dx, dy, dz, best_k, best_t = (borrowed(xs_), borrowed(dx_), borrowed(dy_), borrowed(dz_),
                                       borrowed(best_k_), borrowed(best_t_))
+    # one row of each per quantity (structure of arrays), so that the row pass's loads and stores are SIMD
+    hit0_, light0_ = np.empty((HIT_W, n)), np.empty((lights.shape[0], LIGHT0_W, n))
+    hit0, light0 = borrowed(hit0_), borrowed(light0_)
     acc_ = np.zeros((count, 3))
     acc = borrowed(acc_)
     # primary_direction's arithmetic, with what does not change along the row taken out of the loop
     for c in range(count):
         for p in range(aa):
             xs[c * aa + p] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
-    # all of a row's primary rays at once (primary.py) for the reference method; the others
-    # (float32, the textbook roots) keep the one-ray path that they are measured by
-    rowwise = method == ROBUST and precision == FLOAT64
     rays = 0
     for q in range(aa):
         y = s / 2 - (j + (q + 0.5) / aa) * s / density
         if rowwise:
             row_directions(E, xs, y, dx, dy, dz)
             row_hits(E, y, spheres, dx, dy, dz, best_k, best_t)
+            row_interactions(E, spheres, dx, dy, dz, best_k, best_t, hit0)
+            row_lights(lights, hit0, light0)
         for m in range(n):
             if rowwise:
-                d, k0, t0 = (dx[m], dy[m], dz[m]), best_k[m], best_t[m]
+                d, m0 = (dx[m], dy[m], dz[m]), m
             else:
-                (d, _), k0, t0 = normalize((xs[m] - E[0], y - E[1], -E[2])), -2, 0.0
+                (d, _), m0 = normalize((xs[m] - E[0], y - E[1], -E[2])), -1
             r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                              method, precision, stack, rec, rec_lights, False, aux, False,
-                                             k0, t0)
+                                             hit0, light0, m0)
             c = m // aa
             acc[c, 0] += clamp01(r)
             acc[c, 1] += clamp01(g)
@@ -95,6 +100,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
         for y in range(j, min(j + step, density)):
             for x in range(i, min(i + step, density)):
                 out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
+    keep_alive((stack_, rec_, rec_lights_, aux_, xs_, dx_, dy_, dz_, best_k_, best_t_, hit0_, light0_, acc_))
     return rays
 
 
@@ -117,15 +123,18 @@ def terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
     stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
                                        np.empty((1, LREC_W)), np.empty((A_LIGHTS + lights.shape[0], 3)))
     stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
+    hit0_, light0_ = np.empty((HIT_W, 1)), np.empty((1, LIGHT0_W, 1))       # unused: no row pass
+    hit0, light0 = borrowed(hit0_), borrowed(light0_)
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
     for i in range(density):
         d = primary_direction(E, s, density, i, j, 1, 0, 0)
         trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                     stack, rec, rec_lights, False, aux, True)
+                     stack, rec, rec_lights, False, aux, True, hit0, light0, -1)
         for a in range(aux.shape[0]):
             for c in range(3):
                 terms[j, i, a, c] = aux[a, c]
+    keep_alive((stack_, rec_, rec_lights_, aux_, hit0_, light0_))
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
@@ -145,6 +154,7 @@ def inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bai
     (r, g, b, rays, n_rec, n_rec_lights) as trace_sample does."""
     stack = np.empty((max_level + 2, STACK_W))
     aux = np.empty((1, 3))
+    hit0, light0 = np.empty((HIT_W, 1)), np.empty((1, LIGHT0_W, 1))       # unused: the one-ray path
     d = primary_direction(E, s, density, i, j, aa, p, q)
     return trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                        stack, rec, rec_lights, True, aux, False)
+                        stack, rec, rec_lights, True, aux, False, hit0, light0, -1)

@@ -14,7 +14,8 @@ from numba import njit
 
 from .hit import interaction, nearest_hit, occluder, offset_origin
 from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL,
-                     A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, IR,
+                     A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, G_DIST, G_L,
+                     G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, IR,
                      KA, KD, KR, KS, KT, L_BLOCKER, L_DIFFUSE, L_DIST, L_L, L_LIGHT, L_NDOTL,
                      L_ORIGIN, L_R, L_RAY, L_RDOTV, L_SPECULAR, L_STATUS, LIGHT_AT_Q,
                      MAX_TRACE_LEVEL, MIRROR, N, NOT_NEEDED, NOT_NEEDED_LIGHT, OR, PRIMARY,
@@ -23,6 +24,9 @@ from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A
                      R_T_STOP, R_W, RADIUS, REACHES, REFRACTED, S_BRANCH, S_D, S_DEPTH, S_KIND,
                      S_O, S_PARENT, S_W, TIR, TRACED)
 from .vec import add, dot, normalize, scale, sub
+
+
+UNIT_SLACK = 2.0 ** -50        # |T|² - 1 beyond this (8 roundoffs) is drift, not rounding
 
 
 # Rows are written and read by index, never through a row view: a view of a shared
@@ -35,6 +39,11 @@ def put3(a, m, col, v):
 @njit(cache=True, error_model="numpy", inline="always")
 def get3(a, m, col):
     return (a[m, col], a[m, col + 1], a[m, col + 2])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def col3(a, row, m):
+    return (a[row, m], a[row + 1, m], a[row + 2, m])
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -64,8 +73,13 @@ def refract(d, N, inside, eta):
     k = 1.0 - mu * mu * (1.0 - cos_i * cos_i)
     if k < 0:                                # total internal reflection: the mirror direction
         return add(d, scale(N, 2.0 * cos_i)), True, mu, cos_i, k
-    # unit to rounding for unit d and N, as SPEC writes it: no normalize (a sqrt and a division)
-    return add(scale(d, mu), scale(N, mu * cos_i - math.sqrt(k))), False, mu, cos_i, k
+    T = add(scale(d, mu), scale(N, mu * cos_i - math.sqrt(k)))
+    # SPEC's formula is unit to rounding, except where mu·d and mu·cos_i·N cancel (a large mu, or
+    # cos_t = sqrt(k) near the critical angle): renormalized only there, as normalize() costs 15 %
+    # of the lecture scene's time
+    if abs(dot(T, T) - 1.0) > UNIT_SLACK:
+        T, _ = normalize(T)
+    return T, False, mu, cos_i, k
 
 
 # Inlined into each caller: called per sample, a separate function would take and drop a
@@ -73,10 +87,12 @@ def refract(d, N, inside, eta):
 # the callers also pass borrowed views (borrow.py) so the inlined copy takes none either.
 @njit(cache=True, error_model="numpy", nogil=True, inline="always")
 def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                 stack, rec, rec_lights, record, aux, want_aux, k0=-2, t0=0.0):
+                 stack, rec, rec_lights, record, aux, want_aux, hit0, light0, m0):
     """Trace the ray origin + t·direction (unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
     the unclamped color, the number of rays cast (primary, shadow, secondary), and how many
-    rows of rec and rec_lights were written. k0 > -2: the ray's nearest hit (k0, t0) is known."""
+    rows of rec and rec_lights were written. m0 >= 0: the ray is sample m0 of a row whose
+    primary hits, their interaction records and their lights' L the row pass has computed
+    already (hit0 and light0, see primary.py); m0 = -1: the one-ray path computes them here."""
     o = (origin[0], origin[1], origin[2])
     d = (direction[0], direction[1], direction[2])
     if want_aux:
@@ -96,8 +112,9 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             d = get3(stack, top, S_D)
             w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
             parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
-        if rays == 0 and k0 > -2:
-            k, t = k0, t0
+        first = rays == 0 and m0 >= 0
+        if first:
+            k, t = int(hit0[H_K, m0]), hit0[H_T, m0]
         else:
             k, t = nearest_hit(spheres, nodes, o, d, method, precision)
         rays += 1
@@ -126,7 +143,11 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             kind = -1
             continue
 
-        Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
+        if first:
+            Q, N0, Nn = col3(hit0, H_Q, m0), col3(hit0, H_N0, m0), col3(hit0, H_N, m0)
+            inside = hit0[H_INSIDE, m0] > 0
+        else:
+            Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
         r = spheres[k, RADIUS]
         C = get3(spheres, k, CX)
         O = get3(spheres, k, OR)
@@ -160,8 +181,12 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             elif inside and light_outside and not record:    # hidden by Q's own sphere (below): adds 0
                 rays += 1
             else:
-                L, dist = normalize(sub(P, Q))
-                NdotL = dot(Nn, L)
+                if first:
+                    L = (light0[i, G_L, m0], light0[i, G_L + 1, m0], light0[i, G_L + 2, m0])
+                    dist, NdotL = light0[i, G_DIST, m0], light0[i, G_NDOTL, m0]
+                else:
+                    L, dist = normalize(sub(P, Q))
+                    NdotL = dot(Nn, L)
                 if dist == 0:
                     status = LIGHT_AT_Q
                 elif NdotL <= 0:
