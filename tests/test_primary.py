@@ -35,7 +35,7 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
     dx, dy, dz, best_k, best_t = np.empty(n), np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty(n)
     hit0, light0 = np.empty((HIT_W, n)), np.empty((len(lights), LIGHT0_W, n))
     row_directions(E, xs, y, dx, dy, dz)
-    row_hits(E, y, spheres, dx, dy, dz, best_k, best_t)
+    row_hits(E, xs, y, spheres, dx, dy, dz, best_k, best_t)
     row_interactions(E, spheres, dx, dy, dz, best_k, best_t, hit0)
     row_lights(lights, hit0, light0)
     hits = 0
@@ -65,6 +65,11 @@ def test_random_rows_match_the_one_ray_path(seed):
     E = (rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(20, 120))
     rows = [((rng.uniform(-40, 40), rng.uniform(-40, 40), rng.uniform(-80, 10)), rng.uniform(0.5, 15))
             for _ in range(12)]
+    rows += [((rng.uniform(-40, 40), rng.uniform(-40, 40), E[2] + rng.uniform(-3, 3)), 2.0),   # across
+             ((rng.uniform(-40, 40), rng.uniform(-40, 40), E[2] + 20), 5.0)]                    # the eye plane, behind
+    if seed % 2:                                                  # the eye on the other side of the canvas
+        E = (E[0], E[1], -E[2])
+        rows = [((x, y, -z), r) for (x, y, z), r in rows]
     rows.append(((0.0, -1e4 - 20, -30.0), 1e4))                  # a ground sphere
     rows.append(((0.0, 0.0, -1e7), 3.0))                          # small and far away
     rows.append(rows[3])                                          # a tie: the lower index wins

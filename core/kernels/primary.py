@@ -14,6 +14,7 @@ A call costs a few ns a row (the caller passes borrowed views: no reference coun
 """
 import math
 
+import numpy as np
 from numba import njit
 
 from .hit import interaction
@@ -42,27 +43,56 @@ def row_directions(E, xs, y, dx, dy, dz):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_hits(E, y, spheres, dx, dy, dz, best_k, best_t):
-    """best_k, best_t[m]: the nearest hit of the ray E + t·d[m] (-1, inf on a miss), lowest k on a tie."""
-    for m in range(dx.shape[0]):
+def row_hits(E, xs, y, spheres, dx, dy, dz, best_k, best_t):
+    """best_k, best_t[m]: the nearest hit of the ray E + t·d[m] (-1, inf on a miss), lowest k on
+    a tie. xs[m], ascending: the canvas x of sample m, at canvas height y."""
+    n = dx.shape[0]
+    for m in range(n):
         best_k[m], best_t[m] = -1, math.inf
     # the plane through E that holds the row's rays: spanned by x and (0, y - Ey, -Ez)
     nrm_y, nrm_z = E[2], y - E[1]
     nrm = math.sqrt(nrm_y * nrm_y + nrm_z * nrm_z)
+    spacing = (xs[-1] - xs[0]) / max(n - 1, 1)
     for k in range(spheres.shape[0]):
         r = spheres[k, RADIUS]
-        fx, fy, fz = E[0] - spheres[k, CX], E[1] - spheres[k, CY], E[2] - spheres[k, CZ]
+        C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
+        fx, fy, fz = E[0] - C[0], E[1] - C[1], E[2] - C[2]
         ff = fx * fx + fy * fy + fz * fz
         if abs(fy * nrm_y + fz * nrm_z) > (r + PLANE_PAD * (r + math.sqrt(ff))) * nrm:
             continue                                  # the row's plane passes clear of sphere k
-        hits_from_eye(fx, fy, fz, r, ff - r * r, k, dx, dy, dz, best_k, best_t)
+        m0, m1 = 0, n
+        x_lo, x_hi = canvas_x_range(E, C, r)
+        if x_lo <= x_hi:                              # only the samples whose x can see sphere k
+            pad = 2 * spacing + PLANE_PAD * (abs(x_lo) + abs(x_hi) + abs(xs[0]) + abs(xs[-1]))
+            m0, m1 = np.searchsorted(xs, x_lo - pad), np.searchsorted(xs, x_hi + pad)
+        hits_from_eye(fx, fy, fz, r, ff - r * r, k, dx, dy, dz, best_k, best_t, m0, m1)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def canvas_x_range(E, C, r):
+    """(lo, hi): the canvas x of the rays from E through sphere (C, r), from its box; (1, 0) when
+    the box reaches the plane z = Ez (no central projection onto the canvas then). A box point
+    (X, Z) is seen at canvas x = Ex + (X - Ex)·Ez/(Ez - Z), monotone in X and in Z: the corners bound it."""
+    if E[2] > 0:
+        z_near, z_far, gap = C[2] + r, C[2] - r, E[2] - (C[2] + r)
+    else:
+        z_near, z_far, gap = C[2] - r, C[2] + r, (C[2] - r) - E[2]
+    if not gap > PLANE_PAD * (abs(E[2]) + abs(C[2]) + r):   # also E on the canvas plane: no projection
+        return 1.0, 0.0
+    lo, hi = math.inf, -math.inf
+    for X in (C[0] - r, C[0] + r):
+        for Z in (z_near, z_far):
+            x = E[0] + (X - E[0]) * E[2] / (E[2] - Z)
+            lo, hi = min(lo, x), max(hi, x)
+    return lo, hi
 
 
 # A function of its own, called once per sphere and row: LLVM vectorizes the loop only so.
 @njit(cache=True, error_model="numpy", nogil=True)
-def hits_from_eye(fx, fy, fz, r, c, k, dx, dy, dz, best_k, best_t):
-    """Sphere k (f = E - C, c = f·f - r²) against each ray E + t·d[m]: where it is hit nearer than best_t[m]."""
-    for m in range(dx.shape[0]):
+def hits_from_eye(fx, fy, fz, r, c, k, dx, dy, dz, best_k, best_t, m0, m1):
+    """Sphere k (f = E - C, c = f·f - r²) against the rays E + t·d[m], m0 <= m < m1: where it is
+    hit nearer than best_t[m]."""
+    for m in range(m0, m1):
         b = fx * dx[m] + fy * dy[m] + fz * dz[m]
         lx, ly, lz = fx - b * dx[m], fy - b * dy[m], fz - b * dz[m]
         disc = r * r - (lx * lx + ly * ly + lz * lz)

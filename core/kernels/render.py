@@ -77,7 +77,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
         y = s / 2 - (j + (q + 0.5) / aa) * s / density
         if rowwise:
             row_directions(E, xs, y, dx, dy, dz)
-            row_hits(E, y, spheres, dx, dy, dz, best_k, best_t)
+            row_hits(E, xs, y, spheres, dx, dy, dz, best_k, best_t)
             row_interactions(E, spheres, dx, dy, dz, best_k, best_t, hit0)
             row_lights(lights, hit0, light0)
         for m in range(n):
