@@ -2,7 +2,8 @@
 heuristic, top down, nodes written in depth-first order with their skip links.
 
 Below BVH_MIN_SPHERES the kernels loop over all spheres instead (an empty node array):
-docs/performance.md gives the measured crossover.
+docs/performance.md gives the measured crossover. Primary rays never walk it: the row pass
+(core/kernels/primary.py) culls by the row's plane instead; the tree serves the rest.
 """
 from functools import lru_cache
 
@@ -10,7 +11,7 @@ import numpy as np
 
 from .kernels.bvh import COUNT, ITEMS, MAX_LEAF, NODE_W, PAD_REL, SKIP
 
-BVH_MIN_SPHERES = 8
+BVH_MIN_SPHERES = 24     # even with the loop at 20 spheres, faster from 24 on (one thread)
 TRAVERSAL_COST = 4.0     # a box test, in units of a sphere test (measured: larger leaves pay)
 
 
