@@ -1,15 +1,18 @@
-"""The row pass for primary rays (core/kernels/primary.py) gives, bit for bit, the directions,
-nearest hits, interaction records and lights' L of the one-ray path, including where its
-plane cull is closest to wrong."""
+"""The row pass (core/kernels/primary.py) gives, bit for bit, what the one-ray path computes:
+the primary rays' directions, nearest hits, interaction records and lights' L, and the whole
+sample traced from there, including where its culls are closest to wrong."""
 import math
 
 import numpy as np
 import pytest
+from numba import njit
 
 from core.kernels.hit import interaction, nearest_hit
-from core.kernels.layout import (CX, CY, CZ, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q,
-                                 H_T, HIT_W, LIGHT0_W, LIGHT_W, PX, RADIUS, ROBUST, SPHERE_W)
-from core.kernels.primary import row_directions, row_hits, row_interactions, row_lights
+from core.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0,
+                                 H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR,
+                                 PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
+from core.kernels.primary import row_pass
+from core.kernels.trace import trace_sample
 from core.kernels.vec import dot, normalize
 
 NO_BVH = np.zeros((0, 12))
@@ -19,44 +22,79 @@ def row_xs(s, density, aa):
     return np.array([-s / 2 + (i + (p + 0.5) / aa) * s / density for i in range(density) for p in range(aa)])
 
 
-def spheres_array(rows):
+def spheres_array(rows, rng=None):
+    """Geometry from rows; with rng, random finishes, a third glass, a third mirrors."""
     spheres = np.zeros((len(rows), SPHERE_W))
     for k, (C, r) in enumerate(rows):
         spheres[k, CX:CZ + 1], spheres[k, RADIUS] = C, r
+        spheres[k, OR:OR + 3], spheres[k, KA], spheres[k, KD], spheres[k, KS], spheres[k, N] = 0.7, 0.1, 0.6, 0.5, 40
+        spheres[k, ETA] = 1.0
+        if rng is not None:
+            kind = rng.integers(3)
+            spheres[k, KT], spheres[k, ETA] = (0.8, rng.uniform(1.1, 2.4)) if kind == 1 else (0.0, 1.0)
+            spheres[k, KR] = 0.6 if kind == 2 else 0.0
     return spheres
 
 
-def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0),)):
+def lights_array(points):
+    lights = np.zeros((len(points), LIGHT_W))
+    lights[:, PX:PX + 3] = points
+    lights[:, PX + 3:] = 1.0
+    return lights
+
+
+@njit
+def both_paths(E, xs, y, spheres, lights, max_level, bailout, colors):
+    """Each sample of the row traced from the row pass (colors[0]) and by the one-ray path (colors[1])."""
+    n = xs.shape[0]
+    org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
+    hits, lits = np.empty((2, HIT_W, n)), np.empty((2, lights.shape[0], LIGHT0_W, n))
+    child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
+    row_pass(E, xs, y, spheres, lights, max_level, bailout, True, org, dirs, hits, lits, child, best_k, best_t)
+    stack, rec, rec_lights, aux = np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)), np.empty((1, LREC_W)), np.empty((1, 3))
+    Ia, bg = np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3])
+    for m in range(n):
+        for path in range(2):
+            m0, j1 = (m, child[m]) if path == 0 else (-1, -1)
+            d = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m])
+            r, g, b, rays, _, _ = trace_sample(E, d, spheres, NO_BVH, lights, Ia, bg, max_level, bailout, 0, 0,
+                                               stack, rec, rec_lights, False, aux, False, hits, lits, m0, j1)
+            colors[path, m, 0], colors[path, m, 1], colors[path, m, 2], colors[path, m, 3] = r, g, b, rays
+    return child
+
+
+
+def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0),), max_level=5):
     E = np.asarray(E, dtype=float)
-    lights = np.zeros((len(light_points), LIGHT_W))
-    lights[:, PX:PX + 3] = light_points
+    lights = lights_array(light_points)
     xs = row_xs(s, density, aa)
     n = len(xs)
-    dx, dy, dz, best_k, best_t = np.empty(n), np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty(n)
-    hit0, light0 = np.empty((HIT_W, n)), np.empty((len(lights), LIGHT0_W, n))
-    row_directions(E, xs, y, dx, dy, dz)
-    row_hits(E, xs, y, spheres, dx, dy, dz, best_k, best_t)
-    row_interactions(E, spheres, dx, dy, dz, best_k, best_t, hit0)
-    row_lights(lights, hit0, light0)
-    hits = 0
+    org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
+    hits, lits = np.empty((2, HIT_W, n)), np.empty((2, len(lights), LIGHT0_W, n))
+    child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
+    row_pass(E, xs, y, spheres, lights, max_level, 1 / 255, False, org, dirs, hits, lits, child, best_k, best_t)
+    hit_count = 0
     for m in range(n):
         o = (E[0], E[1], E[2])
         d, _ = normalize((xs[m] - E[0], y - E[1], -E[2]))
-        assert (dx[m], dy[m], dz[m]) == d
+        assert tuple(dirs[0, :, m]) == d
         k, t = nearest_hit(spheres, NO_BVH, o, d, ROBUST, FLOAT64)
-        assert (best_k[m], best_t[m]) == (k, t), f"sample {m}"
+        assert (hits[0, H_K, m], hits[0, H_T, m]) == (k, t), f"sample {m}"
         if k < 0:
             continue
-        hits += 1
-        Q, N0, N, inside = interaction(spheres, k, o, d, t)
-        assert (hit0[H_K, m], hit0[H_T, m], hit0[H_INSIDE, m]) == (k, t, inside)
-        for row, v in ((H_Q, Q), (H_N0, N0), (H_N, N)):
-            assert tuple(hit0[row:row + 3, m]) == v
+        hit_count += 1
+        Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
+        assert hits[0, H_INSIDE, m] == inside
+        for row, v in ((H_Q, Q), (H_N0, N0), (H_N, Nn)):
+            assert tuple(hits[0, row:row + 3, m]) == v
         for i, P in enumerate(light_points):
             L, dist = normalize((P[0] - Q[0], P[1] - Q[1], P[2] - Q[2]))
-            assert tuple(light0[i, G_L:G_L + 3, m]) == L
-            assert (light0[i, G_DIST, m], light0[i, G_NDOTL, m]) == (dist, dot(N, L))
-    return hits
+            assert tuple(lits[0, i, G_L:G_L + 3, m]) == L
+            assert (lits[0, i, G_DIST, m], lits[0, i, G_NDOTL, m]) == (dist, dot(Nn, L))
+    colors = np.empty((2, n, 4))
+    child = both_paths(E, xs, y, spheres, lights, max_level, 1 / 255, colors)
+    np.testing.assert_array_equal(colors[0], colors[1])       # bit for bit, and the same rays cast
+    return hit_count, int((child >= 0).sum())
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -73,11 +111,11 @@ def test_random_rows_match_the_one_ray_path(seed):
     rows.append(((0.0, -1e4 - 20, -30.0), 1e4))                  # a ground sphere
     rows.append(((0.0, 0.0, -1e7), 3.0))                          # small and far away
     rows.append(rows[3])                                          # a tie: the lower index wins
-    spheres = spheres_array(rows)
+    spheres = spheres_array(rows, rng)
     lights = [tuple(rng.uniform(-150, 150, 3)) for _ in range(2)] + [rows[0][0], (1e150, 0.0, 0.0)]
     # (one at a centre; one so far that normalize() takes its guarded form)
-    hits = sum(check_row(E, 60.0, 40, 2, y, spheres, lights) for y in np.linspace(-29, 29, 15))
-    assert hits > 0
+    counts = [check_row(E, 60.0, 40, 2, y, spheres, lights) for y in np.linspace(-29, 29, 15)]
+    assert sum(h for h, _ in counts) > 0 and sum(c for _, c in counts) > 0
 
 
 @pytest.mark.parametrize("side", [1 - 1e-9, 1.0, 1 + 1e-9])
@@ -89,7 +127,7 @@ def test_sphere_touching_the_rows_plane(side):
     d, _ = normalize((row_xs(s, density, 1)[120] - E[0], y - E[1], -E[2]))
     r = 4.0
     C = E + 90.0 * np.array(d) + normal * r * side
-    hits = check_row(E, s, density, 1, y, spheres_array([(tuple(C), r)]))
+    hits, _ = check_row(E, s, density, 1, y, spheres_array([(tuple(C), r)]))
     assert (hits > 0) == (side < 1)
 
 

@@ -1,13 +1,19 @@
-"""A row's primary rays, all at once: their directions, their nearest hits, the interaction
-records of those hits, and each light's L there.
+"""A row's primary rays, all at once, and the rays they spawn first: their directions, their
+nearest hits, the interaction records of those hits, and each light's L there.
 
-The loops over a row's samples have no branches, so LLVM turns them into SIMD code: several
+The loops over a row's rays have no branches, so LLVM turns them into SIMD code: several
 square roots and divisions in flight instead of one after another (a lane that has nothing to
 compute computes anyway, and its result is not read). Every primary ray starts at the eye, so
-per sphere f = E - C and c = f·f - r² are the same for the whole row. The arithmetic is that of
-normalize(), roots_robust() and interaction(), operation for operation, so that trace_sample()
-goes on from exactly what it would have computed itself, and the inspector (which runs the
-one-ray path) shows the renderer's numbers; tests/test_primary.py holds them to it.
+per sphere f = E - C and c = f·f - r² are the same for the whole row, and a sphere is tested
+only against the rays whose plane and canvas x can meet it. The arithmetic is that of
+normalize(), roots_robust(), interaction(), refract() and offset_origin(), operation for
+operation, so that trace_sample() goes on from exactly what it would have computed itself, and
+the inspector (which runs the one-ray path) shows the renderer's numbers; tests/test_primary.py
+holds them to it.
+
+Arrays: a ray set is org, dirs (3, n): origins and unit directions, one row per coordinate
+(structure of arrays, so that loads and stores are SIMD). hit (HIT_W, n) and lit (lights,
+LIGHT0_W, n) hold the hits' records (layout.py).
 
 These functions are not inlined: inlined into the row loop, LLVM leaves their loops scalar.
 A call costs a few ns a row (the caller passes borrowed views: no reference counts).
@@ -17,9 +23,31 @@ import math
 import numpy as np
 from numba import njit
 
-from .hit import interaction
-from .layout import CX, CY, CZ, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, PX, PY, PZ, RADIUS
-from .vec import dot, normalize
+from .hit import interaction, offset_origin
+from .layout import (CX, CY, CZ, ETA, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q,
+                     H_T, KR, KT, PX, PY, PZ, RADIUS, TRACED)
+from .trace import child_verdict, refract
+from .vec import dot, normalize, scale, sub
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs, hits, lits, child, best_k, best_t):
+    """Generation 0 (the primary rays through canvas x = xs[m], height y) into org[0], dirs[0],
+    hits[0], lits[0]; with `children`, generation 1 (each primary hit's next ray, see
+    row_children) into org[1], ..., lits[1] at column child[m] (-1: none)."""
+    n = xs.shape[0]
+    row_directions(E, xs, y, org[0], dirs[0])
+    row_hits(E, xs, y, spheres, dirs[0], best_k, best_t)
+    row_interactions(spheres, org[0], dirs[0], n, best_k, best_t, hits[0])
+    row_lights(lights, hits[0], n, lits[0])
+    if not children:
+        for m in range(n):
+            child[m] = -1
+        return
+    spawned = row_children(spheres, max_level, bailout, dirs[0], hits[0], child, org[1], dirs[1])
+    hits_from_points(spheres, org[1], dirs[1], spawned, best_k, best_t)
+    row_interactions(spheres, org[1], dirs[1], spawned, best_k, best_t, hits[1])
+    row_lights(lights, hits[1], spawned, lits[1])
+
 
 # A sphere farther than this share of (r + |C - E|) beyond the plane of a row's rays is hit
 # by none of them: far more than the rounding of the directions, so the cull is exact.
@@ -27,26 +55,42 @@ PLANE_PAD = 1e-6
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_directions(E, xs, y, dx, dy, dz):
-    """dx, dy, dz[m] = normalize((xs[m], y, 0) - E)."""
+def row_directions(E, xs, y, org, dirs):
+    """org[:, m] = E, dirs[:, m] = normalize((xs[m], y, 0) - E)."""
     ay, az = y - E[1], -E[2]
     for m in range(xs.shape[0]):
         ax = xs[m] - E[0]
         la = math.sqrt(ax * ax + ay * ay + az * az)
         inv = 1.0 / la
-        dx[m], dy[m], dz[m] = ax * inv, ay * inv, az * inv
+        dirs[0, m], dirs[1, m], dirs[2, m] = ax * inv, ay * inv, az * inv
+        org[0, m], org[1, m], org[2, m] = E[0], E[1], E[2]
     for m in range(xs.shape[0]):                     # normalize()'s guarded form where the direct one is not
         ax = xs[m] - E[0]
         a2 = ax * ax + ay * ay + az * az
         if not 1e-290 < a2 < 1e290:
-            (dx[m], dy[m], dz[m]), _ = normalize((ax, ay, az))
+            (dirs[0, m], dirs[1, m], dirs[2, m]), _ = normalize((ax, ay, az))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def nearer(fx, fy, fz, c, r, dx, dy, dz, best_t):
+    """(hit, t): roots_robust() for f = o - C, c = f·f - r², unit d, and whether its nearest
+    positive root is below best_t, without branches."""
+    b = fx * dx + fy * dy + fz * dz
+    lx, ly, lz = fx - b * dx, fy - b * dy, fz - b * dz
+    disc = r * r - (lx * lx + ly * ly + lz * lz)
+    root = math.sqrt(disc)                            # nan on a miss; the lane is masked below
+    q = -(b + root) if b >= 0 else -(b - root)
+    t0 = c / q
+    lo, hi = (t0, q) if t0 <= q else (q, t0)
+    t = lo if lo > 0 else hi
+    return (not (c > 0 and b > 0)) and disc >= 0 and q != 0 and t0 == t0 and 0 < t < best_t, t
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_hits(E, xs, y, spheres, dx, dy, dz, best_k, best_t):
-    """best_k, best_t[m]: the nearest hit of the ray E + t·d[m] (-1, inf on a miss), lowest k on
-    a tie. xs[m], ascending: the canvas x of sample m, at canvas height y."""
-    n = dx.shape[0]
+def row_hits(E, xs, y, spheres, dirs, best_k, best_t):
+    """best_k, best_t[m]: the nearest hit of the ray E + t·dirs[:, m] (-1, inf on a miss), lowest
+    k on a tie. xs[m], ascending: the canvas x of sample m, at canvas height y."""
+    n = dirs.shape[1]
     for m in range(n):
         best_k[m], best_t[m] = -1, math.inf
     # the plane through E that holds the row's rays: spanned by x and (0, y - Ey, -Ez)
@@ -65,7 +109,7 @@ def row_hits(E, xs, y, spheres, dx, dy, dz, best_k, best_t):
         if x_lo <= x_hi:                              # only the samples whose x can see sphere k
             pad = 2 * spacing + PLANE_PAD * (abs(x_lo) + abs(x_hi) + abs(xs[0]) + abs(xs[-1]))
             m0, m1 = np.searchsorted(xs, x_lo - pad), np.searchsorted(xs, x_hi + pad)
-        hits_from_eye(fx, fy, fz, r, ff - r * r, k, dx, dy, dz, best_k, best_t, m0, m1)
+        hits_from_eye(fx, fy, fz, r, ff - r * r, k, dirs, best_k, best_t, m0, m1)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -89,82 +133,124 @@ def canvas_x_range(E, C, r):
 
 # A function of its own, called once per sphere and row: LLVM vectorizes the loop only so.
 @njit(cache=True, error_model="numpy", nogil=True)
-def hits_from_eye(fx, fy, fz, r, c, k, dx, dy, dz, best_k, best_t, m0, m1):
-    """Sphere k (f = E - C, c = f·f - r²) against the rays E + t·d[m], m0 <= m < m1: where it is
-    hit nearer than best_t[m]."""
+def hits_from_eye(fx, fy, fz, r, c, k, dirs, best_k, best_t, m0, m1):
+    """Sphere k (f = E - C, c = f·f - r²) against the rays E + t·dirs[:, m], m0 <= m < m1."""
     for m in range(m0, m1):
-        b = fx * dx[m] + fy * dy[m] + fz * dz[m]
-        lx, ly, lz = fx - b * dx[m], fy - b * dy[m], fz - b * dz[m]
-        disc = r * r - (lx * lx + ly * ly + lz * lz)
-        root = math.sqrt(disc)                        # nan on a miss; the lane is masked below
-        q = -(b + root) if b >= 0 else -(b - root)
-        t0 = c / q
-        lo, hi = (t0, q) if t0 <= q else (q, t0)
-        t = lo if lo > 0 else hi
-        hit = (not (c > 0 and b > 0)) and disc >= 0 and q != 0 and t0 == t0 and 0 < t < best_t[m]
+        hit, t = nearer(fx, fy, fz, c, r, dirs[0, m], dirs[1, m], dirs[2, m], best_t[m])
         best_t[m] = t if hit else best_t[m]
         best_k[m] = k if hit else best_k[m]
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_interactions(E, spheres, dx, dy, dz, best_k, best_t, hit0):
-    """hit0[:, m]: k, t, Q, N0, N and inside of sample m's hit, as interaction() gives them."""
-    for m in range(dx.shape[0]):                     # each hit's sphere (a miss: sphere 0, unread)
-        k = max(best_k[m], 0)
-        hit0[H_K, m], hit0[H_T, m] = best_k[m], best_t[m]
-        hit0[H_Q, m], hit0[H_Q + 1, m], hit0[H_Q + 2, m] = spheres[k, CX], spheres[k, CY], spheres[k, CZ]
-        hit0[H_INSIDE, m] = spheres[k, RADIUS]
-    interactions_from_eye(E, dx, dy, dz, hit0)
-    for m in range(dx.shape[0]):                     # where normalize() takes its guarded form
-        k = best_k[m]
-        if k >= 0:
-            t = best_t[m]
-            a = ((E[0] + dx[m] * t) - spheres[k, CX], (E[1] + dy[m] * t) - spheres[k, CY],
-                 (E[2] + dz[m] * t) - spheres[k, CZ])
-            if not 1e-290 < dot(a, a) < 1e290:
-                Q, N0, N, inside = interaction(spheres, k, (E[0], E[1], E[2]), (dx[m], dy[m], dz[m]), t)
-                for c in range(3):
-                    hit0[H_Q + c, m], hit0[H_N0 + c, m], hit0[H_N + c, m] = Q[c], N0[c], N[c]
-                hit0[H_INSIDE, m] = inside
+def hits_from_points(spheres, org, dirs, count, best_k, best_t):
+    """best_k, best_t[j], j < count: the nearest hit of the ray org[:, j] + t·dirs[:, j], as nearest_hit()
+    finds it over all spheres."""
+    for j in range(count):
+        best_k[j], best_t[j] = -1, math.inf
+    for k in range(spheres.shape[0]):
+        hits_along(spheres[k, CX], spheres[k, CY], spheres[k, CZ], spheres[k, RADIUS], k, org, dirs, count,
+                   best_k, best_t)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def interactions_from_eye(E, dx, dy, dz, hit0):
-    """interaction()'s arithmetic on each sample, its sphere's C and r taken from the Q and
-    inside rows of hit0 (where row_interactions put them) and replaced by the results."""
-    for m in range(dx.shape[0]):
-        cx, cy, cz, r, t = hit0[H_Q, m], hit0[H_Q + 1, m], hit0[H_Q + 2, m], hit0[H_INSIDE, m], hit0[H_T, m]
-        ax, ay, az = (E[0] + dx[m] * t) - cx, (E[1] + dy[m] * t) - cy, (E[2] + dz[m] * t) - cz
+def hits_along(cx, cy, cz, r, k, org, dirs, count, best_k, best_t):
+    for j in range(count):
+        fx, fy, fz = org[0, j] - cx, org[1, j] - cy, org[2, j] - cz
+        c = (fx * fx + fy * fy + fz * fz) - r * r
+        hit, t = nearer(fx, fy, fz, c, r, dirs[0, j], dirs[1, j], dirs[2, j], best_t[j])
+        best_t[j] = t if hit else best_t[j]
+        best_k[j] = k if hit else best_k[j]
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_interactions(spheres, org, dirs, count, best_k, best_t, hit):
+    """hit[:, j], j < count: k, t, Q, N0, N and inside of ray j's hit, as interaction() gives them."""
+    for j in range(count):                           # each hit's sphere (a miss: sphere 0, unread)
+        k = max(best_k[j], 0)
+        hit[H_K, j], hit[H_T, j] = best_k[j], best_t[j]
+        hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j] = spheres[k, CX], spheres[k, CY], spheres[k, CZ]
+        hit[H_INSIDE, j] = spheres[k, RADIUS]
+    interactions_along(org, dirs, count, hit)
+    for j in range(count):                           # where normalize() takes its guarded form
+        k = best_k[j]
+        if k >= 0:
+            t = best_t[j]
+            o, d = (org[0, j], org[1, j], org[2, j]), (dirs[0, j], dirs[1, j], dirs[2, j])
+            a = ((o[0] + d[0] * t) - spheres[k, CX], (o[1] + d[1] * t) - spheres[k, CY],
+                 (o[2] + d[2] * t) - spheres[k, CZ])
+            if not 1e-290 < dot(a, a) < 1e290:
+                Q, N0, N, inside = interaction(spheres, k, o, d, t)
+                for c in range(3):
+                    hit[H_Q + c, j], hit[H_N0 + c, j], hit[H_N + c, j] = Q[c], N0[c], N[c]
+                hit[H_INSIDE, j] = inside
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def interactions_along(org, dirs, count, hit):
+    """interaction()'s arithmetic on each ray, its sphere's C and r taken from the Q and inside
+    rows of hit (where row_interactions put them) and replaced by the results."""
+    for j in range(count):
+        cx, cy, cz, r, t = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j], hit[H_INSIDE, j], hit[H_T, j]
+        dx, dy, dz = dirs[0, j], dirs[1, j], dirs[2, j]
+        ax, ay, az = (org[0, j] + dx * t) - cx, (org[1, j] + dy * t) - cy, (org[2, j] + dz * t) - cz
         inv = 1.0 / math.sqrt(ax * ax + ay * ay + az * az)
         n0x, n0y, n0z = ax * inv, ay * inv, az * inv
-        inside = dx[m] * n0x + dy[m] * n0y + dz[m] * n0z >= 0
+        inside = dx * n0x + dy * n0y + dz * n0z >= 0
         s = -1.0 if inside else 1.0
-        hit0[H_INSIDE, m] = 1.0 if inside else 0.0
-        hit0[H_Q, m], hit0[H_Q + 1, m], hit0[H_Q + 2, m] = cx + n0x * r, cy + n0y * r, cz + n0z * r
-        hit0[H_N0, m], hit0[H_N0 + 1, m], hit0[H_N0 + 2, m] = n0x, n0y, n0z
-        hit0[H_N, m], hit0[H_N + 1, m], hit0[H_N + 2, m] = n0x * s, n0y * s, n0z * s
+        hit[H_INSIDE, j] = 1.0 if inside else 0.0
+        hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j] = cx + n0x * r, cy + n0y * r, cz + n0z * r
+        hit[H_N0, j], hit[H_N0 + 1, j], hit[H_N0 + 2, j] = n0x, n0y, n0z
+        hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j] = n0x * s, n0y * s, n0z * s
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_lights(lights, hit0, light0):
-    """light0[i, :, m]: L, |P - Q| and N·L of light i at sample m's hit."""
+def row_lights(lights, hit, count, lit):
+    """lit[i, :, j], j < count: L, |P - Q| and N·L of light i at ray j's hit."""
     for i in range(lights.shape[0]):
         px, py, pz = lights[i, PX], lights[i, PY], lights[i, PZ]
-        for m in range(hit0.shape[1]):
-            ax, ay, az = px - hit0[H_Q, m], py - hit0[H_Q + 1, m], pz - hit0[H_Q + 2, m]
+        for j in range(count):
+            ax, ay, az = px - hit[H_Q, j], py - hit[H_Q + 1, j], pz - hit[H_Q + 2, j]
             la = math.sqrt(ax * ax + ay * ay + az * az)
             inv = 1.0 / la
             lx, ly, lz = ax * inv, ay * inv, az * inv
-            light0[i, G_L, m], light0[i, G_L + 1, m], light0[i, G_L + 2, m] = lx, ly, lz
-            light0[i, G_DIST, m] = la
-            light0[i, G_NDOTL, m] = hit0[H_N, m] * lx + hit0[H_N + 1, m] * ly + hit0[H_N + 2, m] * lz
-        for m in range(hit0.shape[1]):
-            if hit0[H_K, m] >= 0:
-                a = (px - hit0[H_Q, m], py - hit0[H_Q + 1, m], pz - hit0[H_Q + 2, m])
+            lit[i, G_L, j], lit[i, G_L + 1, j], lit[i, G_L + 2, j] = lx, ly, lz
+            lit[i, G_DIST, j] = la
+            lit[i, G_NDOTL, j] = hit[H_N, j] * lx + hit[H_N + 1, j] * ly + hit[H_N + 2, j] * lz
+        for j in range(count):
+            if hit[H_K, j] >= 0:
+                a = (px - hit[H_Q, j], py - hit[H_Q + 1, j], pz - hit[H_Q + 2, j])
                 if not 1e-290 < dot(a, a) < 1e290:
                     L, dist = normalize(a)
                     for c in range(3):
-                        light0[i, G_L + c, m] = L[c]
-                    light0[i, G_DIST, m] = dist
-                    light0[i, G_NDOTL, m] = (hit0[H_N, m] * L[0] + hit0[H_N + 1, m] * L[1]
-                                             + hit0[H_N + 2, m] * L[2])
+                        lit[i, G_L + c, j] = L[c]
+                    lit[i, G_DIST, j] = dist
+                    lit[i, G_NDOTL, j] = hit[H_N, j] * L[0] + hit[H_N + 1, j] * L[1] + hit[H_N + 2, j] * L[2]
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_children(spheres, max_level, bailout, dirs, hit, child, org1, dirs1):
+    """The ray that trace_sample() takes in hand after each primary hit: the transmitted one
+    (or the totally reflected one) where kt > 0 and it is traced, else the mirror ray where
+    kr > 0 and it is traced. child[m] = its column in org1, dirs1, or -1. Returns how many."""
+    count = 0
+    for m in range(dirs.shape[1]):
+        child[m] = -1
+        k = int(hit[H_K, m])
+        if k < 0:
+            continue
+        kt, kr, r = spheres[k, KT], spheres[k, KR], spheres[k, RADIUS]
+        d = (dirs[0, m], dirs[1, m], dirs[2, m])
+        Q = (hit[H_Q, m], hit[H_Q + 1, m], hit[H_Q + 2, m])
+        N = (hit[H_N, m], hit[H_N + 1, m], hit[H_N + 2, m])
+        if kt > 0 and child_verdict(kt, 2, max_level, bailout) == TRACED:
+            T, tir, _, _, _ = refract(d, N, hit[H_INSIDE, m] > 0, spheres[k, ETA])
+            o, d1 = offset_origin(Q, N, r, 1.0 if tir else -1.0, FLOAT64), T
+        elif kr > 0 and child_verdict(kr, 2, max_level, bailout) == TRACED:
+            o, d1 = offset_origin(Q, N, r, 1.0, FLOAT64), sub(d, scale(N, 2.0 * dot(d, N)))
+        else:
+            continue
+        child[m] = count
+        org1[0, count], org1[1, count], org1[2, count] = o
+        dirs1[0, count], dirs1[1, count], dirs1[2, count] = d1
+        count += 1
+    return count

@@ -7,7 +7,7 @@ from numba import njit, prange
 
 from .borrow import borrowed, keep_alive
 from .layout import A_LIGHTS, FLOAT64, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
-from .primary import row_directions, row_hits, row_interactions, row_lights
+from .primary import row_pass
 from .trace import trace_sample
 from .vec import normalize
 
@@ -59,13 +59,15 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
-    xs_, dx_, dy_, dz_, best_k_, best_t_ = (np.empty(n), np.empty(n), np.empty(n), np.empty(n),
-                                            np.empty(n, np.int64), np.empty(n))
-    xs, dx, dy, dz, best_k, best_t = (borrowed(xs_), borrowed(dx_), borrowed(dy_), borrowed(dz_),
-                                      borrowed(best_k_), borrowed(best_t_))
-    # one row of each per quantity (structure of arrays), so that the row pass's loads and stores are SIMD
-    hit0_, light0_ = np.empty((HIT_W, n)), np.empty((lights.shape[0], LIGHT0_W, n))
-    hit0, light0 = borrowed(hit0_), borrowed(light0_)
+    # the row pass's arrays (primary.py): the primary rays (generation 0) and the rays they
+    # spawn first (generation 1), one row per quantity (structure of arrays)
+    xs_, best_k_, best_t_, child_ = np.empty(n), np.empty(n, np.int64), np.empty(n), np.empty(n, np.int64)
+    org_, dirs_ = np.empty((2, 3, n)), np.empty((2, 3, n))
+    hits_, lits_ = np.empty((2, HIT_W, n)), np.empty((2, lights.shape[0], LIGHT0_W, n))
+    xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
+    org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
+    # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk)
+    children = rowwise and nodes.shape[0] == 0
     acc_ = np.zeros((count, 3))
     acc = borrowed(acc_)
     # primary_direction's arithmetic, with what does not change along the row taken out of the loop
@@ -76,18 +78,16 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     for q in range(aa):
         y = s / 2 - (j + (q + 0.5) / aa) * s / density
         if rowwise:
-            row_directions(E, xs, y, dx, dy, dz)
-            row_hits(E, xs, y, spheres, dx, dy, dz, best_k, best_t)
-            row_interactions(E, spheres, dx, dy, dz, best_k, best_t, hit0)
-            row_lights(lights, hit0, light0)
+            row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs, hits, lits,
+                     child, best_k, best_t)
         for m in range(n):
             if rowwise:
-                d, m0 = (dx[m], dy[m], dz[m]), m
+                d, m0, j1 = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m]), m, child[m]
             else:
-                (d, _), m0 = normalize((xs[m] - E[0], y - E[1], -E[2])), -1
+                (d, _), m0, j1 = normalize((xs[m] - E[0], y - E[1], -E[2])), -1, -1
             r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                              method, precision, stack, rec, rec_lights, False, aux, False,
-                                             hit0, light0, m0)
+                                             hits, lits, m0, j1)
             c = m // aa
             acc[c, 0] += clamp01(r)
             acc[c, 1] += clamp01(g)
@@ -100,7 +100,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
         for y in range(j, min(j + step, density)):
             for x in range(i, min(i + step, density)):
                 out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
-    keep_alive((stack_, rec_, rec_lights_, aux_, xs_, dx_, dy_, dz_, best_k_, best_t_, hit0_, light0_, acc_))
+    keep_alive((stack_, rec_, rec_lights_, aux_, xs_, best_k_, best_t_, child_, org_, dirs_, hits_, lits_, acc_))
     return rays
 
 
@@ -123,18 +123,18 @@ def terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
     stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
                                        np.empty((1, LREC_W)), np.empty((A_LIGHTS + lights.shape[0], 3)))
     stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
-    hit0_, light0_ = np.empty((HIT_W, 1)), np.empty((1, LIGHT0_W, 1))       # unused: no row pass
-    hit0, light0 = borrowed(hit0_), borrowed(light0_)
+    hits_, lits_ = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1))       # unused: no row pass
+    hits, lits = borrowed(hits_), borrowed(lits_)
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
     for i in range(density):
         d = primary_direction(E, s, density, i, j, 1, 0, 0)
         trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                     stack, rec, rec_lights, False, aux, True, hit0, light0, -1)
+                     stack, rec, rec_lights, False, aux, True, hits, lits, -1, -1)
         for a in range(aux.shape[0]):
             for c in range(3):
                 terms[j, i, a, c] = aux[a, c]
-    keep_alive((stack_, rec_, rec_lights_, aux_, hit0_, light0_))
+    keep_alive((stack_, rec_, rec_lights_, aux_, hits_, lits_))
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
@@ -154,7 +154,7 @@ def inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bai
     (r, g, b, rays, n_rec, n_rec_lights) as trace_sample does."""
     stack = np.empty((max_level + 2, STACK_W))
     aux = np.empty((1, 3))
-    hit0, light0 = np.empty((HIT_W, 1)), np.empty((1, LIGHT0_W, 1))       # unused: the one-ray path
+    hits, lits = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1))       # unused: the one-ray path
     d = primary_direction(E, s, density, i, j, aa, p, q)
     return trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                        stack, rec, rec_lights, True, aux, False, hit0, light0, -1)
+                        stack, rec, rec_lights, True, aux, False, hits, lits, -1, -1)

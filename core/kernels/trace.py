@@ -42,8 +42,8 @@ def get3(a, m, col):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def col3(a, row, m):
-    return (a[row, m], a[row + 1, m], a[row + 2, m])
+def col3(a, g, row, m):
+    return (a[g, row, m], a[g, row + 1, m], a[g, row + 2, m])
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -87,12 +87,13 @@ def refract(d, N, inside, eta):
 # the callers also pass borrowed views (borrow.py) so the inlined copy takes none either.
 @njit(cache=True, error_model="numpy", nogil=True, inline="always")
 def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                 stack, rec, rec_lights, record, aux, want_aux, hit0, light0, m0):
+                 stack, rec, rec_lights, record, aux, want_aux, hits, lits, m0, j1):
     """Trace the ray origin + t·direction (unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
     the unclamped color, the number of rays cast (primary, shadow, secondary), and how many
-    rows of rec and rec_lights were written. m0 >= 0: the ray is sample m0 of a row whose
-    primary hits, their interaction records and their lights' L the row pass has computed
-    already (hit0 and light0, see primary.py); m0 = -1: the one-ray path computes them here."""
+    rows of rec and rec_lights were written. m0 >= 0: the ray is sample m0 of a row for which
+    the row pass (primary.py) has found the primary hit, its interaction record and its lights'
+    L (hits[0, :, m0], lits[0, :, :, m0]), and, where j1 >= 0, the same for the ray taken next
+    (hits[1, :, j1], lits[1, :, :, j1]); m0 = -1: the one-ray path computes them all here."""
     o = (origin[0], origin[1], origin[2])
     d = (direction[0], direction[1], direction[2])
     if want_aux:
@@ -103,6 +104,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
     cr = cg = cb = 0.0
     rays = 0
     n_rec = n_lrec = 0
+    gen = 0                                                  # rays taken in hand so far
     while True:
         if kind < 0:                                         # nothing in hand: take the next waiting ray
             if top == 0:
@@ -112,9 +114,12 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             d = get3(stack, top, S_D)
             w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
             parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
-        first = rays == 0 and m0 >= 0
-        if first:
-            k, t = int(hit0[H_K, m0]), hit0[H_T, m0]
+        g, gen = gen, gen + 1
+        pre = -1                                             # its column in the row pass's arrays
+        if m0 >= 0 and g < 2:
+            pre = m0 if g == 0 else j1
+        if pre >= 0:
+            k, t = int(hits[g, H_K, pre]), hits[g, H_T, pre]
         else:
             k, t = nearest_hit(spheres, nodes, o, d, method, precision)
         rays += 1
@@ -143,9 +148,9 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             kind = -1
             continue
 
-        if first:
-            Q, N0, Nn = col3(hit0, H_Q, m0), col3(hit0, H_N0, m0), col3(hit0, H_N, m0)
-            inside = hit0[H_INSIDE, m0] > 0
+        if pre >= 0:
+            Q, N0, Nn = col3(hits, g, H_Q, pre), col3(hits, g, H_N0, pre), col3(hits, g, H_N, pre)
+            inside = hits[g, H_INSIDE, pre] > 0
         else:
             Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
         r = spheres[k, RADIUS]
@@ -181,9 +186,9 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             elif inside and light_outside and not record:    # hidden by Q's own sphere (below): adds 0
                 rays += 1
             else:
-                if first:
-                    L = (light0[i, G_L, m0], light0[i, G_L + 1, m0], light0[i, G_L + 2, m0])
-                    dist, NdotL = light0[i, G_DIST, m0], light0[i, G_NDOTL, m0]
+                if pre >= 0:
+                    L = (lits[g, i, G_L, pre], lits[g, i, G_L + 1, pre], lits[g, i, G_L + 2, pre])
+                    dist, NdotL = lits[g, i, G_DIST, pre], lits[g, i, G_NDOTL, pre]
                 else:
                     L, dist = normalize(sub(P, Q))
                     NdotL = dot(Nn, L)
