@@ -27,7 +27,7 @@ class RenderControl(QObject):
         self.worker.termsDone.connect(self._terms_done)
         self.worker.failed.connect(self.status.emit)
         self.worker.preparing.connect(lambda k, n, what: self.status.emit(
-            f"Preparing the renderer… step {k} of {n}: {what} (the first start compiles it, about 20 s)"))
+            f"Preparing the renderer… step {k} of {n}: {what} (the first start compiles it, about a minute)"))
         self.generation = 0
         self.shown_generation = 0
         self.is_ready = False
@@ -40,7 +40,7 @@ class RenderControl(QObject):
         document.sceneChanged.connect(self.request)
 
     def start(self):
-        self.status.emit("Preparing the renderer… (the first start compiles it, about 20 s)")
+        self.status.emit("Preparing the renderer… (the first start compiles it, about a minute)")
         self.worker.start()
 
     def stop(self):

@@ -62,6 +62,7 @@ def chart(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
     fig, axes = plt.subplots(2, len(scenes), figsize=(6.5 * len(scenes), 11), squeeze=False)
     groups = list(dict.fromkeys(r["group"] for r in rows))
@@ -84,6 +85,7 @@ def chart(rows, path):
                     color="black", lw=1, alpha=0.6, label="Pareto front", zorder=2)
             ax.set_xscale("log")
             ax.set_yscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())   # a span under a decade labels its minor ticks, overlapping
             ax.set_xlabel("kernel time, ms (median, after compilation)")
             ax.set_ylabel(ylabel + f"\n(0 drawn at {ERROR_FLOOR:g})", fontsize=8)
             ax.set_title(f"{scene}, {mine[0]['density']} x {mine[0]['density']}")

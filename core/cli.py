@@ -50,7 +50,7 @@ def check_writable(path):
 def say_if_compiling(kernel):
     from .kernel_cache import is_cached
     if not is_cached(kernel):
-        print("rayscope: compiling the render kernels (first run only, about 30 s)...", file=sys.stderr, flush=True)
+        print("rayscope: compiling the render kernels (first run only, about 40 s)...", file=sys.stderr, flush=True)
 
 
 def cmd_render(args):
