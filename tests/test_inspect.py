@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from core.inspect import inspect_pixel
+from core.kernels.render import ROW_CHUNK
 from core.reader import read_file
 from core.render import render
 
@@ -19,6 +20,18 @@ def walk(ray):
     yield ray
     for child in ray["children"]:
         yield from walk(child)
+
+
+def test_rows_wider_than_the_row_pass_chunk_match_too():
+    """A sub-row of more samples than ROW_CHUNK is traced a chunk at a time (the last one reaching
+    past the row): the pixels around the chunks' seam and the row's end match the inspector."""
+    density, aa = 401, 3          # 1203 samples a sub-row: chunks of 602, pixel 200 on the seam
+    assert ROW_CHUNK < density * aa <= 2 * ROW_CHUNK
+    scene = small("refraction", density)
+    image = render(scene, aa=aa).image
+    for j in (density // 2, density // 2 + 37):
+        for i in list(range(190, 210)) + list(range(density - 10, density)):
+            assert inspect_pixel(scene, i, j, aa=aa)["rgb8"] == image[j, i].tolist(), (i, j)
 
 
 @pytest.mark.parametrize("name", SCENES)

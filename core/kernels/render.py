@@ -11,6 +11,8 @@ from .primary import row_pass
 from .trace import trace_sample
 from .vec import normalize
 
+ROW_CHUNK = 1024          # samples the row pass takes at once, at most
+
 
 @njit(cache=True, error_model="numpy")
 def spread_stride(n):
@@ -60,39 +62,44 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
     # the row pass's arrays (primary.py): the primary rays (generation 0) and the rays they
-    # spawn first (generation 1), one row per quantity (structure of arrays)
-    xs_, best_k_, best_t_, child_ = np.empty(n), np.empty(n, np.int64), np.empty(n), np.empty(n, np.int64)
-    org_, dirs_ = np.empty((2, 3, n)), np.empty((2, 3, n))
-    hits_, lits_ = np.empty((2, HIT_W, n)), np.empty((2, lights.shape[0], LIGHT0_W, n))
+    # spawn first (generation 1), one row per quantity (structure of arrays), for a chunk of
+    # the row at a time: small at any density (and in the cache)
+    chunks = (n + ROW_CHUNK - 1) // ROW_CHUNK
+    w = (n + chunks - 1) // chunks                  # the chunk's width; the last one may reach past the row
+    xs_, best_k_, best_t_, child_ = np.empty(w), np.empty(w, np.int64), np.empty(w), np.empty(w, np.int64)
+    org_, dirs_ = np.empty((2, 3, w)), np.empty((2, 3, w))
+    hits_, lits_ = np.empty((2, HIT_W, w)), np.empty((2, lights.shape[0], LIGHT0_W, w))
     xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
     org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
     # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk)
     children = rowwise and nodes.shape[0] == 0
     acc_ = np.zeros((count, 3))
     acc = borrowed(acc_)
-    # primary_direction's arithmetic, with what does not change along the row taken out of the loop
-    for c in range(count):
-        for p in range(aa):
-            xs[c * aa + p] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
     rays = 0
     for q in range(aa):
         y = s / 2 - (j + (q + 0.5) / aa) * s / density
-        if rowwise:
-            row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs, hits, lits,
-                     child, best_k, best_t)
-        for m in range(n):
+        for start in range(0, n, w):
+            # primary_direction's arithmetic, with what does not change along the row taken out
+            # of the loop; past the row's end, rays just beyond the canvas (computed, not used)
+            for i in range(w):
+                c, p = (start + i) // aa, (start + i) % aa
+                xs[i] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
             if rowwise:
-                d, m0, j1 = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m]), m, child[m]
-            else:
-                (d, _), m0, j1 = normalize((xs[m] - E[0], y - E[1], -E[2])), -1, -1
-            r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
-                                             method, precision, stack, rec, rec_lights, False, aux, False,
-                                             hits, lits, m0, j1)
-            c = m // aa
-            acc[c, 0] += clamp01(r)
-            acc[c, 1] += clamp01(g)
-            acc[c, 2] += clamp01(b)
-            rays += nr
+                row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs, hits, lits,
+                         child, best_k, best_t)
+            for i in range(min(w, n - start)):
+                if rowwise:
+                    d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
+                else:
+                    (d, _), m0, j1 = normalize((xs[i] - E[0], y - E[1], -E[2])), -1, -1
+                r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
+                                                 method, precision, stack, rec, rec_lights, False, aux, False,
+                                                 hits, lits, m0, j1)
+                c = (start + i) // aa
+                acc[c, 0] += clamp01(r)
+                acc[c, 1] += clamp01(g)
+                acc[c, 2] += clamp01(b)
+                rays += nr
     samples = aa * aa
     for c in range(count):
         R, G, B = to_8bit(acc[c, 0] / samples), to_8bit(acc[c, 1] / samples), to_8bit(acc[c, 2] / samples)
