@@ -29,6 +29,11 @@ from .layout import (CX, CY, CZ, ETA, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H
 from .trace import child_verdict, refract
 from .vec import dot, normalize, scale, sub
 
+# A sphere farther than this share of (r + |C - E|) beyond the plane of a row's rays is hit
+# by none of them: far more than the rounding of the directions, so the cull is exact.
+PLANE_PAD = 1e-6
+
+
 @njit(cache=True, error_model="numpy", nogil=True)
 def row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs, hits, lits, child, best_k, best_t):
     """Generation 0 (the primary rays through canvas x = xs[m], height y) into org[0], dirs[0],
@@ -47,11 +52,6 @@ def row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs,
     hits_from_points(spheres, org[1], dirs[1], spawned, best_k, best_t)
     row_interactions(spheres, org[1], dirs[1], spawned, best_k, best_t, hits[1])
     row_lights(lights, hits[1], spawned, lits[1])
-
-
-# A sphere farther than this share of (r + |C - E|) beyond the plane of a row's rays is hit
-# by none of them: far more than the rounding of the directions, so the cull is exact.
-PLANE_PAD = 1e-6
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
