@@ -3,9 +3,10 @@ walked without a stack (each node stores where to go when its box is missed: a "
 
 nodes[i, :] in depth-first order: the box (padded), SKIP (the next node after i's subtree),
 COUNT (0: an inner node, whose first child is i + 1; else a leaf of COUNT spheres) and the
-leaf's sphere indices. Both walks give exactly what the plain loop over all spheres gives:
-the same sphere_roots call on the same sphere yields the same t, the pad keeps every hit of a
-sphere inside its box, and ties in t go to the lower sphere index, as in the loop.
+leaf's sphere indices. The walk gives, for the nearest hit and for a blocker alike, exactly what
+the plain loop over all spheres gives: the same sphere_roots call on the same sphere yields the
+same t, the pad keeps every hit of a sphere inside its box, and ties in t go to the lower sphere
+index, as in the loop.
 """
 import math
 
@@ -51,10 +52,12 @@ def box_hit(nodes, i, o, inv, t_max):
 # was, and a call costs a few ns against a walk of many boxes (the callers pass borrowed views,
 # so the call takes no reference counts).
 @njit(cache=True, error_model="numpy", nogil=True)
-def bvh_nearest(spheres, nodes, o, d, method, precision):
-    """(k, t) of the nearest hit with t > 0, or (-1, inf), as the plain loop finds it."""
+def bvh_walk(spheres, nodes, o, d, t_max, any_hit, method, precision):
+    """The walk for both questions. any_hit: (k, 0) for a sphere that the shadow ray o + t·d hits at
+    0 < t < t_max, or (-1, t_max). Else (k, t) of the nearest hit with 0 < t < t_max, or (-1, t_max),
+    as the plain loop finds it (pass t_max = inf)."""
     inv = inverse(d)
-    best_k, best_t = -1, math.inf
+    best_k, best_t = -1, t_max
     i = 0
     while i < nodes.shape[0]:
         if box_hit(nodes, i, o, inv, best_t):
@@ -66,29 +69,12 @@ def bvh_nearest(spheres, nodes, o, d, method, precision):
                 k = int(nodes[i, ITEMS + m])
                 C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
                 t0, t1 = sphere_roots(o, d, C, spheres[k, RADIUS], method, precision)
+                if any_hit:
+                    if (0 < t0 < t_max) or (0 < t1 < t_max):
+                        return k, 0.0
+                    continue
                 t = t0 if t0 > 0 else t1
                 if 0 < t and (t < best_t or (t == best_t and k < best_k)):
                     best_k, best_t = k, t
         i = int(nodes[i, SKIP])
     return best_k, best_t
-
-
-@njit(cache=True, error_model="numpy", nogil=True)
-def bvh_occluder(spheres, nodes, o, d, dist, method, precision):
-    """A sphere that the shadow ray o + t·d hits at 0 < t < dist, or -1."""
-    inv = inverse(d)
-    i = 0
-    while i < nodes.shape[0]:
-        if box_hit(nodes, i, o, inv, dist):
-            count = int(nodes[i, COUNT])
-            if count == 0:
-                i += 1
-                continue
-            for m in range(count):
-                k = int(nodes[i, ITEMS + m])
-                C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
-                t0, t1 = sphere_roots(o, d, C, spheres[k, RADIUS], method, precision)
-                if (0 < t0 < dist) or (0 < t1 < dist):
-                    return k
-        i = int(nodes[i, SKIP])
-    return -1
