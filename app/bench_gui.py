@@ -1,4 +1,4 @@
-"""Time the real window on the lecture scene: `python3 -m app.bench_gui` (under a display or xvfb-run).
+"""Time the real window on the lecture scene: `python3 -m rayscope.app.bench_gui` (under a display or xvfb-run).
 
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
@@ -13,10 +13,10 @@ import time
 
 def main(argv=None):
     from PySide6.QtCore import QSettings, QTimer
-    from core.lecture import LECTURE_NAME, LECTURE_TEXT
-    from .document import Document
-    from .main import make_app
-    from .window import MainWindow
+    from rayscope.core.scene.lecture import LECTURE_NAME, LECTURE_TEXT
+    from rayscope.app.document import Document
+    from rayscope.app.main import make_app
+    from rayscope.app.window import MainWindow
     import tempfile
     app = make_app()
     settings = QSettings(os.path.join(tempfile.mkdtemp(), "s.ini"), QSettings.IniFormat)

@@ -5,9 +5,9 @@ import time
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QUndoCommand, QUndoStack
 
-from core.edit import set_value
-from core.errors import SceneError
-from core.reader import read_scene
+from rayscope.core.scene.edit import set_value
+from rayscope.core.errors import SceneError
+from rayscope.core.scene.reader import read_scene
 
 TYPING_MERGE_SECONDS = 1.5      # keystrokes closer than this are one undo step
 

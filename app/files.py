@@ -4,9 +4,9 @@ import os
 from PySide6.QtCore import QObject
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
-from core.errors import RayscopeError, SceneError
-from core.image import save_png
-from core.reader import read_text
+from rayscope.core.errors import RayscopeError, SceneError
+from rayscope.core.render.png import save_png
+from rayscope.core.scene.reader import read_text
 
 MAX_RECENT = 8
 SCENE_FILTER = "Scenes (*.pov *.txt);;All files (*)"
@@ -50,6 +50,19 @@ class Files(QObject):
         self.document.load(text, os.path.basename(path), os.path.abspath(path))
         self._remember(path)
         self.window.statusBar().showMessage(f"Opened {path}", 4000)
+        return True
+
+    def open_example(self, path):
+        """A bundled scene as a new, untitled document (the installed file stays as shipped)."""
+        if not self.maybe_save():
+            return False
+        try:
+            text = read_text(path)
+        except SceneError as e:
+            QMessageBox.warning(self.window, "Cannot open the example", str(e))
+            return False
+        self.document.load(text, os.path.basename(path), "")
+        self.window.statusBar().showMessage(f"Example {os.path.basename(path)}: Save As keeps your own copy", 6000)
         return True
 
     def save(self):

@@ -8,7 +8,7 @@ import os
 import sys
 import tempfile
 
-from core.errors import RayscopeError, SceneError
+from rayscope.core.errors import RayscopeError, SceneError
 
 SCREENSHOT_TIMEOUT_MS = 180_000
 
@@ -20,7 +20,7 @@ class _Parser(argparse.ArgumentParser):
 
 def parse_args(argv):
     p = _Parser(prog="rayscope", description="The Rayscope desktop app.")
-    p.add_argument("scene", nargs="?", help="scene file (default: the lecture scene)")
+    p.add_argument("scene", nargs="?", help="scene file or example name (default: the lecture scene)")
     p.add_argument("--screenshot", metavar="OUT.png", help="save a screenshot of the window after the final pass, then exit")
     p.add_argument("--inspect", nargs=2, type=int, metavar=("I", "J"), help="click pixel (I, J) first (column, row)")
     p.add_argument("--presentation", action="store_true", help="start in presentation mode (large, full screen)")
@@ -28,10 +28,12 @@ def parse_args(argv):
 
 
 def load_document_text(path):
-    from core.lecture import LECTURE_NAME, LECTURE_TEXT
-    from core.reader import read_text
+    from rayscope.core.scene.lecture import LECTURE_NAME, LECTURE_TEXT
+    from rayscope.core.scene.reader import read_text
+    from rayscope.core.scene.examples import scene_path
     if path is None:
         return LECTURE_TEXT, LECTURE_NAME, ""
+    path = scene_path(path)
     return read_text(path), os.path.basename(path), os.path.abspath(path)
 
 
@@ -40,7 +42,7 @@ def run_app(argv):
         args = parse_args(list(argv))
         text, name, path = load_document_text(args.scene)
         if args.screenshot:
-            from core.reader import read_scene
+            from rayscope.core.scene.reader import read_scene
             scene = read_scene(text, args.scene or name).scene      # a broken scene cannot be shot
             if args.inspect:
                 _check_pixel(scene, *args.inspect)
@@ -51,6 +53,11 @@ def run_app(argv):
         return 2
     if args.screenshot and not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    from rayscope.app.platform_check import platform_problem
+    problem = platform_problem()
+    if problem:
+        print(problem, file=sys.stderr)
+        return 2
     return _run(args, text, name, path)
 
 
@@ -76,8 +83,8 @@ def make_app():
 
 def _run(args, text, name, path):
     from PySide6.QtCore import QSettings, QTimer
-    from .document import Document
-    from .window import MainWindow
+    from rayscope.app.document import Document
+    from rayscope.app.window import MainWindow
     app = make_app()
     settings = None
     if args.screenshot:             # a fresh layout, so handouts look the same everywhere
@@ -107,7 +114,17 @@ def _run(args, text, name, path):
         window.document.undo_stack.setClean()
         window.close()
 
-    window.render.finished.connect(lambda: QTimer.singleShot(50, shoot))
+    def final_pass():
+        """Shoot the first final image that shows what was asked: on a first start the numpy
+        preview's full-resolution image will do, unless a pixel is to be inspected (that needs
+        the inspector's kernel)."""
+        info = window.render.last_info
+        if result.get("shot") or (args.inspect and not window.render.is_ready) or info.step != 1:
+            return
+        result["shot"] = True
+        QTimer.singleShot(50, shoot)
+
+    window.render.finished.connect(final_pass)
     QTimer.singleShot(SCREENSHOT_TIMEOUT_MS, timeout)
     app.exec()
     return result["code"]

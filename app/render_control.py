@@ -4,11 +4,11 @@ import time
 
 from PySide6.QtCore import QObject, Signal
 
-from core.errors import RayscopeError
-from core.limits import check_image_fits
-from core.pack import pack
+from rayscope.core.errors import RayscopeError
+from rayscope.core.render.limits import check_image_fits
+from rayscope.core.render.pack import pack
 
-from .render_worker import RenderWorker
+from rayscope.app.render_worker import RenderWorker
 
 
 class RenderControl(QObject):
@@ -27,7 +27,8 @@ class RenderControl(QObject):
         self.worker.termsDone.connect(self._terms_done)
         self.worker.failed.connect(self.status.emit)
         self.worker.preparing.connect(lambda k, n, what: self.status.emit(
-            f"Preparing the renderer… step {k} of {n}: {what} (the first start compiles it, about a minute)"))
+            f"Numpy preview while the fast renderer compiles (first start only, about a minute): "
+            f"{k} of {n} kernels ready, now {what}"))
         self.generation = 0
         self.shown_generation = 0
         self.is_ready = False
@@ -40,7 +41,7 @@ class RenderControl(QObject):
         document.sceneChanged.connect(self.request)
 
     def start(self):
-        self.status.emit("Preparing the renderer… (the first start compiles it, about a minute)")
+        self.status.emit("Preparing the renderer…")
         self.worker.start()
 
     def stop(self):
@@ -59,8 +60,8 @@ class RenderControl(QObject):
         self.generation += 1
         self.done = False
         self.requested_at = time.perf_counter()
-        if self.is_ready:
-            self.worker.request(self.generation, pack(scene), self.want_terms)
+        # before the kernels are ready the worker answers with numpy previews
+        self.worker.request(self.generation, pack(scene), self.want_terms)
 
     def set_want_terms(self, on):
         if on != self.want_terms:
@@ -72,7 +73,10 @@ class RenderControl(QObject):
         self.is_ready = True
         self.readyChanged.emit(True)
         self.status.emit(f"Renderer ready ({seconds:.1f} s to prepare)")
-        if self.scene is not None:
+        # the kernels' image replaces a numpy preview on screen (a request still waiting is
+        # rendered by the kernels anyway)
+        if self.scene is not None and self.last_info is not None and self.last_info.preview:
+            self.done = False
             self.worker.request(self.generation, pack(self.scene), self.want_terms)
 
     def _pass_done(self, image, info):

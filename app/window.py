@@ -7,15 +7,16 @@ from PySide6.QtCore import QSettings, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QProgressBar
 
-from .document import Document
-from .editor import Editor
-from .files import Files
-from .image_view import ImageView
-from .objects import ObjectList
-from core.projection import sphere_outline
-from .properties import Properties
-from .render_control import RenderControl
-from .teaching import Teaching
+from rayscope.app.document import Document
+from rayscope.core.scene.examples import examples
+from rayscope.app.widgets.editor import Editor
+from rayscope.app.files import Files
+from rayscope.app.widgets.image_view import ImageView
+from rayscope.app.widgets.objects import ObjectList
+from rayscope.core.explain.projection import sphere_outline
+from rayscope.app.widgets.properties import Properties
+from rayscope.app.render_control import RenderControl
+from rayscope.app.widgets.teaching import Teaching
 
 
 DEFAULT_SIZE = (1400, 860)
@@ -96,6 +97,8 @@ class MainWindow(QMainWindow):
         self._action(f, "&Open…", self.files.open, QKeySequence.Open)
         self.recent_menu = f.addMenu("Open &Recent")
         self.recent_menu.aboutToShow.connect(self._fill_recent)
+        self.examples_menu = f.addMenu("E&xamples")
+        self._fill_examples()
         self._action(f, "&Save", self.files.save, QKeySequence.Save)
         self._action(f, "Save &As…", self.files.save_as, QKeySequence.SaveAs)
         self._action(f, "&Export Image as PNG…", lambda: self.files.export_png(), "Ctrl+E")
@@ -110,6 +113,19 @@ class MainWindow(QMainWindow):
         self.view_menu = self.menuBar().addMenu("&View")
         for dock in (self.objects_dock, self.properties_dock, self.editor_dock):
             self.view_menu.addAction(dock.toggleViewAction())
+
+    def _fill_examples(self):
+        """The bundled scenes, grouped, each with what it teaches as its tooltip; one opens as an
+        untitled copy, so that Save asks where to keep it."""
+        group = None
+        for g, name, path, what in examples():
+            if g != group:
+                self.examples_menu.addSection(g)
+                group = g
+            action = self._action(self.examples_menu, name, lambda checked=False, p=path: self.files.open_example(p))
+            action.setToolTip(what)
+            action.setStatusTip(what)
+        self.examples_menu.setToolTipsVisible(True)
 
     def _fill_recent(self):
         self.recent_menu.clear()
@@ -135,7 +151,7 @@ class MainWindow(QMainWindow):
             text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
-            f"Preparing the renderer…\nstep {k} of {n}: {what}"))
+            f"Preparing the renderer…\n{k} of {n} kernels ready; now {what}"))
 
     # -- reacting -------------------------------------------------------------------
     def _text_changed(self, text, source):
@@ -181,7 +197,11 @@ class MainWindow(QMainWindow):
 
     def pixel_clicked(self, x, y):
         """Inspect the clicked pixel and select the sphere it sees (the renderer's own answer)."""
-        if self.document.scene is None or not self.render.is_ready:
+        if self.document.scene is None:
+            return
+        if not self.render.is_ready:
+            self.statusBar().showMessage("The inspector is still being prepared (first start only): "
+                                         "click again when the status bar says the renderer is ready", 8000)
             return
         if self.teaching.click(x, y) is not None:
             self._select_hit()
@@ -201,8 +221,8 @@ class MainWindow(QMainWindow):
     def _show_image(self, image, info):
         if not self.teaching.showing_terms():
             self.view.set_array(image)
-        rate = info.rays / info.seconds / 1e6 if info.seconds > 0 else 0
-        self.pass_label.setText(f"{info.label} · {info.seconds * 1000:.1f} ms · {rate:.1f} Mrays/s")
+        rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and not info.preview else ""
+        self.pass_label.setText(f"{info.label} · {info.seconds * 1000:.1f} ms{rate}")
         # a progress bar only for a long render: updating it costs more than a fast pass
         long_render = time.perf_counter() - self.render.requested_at > LONG_RENDER_SECONDS
         if info.final or not long_render:

@@ -5,7 +5,7 @@ tree (see kernel_cache.py), unless NUMBA_CACHE_DIR is already set.
 """
 import os
 
-from . import kernel_cache
+from rayscope.core.render import kernel_cache
 
 if "NUMBA_CACHE_DIR" not in os.environ:
     _dir = kernel_cache.cache_dir()

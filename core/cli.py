@@ -1,10 +1,12 @@
 """The commands of `rayscope` (app/launch.py opens the window when no command is named):
 
+    rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--presentation]   the window
     rayscope render SCENE -o OUT.png          render to PNG  (--default for the lecture scene)
     rayscope inspect SCENE I J                the ray tree behind pixel (I, J)
     rayscope accuracy OUTDIR                  the accuracy charts
     rayscope bench [--out DIR]                speed against accuracy, every method
     rayscope export-pov SCENE OUT.pov         the scene in POV-Ray's language
+    rayscope examples                         the bundled scenes, and what each teaches
 
 Every failure is one line on stderr and a non-zero exit; never a traceback.
 """
@@ -12,26 +14,36 @@ import argparse
 import os
 import sys
 
-from .errors import RayscopeError, SceneError
+from rayscope.core.errors import RayscopeError, SceneError
 
-COMMANDS = ("render", "inspect", "accuracy", "bench", "export-pov")
+COMMANDS = ("render", "inspect", "accuracy", "bench", "export-pov", "examples")
+# A first render of a scene this small (pixels x (spheres + 1) x (lights + 1)) comes from the
+# numpy renderer while the kernels compile in the background: about 3 s at most, against 45 s.
+NUMPY_FIRST_RUN_WORK = 4e6
+WINDOW_USAGE = """\
+the window:
+  rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--presentation]
+      opens the app on SCENE (a file, or an example's name; default: the lecture scene);
+      --screenshot saves a picture of the window after the final pass and exits
+"""
 
 
 def load(args):
     """The scene a command names: a file, or the lecture scene with --default."""
-    from .lecture import LECTURE_NAME, LECTURE_TEXT
-    from .reader import read_file, read_scene
+    from rayscope.core.scene.lecture import LECTURE_NAME, LECTURE_TEXT
+    from rayscope.core.scene.reader import read_file, read_scene
     if getattr(args, "default", False):
         if args.scene is not None:
             raise RayscopeError("give either a scene file or --default, not both")
         return read_scene(LECTURE_TEXT, LECTURE_NAME).scene
     if args.scene is None:
         raise RayscopeError("no scene given (name a scene file, or use --default for the lecture scene)")
-    return read_file(args.scene).scene
+    from rayscope.core.scene.examples import scene_path
+    return read_file(scene_path(args.scene)).scene
 
 
 def density_override(scene, density):
-    from .keywords import MAX_DENSITY
+    from rayscope.core.scene.keywords import MAX_DENSITY
     if density is None:
         return scene
     if not 1 <= density <= MAX_DENSITY:
@@ -48,20 +60,31 @@ def check_writable(path):
 
 
 def say_if_compiling(kernel):
-    from .kernel_cache import is_cached
+    from rayscope.core.render.kernel_cache import is_cached
     if not is_cached(kernel):
-        print("rayscope: compiling the render kernels (first run only, about 40 s)...", file=sys.stderr, flush=True)
+        print("rayscope: compiling the render kernels (first run only, about 45 s)...", file=sys.stderr, flush=True)
+
+
+def numpy_first_run(scene, args):
+    """Whether this render is better served by the numpy renderer: the kernel is not compiled
+    yet, and the scene is small enough that numpy takes seconds where the compile takes 45."""
+    from rayscope.core.render.kernel_cache import is_cached
+    work = scene.camera.density ** 2 * (len(scene.spheres) + 1) * (len(scene.lights) + 1)
+    return (not is_cached("render_rows") and args.aa == 1 and (args.method, args.precision) == ("robust", "float64")
+            and work <= NUMPY_FIRST_RUN_WORK)
 
 
 def cmd_render(args):
-    from . import render as R
-    from .image import save_png
-    from .limits import check_image_fits
+    from rayscope.core.render import renderer as R
+    from rayscope.core.render.png import save_png
+    from rayscope.core.render.limits import check_image_fits
     scene = density_override(load(args), args.density)
     R.check_aa(args.aa)
     R.options(args.method, args.precision)
     check_image_fits(scene.camera.density)
     check_writable(args.output)
+    if numpy_first_run(scene, args):
+        return numpy_render(scene, args)
     say_if_compiling("render_rows")
     R.warm_up(args.method, args.precision)          # compile (or load) before the clock starts
     result = R.render(scene, args.aa, args.method, args.precision)
@@ -72,6 +95,36 @@ def cmd_render(args):
         mrays = result.rays / result.seconds / 1e6 if result.seconds > 0 else float("inf")
         print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {ms:.1f} ms, {mrays:.1f} Mrays/s "
               f"({result.rays} rays)")
+
+
+def numpy_render(scene, args):
+    import time
+
+    from rayscope.core.render import prepare
+    from rayscope.core.render.numpy_renderer import render_numpy
+    from rayscope.core.render.png import save_png
+    print("rayscope: first run: the kernels compile in the background for the next run (about 45 s); "
+          "this image comes from the numpy renderer (the same model in float64, within 1/255)",
+          file=sys.stderr, flush=True)
+    prepare.start_once_in_background([prepare.RENDER])
+    start = time.perf_counter()
+    image = render_numpy(scene)
+    seconds = time.perf_counter() - start
+    save_png(image, args.output)
+    if args.stats:
+        d = scene.camera.density
+        print(f"{d}x{d} pixels, 1 samples/pixel, {seconds * 1000:.1f} ms with the numpy renderer "
+              f"(the kernels were not compiled yet)")
+
+
+def cmd_examples(args):
+    from rayscope.core.scene.examples import examples
+    group = None
+    for g, name, path, what in examples():
+        if g != group:
+            print(f"{g}:")
+            group = g
+        print(f"  {name:26s} {str(path):60s} {what}")
 
 
 def pixel_args(args):
@@ -90,8 +143,8 @@ def pixel_args(args):
 
 
 def cmd_inspect(args):
-    from .inspect import check_pixel, format_tree, inspect_pixel, tree_to_json
-    from .render import check_aa, options
+    from rayscope.core.explain.ray_tree import check_pixel, format_tree, inspect_pixel, tree_to_json
+    from rayscope.core.render.renderer import check_aa, options
     args.i, args.j = pixel_args(args)
     scene = density_override(load(args), args.density)
     check_pixel(scene, args.i, args.j)
@@ -104,17 +157,17 @@ def cmd_inspect(args):
 
 
 def cmd_accuracy(args):
-    from .accuracy_charts import run
-    run(args.outdir)
+    from rayscope.core.lab.accuracy_charts import run
+    run(args.outdir, quick=args.quick)
 
 
 def cmd_bench(args):
-    from .bench import run
+    from rayscope.core.lab.bench import run
     run(args.out)
 
 
 def cmd_export_pov(args):
-    from .povray import export
+    from rayscope.core.scene.povray import export
     export(load(args), args.output)
 
 
@@ -134,8 +187,13 @@ class _Parser(argparse.ArgumentParser):
 
 
 def parser():
-    p = _Parser(prog="rayscope", description="A ray tracer for teaching photorealistic shading.")
-    sub = p.add_subparsers(dest="command", parser_class=_Parser)
+    from rayscope import __version__
+    p = _Parser(prog="rayscope", description="A ray tracer for teaching photorealistic shading.",
+                usage="rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--presentation]\n"
+                      "       rayscope {render,inspect,accuracy,bench,export-pov,examples} ...",
+                epilog=WINDOW_USAGE, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--version", action="version", version=f"rayscope {__version__}")
+    sub = p.add_subparsers(dest="command", parser_class=_Parser, title="commands")
     r = sub.add_parser("render", help="render a scene to PNG")
     add_scene_args(r)
     r.add_argument("-o", "--output", required=True, help="output PNG file")
@@ -149,15 +207,19 @@ def parser():
     i.set_defaults(run=cmd_inspect)
     a = sub.add_parser("accuracy", help="draw the accuracy charts (PNG) into OUTDIR")
     a.add_argument("outdir")
+    a.add_argument("--quick", action="store_true", help="coarse sweeps (seconds, not a minute)")
     a.set_defaults(run=cmd_accuracy)
     b = sub.add_parser("bench", help="time every method against the float64 reference; table and chart")
     b.add_argument("--out", default="bench-out", help="output folder (default bench-out)")
+    b.add_argument("--quick", action="store_true", help="small images, one run each: checks the bench runs")
     b.set_defaults(run=cmd_bench)
     e = sub.add_parser("export-pov", help="write the scene in POV-Ray's own language")
     e.add_argument("scene", nargs="?")
     e.add_argument("--default", action="store_true", help="use the built-in lecture scene")
     e.add_argument("output")
     e.set_defaults(run=cmd_export_pov)
+    x = sub.add_parser("examples", help="list the bundled scenes: name, installed path, what it teaches")
+    x.set_defaults(run=cmd_examples)
     return p
 
 
@@ -174,6 +236,9 @@ def main(argv=None):
         return 2
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:             # `rayscope examples | head`
+        sys.stderr.close()
+        return 0
     except MemoryError:
         print("rayscope: out of memory", file=sys.stderr)
         return 2

@@ -10,8 +10,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from core.model import Camera, Finish, Light, Scene, Sphere  # noqa: E402
-from core.writer import write_scene  # noqa: E402
+from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere  # noqa: E402
+from rayscope.core.scene.writer import write_scene  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 GROUND_R = 1e3

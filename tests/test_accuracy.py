@@ -14,14 +14,13 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from core import oracle
-from core.accuracy_charts import (ERROR_BOUND, FIXED, INT_ULP, NONE, UNIT, batch_roots, far_sphere_rays,
-                                  ground_self_hit_rate, inward_chords, rounded, self_hit_rate)
-from core.kernels.hit import OFFSET_ULPS, interaction
-from core.kernels.intersect import sphere_roots
-from core.kernels.layout import FLOAT32, FLOAT64, NAIVE, ROBUST
-from core.kernels.trace import refract
-from core.kernels.vec import normalize
+from rayscope.core.lab import oracle
+from rayscope.core.lab.accuracy_charts import (ERROR_BOUND, FIXED, INT_ULP, NONE, UNIT, batch_roots, far_sphere_rays, ground_self_hit_rate, inward_chords, rounded, self_hit_rate)
+from rayscope.core.render.kernels.hit import OFFSET_ULPS, interaction
+from rayscope.core.render.kernels.intersect import sphere_roots
+from rayscope.core.render.kernels.layout import FLOAT32, FLOAT64, NAIVE, ROBUST
+from rayscope.core.render.kernels.trace import refract
+from rayscope.core.render.kernels.vec import normalize
 
 SWEEP = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 PRECISION = st.sampled_from([FLOAT64, FLOAT32])
@@ -331,8 +330,8 @@ def test_normalize_zero_and_nonfinite_are_the_degenerate_case():
 
 @pytest.mark.parametrize("bad", ["nan", "inf", "-inf", "1e999", "-1e400", "infinity", "NaN"])
 def test_reader_rejects_nan_and_infinity(bad):
-    from core.errors import SceneError
-    from core.reader import read_scene
+    from rayscope.core.errors import SceneError
+    from rayscope.core.scene.reader import read_scene
     for text in (f"sphere {{ <0, 0, 0>, {bad} }}", f"light_source {{ <{bad}, 0, 0>, rgb <1, 1, 1> }}",
                  f"sphere {{ <0, 0, 0>, 1 finish {{ phong_size {bad} }} }}"):
         with pytest.raises(SceneError):
@@ -351,7 +350,7 @@ def test_sphere_roots_never_nan_on_extreme_input():
 
 def test_accuracy_command_draws_every_chart(tmp_path):
     """`rayscope accuracy OUTDIR` (coarse sweeps here; the full ones in the command)."""
-    from core.accuracy_charts import run
+    from rayscope.core.lab.accuracy_charts import run
     figures = run(str(tmp_path), quick=True)
     for name in ("t_error", "misclassified", "huge_sphere", "self_hits", "offset_size", "refraction", "phong"):
         assert (tmp_path / f"{name}.png").stat().st_size > 5000, name

@@ -11,14 +11,14 @@ import os
 import numpy as np
 import pytest
 
-from core import oracle
-from core.inspect import inspect_pixel
-from core.kernels import layout
-from core.kernels.layout import A_LIGHTS
-from core.kernels.render import render_terms
-from core.pack import pack
-from core.reader import read_file, read_scene
-from core.render import render
+from rayscope.core.lab import oracle
+from rayscope.core.explain.ray_tree import inspect_pixel
+from rayscope.core.render.kernels import layout
+from rayscope.core.render.kernels.layout import A_LIGHTS
+from rayscope.core.render.kernels.render import render_terms
+from rayscope.core.render.pack import pack
+from rayscope.core.scene.reader import read_file, read_scene
+from rayscope.core.render.renderer import render
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENES = sorted(glob.glob(os.path.join(HERE, "..", "scenes", "stress_*.pov")))
@@ -210,7 +210,7 @@ def test_whole_pixel_shading_matches_the_oracle(path):
 
 
 def test_eye_on_the_canvas_plane_is_refused():
-    from core.errors import SceneError
+    from rayscope.core.errors import SceneError
     with pytest.raises(SceneError):
         read_scene("camera { location <0, 0, 0> }")
 
@@ -219,7 +219,7 @@ def random_scene(seed, density=24):
     """A random scene of the stress kind: a ground sphere of radius 1e2..1e6 with up to five
     spheres of radius 1e-3..3 touching it (or sunk, or floating), glass and mirrors among them,
     lights grazing the ground, high up, or a hair above a sphere's top."""
-    from core.model import Camera, Finish, Light, Scene, Sphere
+    from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere
     rng = np.random.default_rng(seed)
     R = 10 ** rng.uniform(2, 6)
     spheres = [Sphere((0.0, -R, 0.0), float(R), (0.8, 0.8, 0.6),

@@ -8,8 +8,8 @@ import pytest  # noqa: E402
 from PySide6.QtCore import QSettings, Qt  # noqa: E402
 from PySide6.QtWidgets import QApplication, QMessageBox  # noqa: E402
 
-from app.document import Document  # noqa: E402
-from app.window import MainWindow  # noqa: E402
+from rayscope.app.document import Document  # noqa: E402
+from rayscope.app.window import MainWindow  # noqa: E402
 
 SMALL = """\
 // a small scene for the tests
@@ -35,8 +35,9 @@ def make_window(qtbot, tmp_path, text=SMALL, name="small.pov", path=""):
 
 
 def wait_final(qtbot, window):
-    if not window.render.done:
-        qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)
+    """The kernels' final image (on a first start the numpy preview comes first)."""
+    if not (window.render.done and window.render.is_ready):
+        qtbot.waitUntil(lambda: window.render.done and window.render.is_ready, timeout=WAIT_MS)
     return window.view.array().copy()
 
 
@@ -49,8 +50,8 @@ def window(qtbot, tmp_path):
 
 
 def test_first_image_is_the_scene_rendered(window):
-    from core.reader import read_scene
-    from core.render import render
+    from rayscope.core.scene.reader import read_scene
+    from rayscope.core.render.renderer import render
     expected = render(read_scene(SMALL).scene).image
     shown = window.view.array()
     assert shown.shape == (40, 40, 3)

@@ -7,8 +7,8 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 from PIL import Image  # noqa: E402
 
-from app.main import run_app  # noqa: E402
-from app.window import DEFAULT_SIZE  # noqa: E402
+from rayscope.app.main import run_app  # noqa: E402
+from rayscope.app.window import DEFAULT_SIZE  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = "camera { density 40 }\nlight_source { <0, 50, 50>, rgb <1, 1, 1> }\nsphere { <0, 0, 0>, 20 }\n"
@@ -16,7 +16,7 @@ SCENE = "camera { density 40 }\nlight_source { <0, 50, 50>, rgb <1, 1, 1> }\nsph
 
 def rayscope(*args):
     env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
-    return subprocess.run([sys.executable, "-m", "app.launch", *args], cwd=ROOT, env=env,
+    return subprocess.run([sys.executable, "-m", "rayscope", *args], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=300)
 
 

@@ -11,12 +11,12 @@ import pytest  # noqa: E402
 from PySide6.QtCore import QSettings  # noqa: E402
 from PySide6.QtWidgets import QMessageBox  # noqa: E402
 
-from app.document import Document  # noqa: E402
-from app.overlay import arrows  # noqa: E402
-from core.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
-from app.window import MainWindow  # noqa: E402
-from core.inspect import format_tree, inspect_pixel  # noqa: E402
-from core.render import render  # noqa: E402
+from rayscope.app.document import Document  # noqa: E402
+from rayscope.app.widgets.overlay import arrows  # noqa: E402
+from rayscope.core.explain.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
+from rayscope.app.window import MainWindow  # noqa: E402
+from rayscope.core.explain.ray_tree import format_tree, inspect_pixel  # noqa: E402
+from rayscope.core.render.renderer import render  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = """\
@@ -39,7 +39,7 @@ def window(qtbot, tmp_path):
     qtbot.addWidget(w)
     w.files.ask = lambda *args: QMessageBox.Discard
     w.show()
-    qtbot.waitUntil(lambda: w.render.done, timeout=WAIT_MS)
+    qtbot.waitUntil(lambda: w.render.done and w.render.is_ready, timeout=WAIT_MS)
     yield w
     w.close()
 
@@ -51,7 +51,7 @@ def test_clicking_a_pixel_shows_what_rayscope_inspect_prints(qtbot, window, tmp_
     assert window.objects.current_key() == "sphere[0]"
     path = tmp_path / "t.pov"
     path.write_text(SCENE)
-    out = subprocess.run([sys.executable, "-m", "core.cli", "inspect", str(path), "20", "20", "--json"],
+    out = subprocess.run([sys.executable, "-m", "rayscope", "inspect", str(path), "20", "20", "--json"],
                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
     assert json.loads(json.dumps(tree)) == json.loads(out.stdout)
@@ -132,7 +132,7 @@ def test_presentation_mode_enlarges_the_fonts_and_hides_the_text(qtbot, window):
 
 
 def test_side_view_draws_the_ray_in_its_plane(window):
-    from app.side_view import plane_axes, side_geometry
+    from rayscope.app.widgets.side_view import plane_axes, side_geometry
     scene = window.document.scene
     tree = inspect_pixel(scene, 20, 20)
     g = side_geometry(scene, tree)

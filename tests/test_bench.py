@@ -3,8 +3,9 @@ import csv
 
 import numpy as np
 
-from core import bench, povray
-from core.bench_report import pareto
+from rayscope.core.lab import bench
+from rayscope.core.scene import povray
+from rayscope.core.lab.bench_report import pareto
 
 
 def test_pareto_front_keeps_only_unbeaten_points():
@@ -31,17 +32,11 @@ def test_methods_cover_every_setting():
 
 
 def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
-    monkeypatch.setattr(bench, "SWEEP", [("lecture", "lecture.pov", 12), ("cover_500", "cover_500.pov", 10)])
-    monkeypatch.setattr(bench, "TARGETS", [("lecture", "lecture.pov", 12, 10)])
-    monkeypatch.setattr(bench, "REPEATS", 1)
-    monkeypatch.setattr(bench, "NUMPY_DENSITY", 8)
     monkeypatch.setattr(povray, "povray_path", lambda: None)
-    real = bench.crossover
-    monkeypatch.setattr(bench, "crossover", lambda log: real(log, density=8, counts=(1, 9)))
-    bench.run(str(tmp_path))
+    bench.run(str(tmp_path), quick=True)
     with open(tmp_path / "bench.csv") as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == 2 * len(bench.methods())
+    assert len(rows) == len(bench.QUICK["sweep"]) * len(bench.methods())
     assert all(float(r["ms"]) > 0 and float(r["rmse"]) >= 0 for r in rows)
     text = (tmp_path / "bench.txt").read_text()
     assert "float64 robust" in text and "Targets" in text and "BVH crossover" in text
@@ -53,8 +48,8 @@ def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
 
 
 def test_numpy_reference_renders_our_image():
-    from core.numpy_reference import render_numpy
-    from core.render import render
+    from rayscope.core.render.numpy_renderer import render_numpy
+    from rayscope.core.render.renderer import render
     for seed in (1, 2):
         scene = bench.random_scene(10, 24, seed)
         diff = np.abs(render_numpy(scene).astype(int) - render(scene).image.astype(int)).max(axis=2)

@@ -4,11 +4,11 @@ import random
 import numpy as np
 import pytest
 
-from core.bvh import BVH_MIN_SPHERES, build
-from core.kernels.bvh import BX0, BX1, COUNT, ITEMS, SKIP
-from core.model import Camera, Finish, Light, Scene, Sphere
-from core.pack import pack
-from core.render import render
+from rayscope.core.render.bvh import BVH_MIN_SPHERES, build
+from rayscope.core.render.kernels.bvh import BX0, BX1, COUNT, ITEMS, SKIP
+from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere
+from rayscope.core.render.pack import pack
+from rayscope.core.render.renderer import render
 
 
 def random_scene(seed, n, density=24):

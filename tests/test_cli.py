@@ -7,12 +7,20 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from core.cli import main
+from rayscope.core.cli import main
+
+
+@pytest.fixture(autouse=True, scope="module")
+def kernels_compiled():
+    """These tests check the kernels' output: compile (or load) them first, so that no command
+    here takes the numpy path of a first run (tests/test_first_start.py covers that)."""
+    from rayscope.core.render.renderer import warm_up
+    warm_up()
 
 
 def run(*args):
     """Run `rayscope ARGS` in a fresh process, as a user would."""
-    return subprocess.run([sys.executable, "-m", "core.cli", *args], capture_output=True, text=True, timeout=300)
+    return subprocess.run([sys.executable, "-m", "rayscope", *args], capture_output=True, text=True, timeout=300)
 
 
 def test_render_default_writes_the_lecture_png_and_stats(tmp_path):
@@ -58,7 +66,7 @@ def test_other_errors_are_one_line_and_non_zero(tmp_path, monkeypatch, capsys, a
 
 
 def test_a_huge_density_is_refused_with_the_figure(tmp_path, monkeypatch, capsys):
-    from core import limits
+    from rayscope.core.render import limits
     monkeypatch.setattr(limits, "available_memory", lambda: 2**30)
     assert main(["render", "--default", "-o", str(tmp_path / "x.png"), "--density", "16000"]) == 2
     assert "16000 x 16000 pixels needs 2.1 GiB, but only 1.0 GiB" in capsys.readouterr().err

@@ -1,10 +1,10 @@
 """core.edit: one value changes in the text, everything else stays as written."""
 import pytest
 
-from core.edit import set_value
-from core.errors import RayscopeError
-from core.lecture import LECTURE_TEXT
-from core.reader import read_scene
+from rayscope.core.scene.edit import set_value
+from rayscope.core.errors import RayscopeError
+from rayscope.core.scene.lecture import LECTURE_TEXT
+from rayscope.core.scene.reader import read_scene
 
 
 def edit(text, path, value):
@@ -74,6 +74,7 @@ def test_unknown_object_is_a_user_error():
 def test_the_model_side_of_the_app_never_imports_qt():
     import subprocess
     import sys
-    code = ("import sys, core.edit, app.params, core.projection, core.term_views; "
+    code = ("import sys, rayscope.core.scene.edit, rayscope.app.widgets.params, rayscope.core.explain.projection, "
+            "rayscope.core.explain.term_views; "
             "sys.exit('PySide6' in sys.modules)")
     assert subprocess.run([sys.executable, "-c", code], cwd=__file__.rsplit("/tests/", 1)[0]).returncode == 0

@@ -4,10 +4,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from core.inspect import inspect_pixel
-from core.kernels.render import ROW_CHUNK
-from core.reader import read_file
-from core.render import render
+from rayscope.core.explain.ray_tree import inspect_pixel
+from rayscope.core.render.kernels.render import ROW_CHUNK
+from rayscope.core.scene.reader import read_file
+from rayscope.core.render.renderer import render
 
 SCENES = ["shadows", "refraction", "total_internal_reflection", "mirror", "lights", "lecture"]
 

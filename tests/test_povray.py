@@ -5,10 +5,10 @@ import shutil
 import numpy as np
 import pytest
 
-from core.lecture import LECTURE_TEXT
-from core.model import Camera, Finish, Light, Scene, Sphere
-from core.povray import export, run_povray, to_pov
-from core.reader import read_scene
+from rayscope.core.scene.lecture import LECTURE_TEXT
+from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere
+from rayscope.core.scene.povray import export, run_povray, to_pov
+from rayscope.core.scene.reader import read_scene
 
 
 def scene():
@@ -62,7 +62,7 @@ def test_povray_renders_the_ambient_and_diffuse_as_we_do(tmp_path):
     """Where the models agree (opaque, no highlight), POV-Ray's image is ours."""
     from PIL import Image
 
-    from core.render import render
+    from rayscope.core.render.renderer import render
     sc = Scene(camera=Camera((0.0, 0.0, 80.0), 60.0, 32), Ia=(0.3, 0.3, 0.3),
                lights=(Light((-100.0, 125.0, 150.0), (1.0, 1.0, 1.0)),),
                spheres=(Sphere((5.0, 0.0, -20.0), 25.0, (0.2, 0.8, 0.4), Finish(ka=0.3, kd=0.6)),))

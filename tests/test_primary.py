@@ -7,13 +7,11 @@ import numpy as np
 import pytest
 from numba import njit
 
-from core.kernels.hit import interaction, nearest_hit
-from core.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0,
-                                 H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR,
-                                 PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
-from core.kernels.primary import row_pass
-from core.kernels.trace import trace_sample
-from core.kernels.vec import dot, normalize
+from rayscope.core.render.kernels.hit import interaction, nearest_hit
+from rayscope.core.render.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR, PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
+from rayscope.core.render.kernels.primary import row_pass
+from rayscope.core.render.kernels.trace import trace_sample
+from rayscope.core.render.kernels.vec import dot, normalize
 
 NO_BVH = np.zeros((0, 12))
 

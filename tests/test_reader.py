@@ -4,11 +4,11 @@ import math
 
 import pytest
 
-from core.errors import SceneError
-from core.lecture import LECTURE_TEXT
-from core.model import Finish
-from core.reader import read_file, read_scene
-from core.writer import write_scene
+from rayscope.core.errors import SceneError
+from rayscope.core.scene.lecture import LECTURE_TEXT
+from rayscope.core.scene.model import Finish
+from rayscope.core.scene.reader import read_file, read_scene
+from rayscope.core.scene.writer import write_scene
 
 LECTURE = "../scenes/lecture.pov"
 

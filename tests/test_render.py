@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from core import limits
-from core.errors import RayscopeError
-from core.reader import read_scene
-from core.render import render
+from rayscope.core.render import limits
+from rayscope.core.errors import RayscopeError
+from rayscope.core.scene.reader import read_scene
+from rayscope.core.render.renderer import render
 
 CAMERA = "camera { location <0, 0, 80> screen_size 60 density 3 }\n"
 

@@ -6,8 +6,8 @@ import os
 import numpy as np
 import pytest
 
-from core.reader import read_file
-from core.render import render
+from rayscope.core.scene.reader import read_file
+from rayscope.core.render.renderer import render
 from reference_tracer import Reference
 
 HERE = os.path.dirname(os.path.abspath(__file__))

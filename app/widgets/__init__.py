@@ -1,0 +1,1 @@
+"""The window's widgets: thin views over the document and the core."""

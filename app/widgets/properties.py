@@ -1,0 +1,203 @@
+"""The selected object's parameters: a slider and a number field per value, a color button per color.
+
+Thin: it reads the document's scene to show values and writes edits through the document.
+One slider drag is one undo step (the drag's merge key).
+"""
+import itertools
+import math
+
+from PySide6.QtCore import QEvent, Qt, Signal
+from PySide6.QtGui import QColor
+from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton,
+                               QScrollArea, QSlider, QVBoxLayout, QWidget)
+
+from rayscope.app.widgets.params import TABLE, kind_of, title, value_at
+
+SLIDER_STEPS = 1000
+_drags = itertools.count(1)
+
+
+class NumberRow(QWidget):
+    """A slider and a number field for one value; emits edited(value, merge_key)."""
+    edited = Signal(float, object)
+
+    def __init__(self, param, parent=None):
+        super().__init__(parent)
+        self.param = param
+        self.slider = QSlider(Qt.Horizontal)
+        self.slider.setRange(0, SLIDER_STEPS)
+        self.spin = QDoubleSpinBox()
+        self.spin.setDecimals(param.decimals)
+        self.spin.setRange(param.spin_lo, param.spin_hi)
+        self.spin.setKeyboardTracking(False)
+        self._fit_spin()
+        self.spin.setSingleStep(1 if param.integer or param.log else (param.hi - param.lo) / 100)
+        for w in (self.slider, self.spin):         # the wheel scrolls the panel, not the values,
+            w.setFocusPolicy(Qt.StrongFocus)       # unless the control was clicked first
+            w.installEventFilter(self)
+        layout = QHBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.slider, 1)
+        layout.addWidget(self.spin)
+        self._drag = None
+        self.slider.sliderPressed.connect(self._pressed)
+        self.slider.sliderReleased.connect(self._released)
+        self.slider.valueChanged.connect(self._slid)
+        self.spin.valueChanged.connect(self._spun)
+        self.setToolTip(param.tip)
+
+    def _fit_spin(self):
+        """Every number field the same width (so every slider the same length), fitting -999.999."""
+        self.spin.setFixedWidth(self.spin.fontMetrics().horizontalAdvance("-999.999") + 34)
+
+    def eventFilter(self, obj, event):
+        if event.type() == QEvent.Wheel and not obj.hasFocus():
+            area = self.parentWidget()
+            while area is not None and not isinstance(area, QScrollArea):
+                area = area.parentWidget()
+            if area is not None:                   # scroll the panel instead
+                QApplication.sendEvent(area.verticalScrollBar(), event)
+            return True
+        return super().eventFilter(obj, event)
+
+    def changeEvent(self, event):
+        super().changeEvent(event)
+        if event.type() == QEvent.FontChange:      # presentation mode: larger fields
+            self._fit_spin()
+
+    # slider position <-> value
+    def to_value(self, position):
+        p, t = self.param, position / SLIDER_STEPS
+        v = math.exp(math.log(p.lo) + t * (math.log(p.hi) - math.log(p.lo))) if p.log else p.lo + t * (p.hi - p.lo)
+        if p.integer:
+            return float(round(v))
+        if p.log:
+            return float(f"{v:.3g}")
+        return round(v, max(2, p.decimals))
+
+    def to_position(self, value):
+        p = self.param
+        if p.log:
+            t = (math.log(max(value, 1e-300)) - math.log(p.lo)) / (math.log(p.hi) - math.log(p.lo))
+        else:
+            t = (value - p.lo) / (p.hi - p.lo)
+        return int(round(min(1.0, max(0.0, t)) * SLIDER_STEPS))
+
+    def show_value(self, value):
+        if self.slider.isSliderDown():
+            return
+        for w in (self.slider, self.spin):
+            w.blockSignals(True)
+        self.spin.setValue(value)
+        self.slider.setValue(self.to_position(value))
+        for w in (self.slider, self.spin):
+            w.blockSignals(False)
+
+    def _pressed(self):
+        self._drag = ("drag", next(_drags))
+
+    def _released(self):
+        self._drag = None
+
+    def _slid(self, position):
+        value = self.to_value(position)
+        self.spin.blockSignals(True)
+        self.spin.setValue(value)
+        self.spin.blockSignals(False)
+        self.edited.emit(value, self._drag)
+
+    def _spun(self, value):
+        self.slider.blockSignals(True)
+        self.slider.setValue(self.to_position(value))
+        self.slider.blockSignals(False)
+        self.edited.emit(value, None)
+
+
+class ColorButton(QPushButton):
+    """A swatch of the color; a click opens the color chooser. Emits picked((r, g, b))."""
+    picked = Signal(object)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.rgb = (1.0, 1.0, 1.0)
+        self.setMinimumHeight(28)
+        self.clicked.connect(self._choose)
+
+    def show_value(self, rgb):
+        self.rgb = tuple(rgb)
+        c = QColor.fromRgbF(*(min(1.0, max(0.0, x)) for x in rgb))
+        text = "#000" if c.lightnessF() > 0.5 else "#fff"
+        self.setText(" ".join(f"{x:g}" for x in rgb))
+        self.setStyleSheet(f"background: {c.name()}; color: {text}; border: 1px solid #888; border-radius: 4px;")
+
+    def _choose(self):
+        c = QColor.fromRgbF(*(min(1.0, max(0.0, x)) for x in self.rgb))
+        chosen = QColorDialog.getColor(c, self, "Choose a color")
+        if chosen.isValid():
+            self.picked.emit(tuple(round(x, 3) for x in (chosen.redF(), chosen.greenF(), chosen.blueF())))
+
+
+class Properties(QScrollArea):
+    def __init__(self, document, parent=None):
+        super().__init__(parent)
+        self.document = document
+        self.setWidgetResizable(True)
+        self.key = None
+        self.rows = {}            # full path -> NumberRow or ColorButton
+        document.sceneChanged.connect(self.refresh)
+        self.select(None)
+
+    def select(self, key):
+        """Build the controls for object `key` ('sphere[0]', 'camera', ...), or none."""
+        self.key, self.rows = key, {}
+        body = QWidget()
+        outer = QVBoxLayout(body)
+        self.heading = QLabel(title(key) if key else "Select an object in the list or click the image")
+        self.heading.setWordWrap(True)
+        bold = self.heading.font()
+        bold.setBold(True)
+        self.heading.setFont(bold)
+        outer.addWidget(self.heading)
+        form = QFormLayout()
+        form.setFieldGrowthPolicy(QFormLayout.AllNonFixedFieldsGrow)
+        outer.addLayout(form)
+        outer.addStretch(1)
+        scene = self.document.scene
+        if key and scene is not None:
+            for param in TABLE[kind_of(key)]:
+                path = f"{key}.{param.field}"
+                widget = ColorButton() if param.kind == "color" else NumberRow(param)
+                if param.kind == "color":
+                    widget.picked.connect(lambda rgb, path=path: self.document.set_value(path, rgb))
+                else:
+                    widget.edited.connect(lambda v, drag, path=path: self._edit(path, v, drag))
+                label = QLabel(param.label)
+                label.setToolTip(param.tip)
+                form.addRow(label, widget)
+                self.rows[path] = widget
+        self.setWidget(body)
+        self.refresh(scene)
+
+    def dragging(self):
+        """True while one of the sliders is held down."""
+        return any(isinstance(w, NumberRow) and w.slider.isSliderDown() for w in self.rows.values())
+
+    def _edit(self, path, value, drag):
+        key = ("control", path) + (drag or ())
+        self.document.set_value(path, value, key)
+
+    def refresh(self, scene):
+        if scene is None:
+            return
+        if self.key and not _exists(scene, self.key):
+            self.select(None)
+            return
+        for path, widget in self.rows.items():
+            widget.show_value(value_at(scene, path))
+
+
+def _exists(scene, key):
+    if "[" not in key:
+        return True
+    k = int(key[key.index("[") + 1:-1])
+    return k < (len(scene.spheres) if key.startswith("sphere") else len(scene.lights))

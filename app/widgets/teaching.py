@@ -1,0 +1,160 @@
+"""The teaching tools of the window: the clicked pixel (inspector panel and vectors over the image,
+following every edit), the term views, and presentation mode."""
+from PySide6.QtCore import QObject, Qt
+from PySide6.QtGui import QAction, QFont, QKeySequence
+from PySide6.QtWidgets import QComboBox, QLabel
+
+from rayscope.core.explain.ray_tree import inspect_pixel
+
+from rayscope.app.widgets.inspector import Inspector
+from rayscope.app.widgets.overlay import Overlay
+from rayscope.core.explain.projection import pixel_of_canvas
+from rayscope.app.widgets.side_view import SideView
+from rayscope.core.explain.term_views import FULL, view, view_names
+
+PRESENTATION_POINTS = 18
+
+
+class Teaching(QObject):
+    def __init__(self, window):
+        super().__init__(window)
+        self.w = window
+        self.pixel = None            # (i, j) clicked
+        self.tree = None
+        self.terms = None
+        self.inspector = Inspector()
+        self.dock = window._dock("Inspector: the ray tree of the clicked pixel", self.inspector,
+                                 Qt.RightDockWidgetArea, "inspector")
+        window.splitDockWidget(window.editor_dock, self.dock, Qt.Vertical)
+        self.side = SideView()
+        self.side_dock = window._dock("Side view: the plane of the clicked ray", self.side,
+                                      Qt.RightDockWidgetArea, "side")
+        window.tabifyDockWidget(self.dock, self.side_dock)
+        self.dock.raise_()
+        self.views = QComboBox()
+        self.views.setMinimumWidth(200)
+        self.views.setToolTip("Show the full image or one term of the lighting model")
+        bar = window.addToolBar("View")
+        bar.setObjectName("views")
+        bar.addWidget(QLabel("  Show: "))
+        bar.addWidget(self.views)
+        self.presentation = QAction("Presentation mode", window)
+        self.presentation.setCheckable(True)
+        self.presentation.setShortcut(QKeySequence("F11"))
+        self.presentation.toggled.connect(self.set_presentation)
+        bar.addAction(self.presentation)
+        window.view_menu.addSeparator()
+        window.view_menu.addAction(self.presentation)
+        window.view_menu.addAction(self.dock.toggleViewAction())
+        window.view_menu.addAction(self.side_dock.toggleViewAction())
+        self._normal_font = None
+        self._fill_views(window.document.scene)
+        self.views.currentTextChanged.connect(self._view_changed)
+        window.document.sceneChanged.connect(self._scene_changed)
+        window.render.termsReady.connect(self._terms_ready)
+
+    # -- the clicked pixel --------------------------------------------------------------
+    def click(self, x, y):
+        scene = self.w.document.scene
+        if scene is None:
+            return None
+        pixel = pixel_of_canvas(scene.camera, x, y)
+        if pixel is not None:
+            self.inspect(*pixel)
+        return pixel
+
+    def inspect(self, i, j, show_panel=True):
+        """Show pixel (i, j)'s ray tree in the panel and its vectors over the image."""
+        scene = self.w.document.scene
+        self.pixel = (i, j)
+        self.tree = inspect_pixel(scene, i, j)
+        self.inspector.show_tree(self.tree)
+        self.side.show_tree(scene, self.tree)
+        self.w.view.overlay = Overlay(scene, self.tree)
+        self.w.view.update()
+        if show_panel:
+            self.dock.show()
+            self.dock.raise_()
+        return self.tree
+
+    def _scene_changed(self, scene):
+        self._fill_views(scene)
+        if self.pixel is None or not self.w.render.is_ready:
+            return
+        d = scene.camera.density
+        if self.pixel[0] < d and self.pixel[1] < d:
+            self.inspect(*self.pixel, show_panel=False)     # the panel follows the sliders
+        else:
+            self.pixel, self.tree, self.w.view.overlay = None, None, None
+            self.inspector.clear("The clicked pixel is outside the new image; click again.")
+
+    # -- term views -----------------------------------------------------------------------
+    def _fill_views(self, scene):
+        if scene is None:
+            return
+        names = view_names(len(scene.lights))
+        if [self.views.itemText(k) for k in range(self.views.count())] == names:
+            return
+        current = self.views.currentText()
+        self.views.blockSignals(True)
+        self.views.clear()
+        self.views.addItems(names)
+        self.views.setCurrentText(current if current in names else FULL)
+        self.views.blockSignals(False)
+        if self.views.currentText() != current:
+            self._view_changed(self.views.currentText())
+
+    def current_view(self):
+        return self.views.currentText() or FULL
+
+    def showing_terms(self):
+        return self.current_view() != FULL
+
+    def _view_changed(self, name):
+        self.w.render.set_want_terms(name != FULL)
+        if name == FULL:
+            if self.w.render.last_image is not None:
+                self.w.view.set_array(self.w.render.last_image)
+        elif self.terms is not None:
+            self._show_terms()
+
+    def _terms_ready(self, terms):
+        self.terms = terms
+        if self.showing_terms():
+            self._show_terms()
+
+    def _show_terms(self):
+        scene = self.w.render.scene
+        self.w.view.set_array(view(self.terms, self.current_view(), scene.max_trace_level if scene else 5))
+
+    # -- presentation mode ------------------------------------------------------------------
+    def set_presentation(self, on):
+        if on:
+            self._normal_font = QFont(self.w.font())
+            big = QFont(self.w.font())
+            big.setPointSize(max(PRESENTATION_POINTS, big.pointSize()))
+            self.w.setFont(big)
+            self._text_points = self.inspector.text.font().pointSize()
+            self._set_text_points(PRESENTATION_POINTS - 2)
+            self._hidden = [d for d in (self.w.editor_dock, self.w.objects_dock) if d.isVisible()]
+            for d in self._hidden:
+                d.hide()
+            self.w.showFullScreen()
+            if self.tree is None:                 # nothing clicked yet: the room goes to the image
+                for d in (self.dock, self.side_dock):
+                    if d.isVisible():
+                        self._hidden.append(d)
+                        d.hide()
+            self.w.resizeDocks([self.w.properties_dock, self.dock], [440, 400], Qt.Horizontal)
+        else:
+            if self._normal_font is not None:
+                self.w.setFont(self._normal_font)
+                self._set_text_points(self._text_points)
+            for d in getattr(self, "_hidden", []):
+                d.show()
+            self.w.showNormal()
+
+    def _set_text_points(self, points):
+        font = QFont(self.inspector.text.font())
+        font.setPointSize(points)
+        self.inspector.text.setFont(font)

@@ -1,0 +1,205 @@
+"""`rayscope bench`: every method's kernel time against its error, on a fixed set of scenes.
+
+Time: the median of REPEATS kernel runs after compilation, on this machine. Error: against
+the converged image, float64, robust roots, 8 x 8 antialiasing, max_trace_level 8 and
+adc_bailout 0: the RMSE of the 8-bit values (in units of the full scale 1) and the share of
+pixels with a channel off by more than one level (1/255). At one sample a pixel the aliasing
+error hides the smaller ones, so each method's error against the default render (float64,
+robust, 1 sample, the scene's depth and bailout) is given too: the error of the method alone. Writes bench.txt, bench.csv,
+targets.csv, crossover.csv and bench.png into the output folder, and POV-Ray's scenes and
+images, where it is installed, into its povray/ folder.
+"""
+import csv
+import os
+import statistics
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from rayscope.core.render.pack import pack
+from rayscope.core.scene.reader import read_file
+from rayscope.core.render.renderer import options, render, render_part, warm_up
+
+from rayscope.core.scene.examples import SCENES as SCENES_DIR
+# (name, file, density of the method sweep): small, so that the default run takes minutes
+SWEEP = [("lecture", "lecture.pov", 200), ("bench_20", "bench_20.pov", 200), ("cover_500", "cover_500.pov", 160)]
+# (name, file, density, target ms): the issue's numbers, 1 sample per pixel
+TARGETS = [("lecture", "lecture.pov", 300, 10), ("lecture", "lecture.pov", 1000, 80),
+           ("bench_20", "bench_20.pov", 1000, 60), ("bench_100", "bench_100.pov", 2000, 500),
+           ("cover_500", "cover_500.pov", 1000, 400)]
+REPEATS = 5
+# --quick: the same steps on tiny images, one run each (the test that every command runs)
+QUICK = dict(sweep=[(n, f, 24) for n, f, _ in SWEEP], targets=[(n, f, 32, g) for n, f, _, g in TARGETS],
+             repeats=1, crossover=dict(density=32, counts=(1, 24)))
+FULL = dict(sweep=SWEEP, targets=TARGETS, repeats=REPEATS, crossover={})
+NUMPY_DENSITY = 150      # the plain numpy renderer is slow: its ratio is taken at this size
+REFERENCE = dict(precision="float64", method="robust", aa=8, step=1, max_level=8, bailout=0.0)
+
+
+def methods():
+    """(group, label, settings): the default (float64, robust, 1 sample, the scene's depth and
+    bailout) and one setting changed at a time."""
+    base = dict(precision="float64", method="robust", aa=1, step=1, max_level=None, bailout=None)
+    out = [("precision", f"{p} {m}", dict(base, precision=p, method=m))
+           for p in ("float64", "float32") for m in ("robust", "naive")]
+    out += [("antialiasing", f"aa {a}x{a}", dict(base, aa=a)) for a in (2, 4, 8)]
+    out += [("progressive", f"pass 1/{s}", dict(base, step=s)) for s in (8, 4, 2)]
+    out += [("max_trace_level", f"level {n}", dict(base, max_level=n)) for n in range(1, 9)]
+    out += [("adc_bailout", f"bailout {name}", dict(base, bailout=b))
+            for name, b in (("0", 0.0), ("1/128", 1 / 128), ("1/64", 1 / 64), ("1/32", 1 / 32), ("1/16", 1 / 16))]
+    return out
+
+
+def load(file, density):
+    return read_file(SCENES_DIR / file).scene.with_density(density)
+
+
+def with_settings(scene, st):
+    level = scene.max_trace_level if st["max_level"] is None else st["max_level"]
+    bailout = scene.adc_bailout if st["bailout"] is None else st["bailout"]
+    return replace(scene, max_trace_level=level, adc_bailout=bailout)
+
+
+def timed(scene, st, repeats=REPEATS):
+    """(median kernel seconds, image, fastest run's seconds) of `repeats` runs after one untimed run."""
+    packed = pack(with_settings(scene, st))
+    d = packed.density
+    image = np.zeros((d, d, 3), np.uint8)
+    times = []
+    for n in range(repeats + 1):
+        start = time.perf_counter()
+        render_part(packed, image, 0, d, st["step"], st["aa"], st["method"], st["precision"])
+        if n:
+            times.append(time.perf_counter() - start)
+    return statistics.median(times), image, min(times)
+
+
+def errors(image, reference):
+    diff = image.astype(np.int64) - reference.astype(np.int64)
+    rmse = float(np.sqrt(np.mean((diff / 255.0) ** 2)))
+    return rmse, float(np.mean(np.abs(diff).max(axis=2) > 1))
+
+
+def sweep(log, scenes=SWEEP, repeats=REPEATS):
+    rows = []
+    for name, file, density in scenes:
+        scene = load(file, density)
+        _, reference, _ = timed(scene, REFERENCE, 1)
+        default = None
+        for group, label, st in methods():
+            seconds, image, best = timed(scene, st, repeats)
+            default = image if default is None else default       # the first method is the default
+            rmse, off = errors(image, reference)
+            own, own_off = errors(image, default)
+            rows.append(dict(scene=name, density=density, group=group, method=label, ms=seconds * 1e3,
+                             min_ms=best * 1e3, rmse=rmse, share_off=off, rmse_vs_default=own, share_off_vs_default=own_off))
+            log(f"  {name:10s} {label:16s} {seconds * 1e3:9.2f} ms  rmse {rmse:.2e}  off {off:6.2%}"
+                f"  against the default: rmse {own:.2e} off {own_off:6.2%}")
+    return rows
+
+
+def targets(out_dir, log, goals=TARGETS, repeats=REPEATS):
+    from rayscope.core.render.numpy_renderer import render_numpy
+    from rayscope.core.scene.povray import export, povray_path, run_povray
+    rows, numpy_s = [], {}
+    for name, file, density, goal in goals:
+        scene = load(file, density)
+        t64, img64, best64 = timed(scene, dict(REFERENCE, aa=1, max_level=None, bailout=None), repeats)
+        t32, img32, best32 = timed(scene, dict(REFERENCE, aa=1, precision="float32", max_level=None, bailout=None),
+                                   repeats)
+        rmse32, off32 = errors(img32, img64)
+        row = dict(scene=name, density=density, target_ms=goal, float64_ms=t64 * 1e3, float32_ms=t32 * 1e3,
+                   float64_min_ms=best64 * 1e3, float32_min_ms=best32 * 1e3,
+                   float32_rmse=rmse32, float32_share_off=off32, povray_s="", povray_ratio="",
+                   numpy_s="", numpy_ratio="")
+        if povray_path():
+            os.makedirs(os.path.join(out_dir, "povray"), exist_ok=True)
+            pov = os.path.join(out_dir, "povray", f"{name}_{density}.pov")
+            export(scene, pov)
+            pov_s = run_povray(pov, pov[:-4] + "_povray.png", density)
+            if pov_s:
+                row.update(povray_s=pov_s, povray_ratio=t64 / pov_s)
+        if name not in numpy_s:          # once per scene, at a small size: numpy is slow
+            start = time.perf_counter()
+            small = min(density, NUMPY_DENSITY)
+            render_numpy(scene.with_density(small))
+            numpy_s[name] = (time.perf_counter() - start) / small ** 2
+        scaled = numpy_s[name] * density ** 2     # numpy's time is per pixel
+        row.update(numpy_s=scaled, numpy_ratio=t64 / scaled)
+        rows.append(row)
+        pov = f"POV-Ray {row['povray_s']:.3f} s, ratio {row['povray_ratio']:.3f}" if row["povray_s"] else "no POV-Ray"
+        npy = f"numpy ratio {row['numpy_ratio']:.4f}"
+        log(f"  {name:10s} {density:5d}  float64 {t64 * 1e3:8.1f} ms (min {best64 * 1e3:.1f}; target {goal} ms)  float32 {t32 * 1e3:8.1f} ms"
+            f"  (rmse {rmse32:.1e})  {pov}  {npy}")
+    return rows
+
+
+def random_scene(n, density, seed=1):
+    """n spheres of random size and finish (a fifth mirrors, a tenth glass) in view, 1 light."""
+    from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere
+    rng = np.random.default_rng(seed)
+    spheres = []
+    for _ in range(n):
+        u = rng.random()
+        finish = Finish(kd=0.7, ks=0.5, kr=0.6 if u < 0.2 else 0.0, kt=0.8 if u > 0.9 else 0.0, eta=1.5)
+        spheres.append(Sphere(tuple(rng.uniform((-28, -28, -60), (28, 28, -5))),
+                              float(rng.uniform(2, 9) * (20 / max(n, 20)) ** 0.5), tuple(rng.random(3)), finish))
+    return Scene(camera=Camera(density=density), Ia=(0.2, 0.2, 0.2),
+                 lights=(Light((-100.0, 125.0, 150.0), (1.0, 1.0, 1.0)),), spheres=tuple(spheres))
+
+
+def crossover(log, density=300, counts=(1, 2, 4, 6, 8, 12, 16, 24, 32, 64), repeats=REPEATS):
+    """Kernel time of the plain loop and of the BVH on random scenes of n spheres."""
+    rows = []
+    for n in counts:
+        scene = random_scene(n, density)
+        runs = [(render(scene, bvh=False).seconds, render(scene, bvh=True).seconds) for _ in range(repeats + 1)]
+        loop = statistics.median(a for a, _ in runs[1:])
+        tree = statistics.median(b for _, b in runs[1:])
+        rows.append(dict(spheres=n, density=density, loop_ms=loop * 1e3, bvh_ms=tree * 1e3))
+        log(f"  {n:4d} spheres  loop {loop * 1e3:7.2f} ms  bvh {tree * 1e3:7.2f} ms")
+    return rows
+
+
+def write_csv(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def run(out_dir, quick=False):
+    from rayscope.core.lab.bench_report import chart, table
+    from rayscope.core.scene.povray import povray_path
+    size = QUICK if quick else FULL
+    os.makedirs(out_dir, exist_ok=True)
+    lines = []
+
+    def log(text):
+        print(text, flush=True)
+        lines.append(text)
+
+    for m in ("robust", "naive"):
+        for p in ("float64", "float32"):
+            options(m, p)
+            warm_up(m, p)
+    if not povray_path():
+        print("rayscope: POV-Ray (the povray command) is not installed: the POV-Ray column is left out "
+              "(apt-get install povray adds it)", flush=True)
+    log(f"machine: {os.cpu_count()} CPUs; kernel time, median of {size['repeats']} runs after compilation")
+    log("reference: float64, robust, 8x8 antialiasing, max_trace_level 8, adc_bailout 0")
+    log("method sweep:")
+    rows = sweep(log, size["sweep"], size["repeats"])
+    log("targets (1 sample per pixel):")
+    goals = targets(out_dir, log, size["targets"], size["repeats"])
+    log("BVH crossover:")
+    cross = crossover(log, repeats=size["repeats"], **size["crossover"])
+    write_csv(os.path.join(out_dir, "bench.csv"), rows)
+    write_csv(os.path.join(out_dir, "targets.csv"), goals)
+    write_csv(os.path.join(out_dir, "crossover.csv"), cross)
+    with open(os.path.join(out_dir, "bench.txt"), "w") as f:
+        f.write(table(rows, goals, cross))
+    chart(rows, os.path.join(out_dir, "bench.png"))
+    print(f"wrote {out_dir}/bench.txt, bench.csv, targets.csv, crossover.csv, bench.png")

@@ -1,0 +1,1 @@
+"""The numba kernels: they import only numpy and numba, and read the flat arrays of pack.py."""

@@ -1,0 +1,136 @@
+"""The progressive passes of an interactive render: an 8 x 8 mosaic first, then finer passes,
+then antialiasing, each in bands of rows so that a newer request can cancel between two bands.
+
+`progressive` is a generator: the window's worker thread runs it and shows what it yields.
+The band renderer is a parameter: the numba kernels (renderer.render_part), or the numpy
+renderer while the kernels are being compiled on a first start (numpy_renderer.render_part).
+"""
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+BAND_SECONDS = 0.025        # a band takes about this long, so a new edit waits at most this
+MIN_BAND_ROWS = 32          # fewer, larger kernel calls: each parallel launch costs a little
+FAST_FULL_SECONDS = 0.040   # a full pass this fast follows the mosaic at once (no 4, 2 steps)
+PARTIAL_EMIT_SECONDS = 0.1  # during a long pass, show the rows done so far this often
+AA_BUDGET_SECONDS = 2.0     # antialiasing passes are added while they stay within this
+FINISH_FULL_SECONDS = 0.15  # a full-resolution pass this short is finished before a newer request
+                            # is taken, so a drag shows full images instead of only mosaics
+PREVIEW_PASS_SECONDS = 4.0  # the numpy preview refines while its next pass is predicted this short
+
+
+@dataclass
+class PassInfo:
+    generation: int
+    index: int          # 1-based pass number
+    count: int          # passes planned
+    step: int
+    aa: int
+    seconds: float
+    rays: int
+    final: bool
+    fraction: float = 1.0   # rows done, for a partial update
+    preview: bool = False   # from the numpy renderer, while the kernels are prepared
+
+    @property
+    def label(self):
+        what = f"mosaic {self.step}×{self.step}" if self.step > 1 else \
+            ("full resolution" if self.aa == 1 else f"antialiasing {self.aa}×{self.aa}")
+        where = " (numpy preview while the fast renderer is prepared)" if self.preview else ""
+        return f"pass {self.index}/{self.count}: {what}{where}"
+
+
+class Schedule:
+    """Which passes to render and how many rows a band holds, from the measured seconds per
+    primary sample of the band renderer (none yet: a first guess)."""
+
+    def __init__(self, preview=False):
+        self.preview = preview
+        self.sample_seconds = None
+
+    def plan(self, density, interrupted=False):
+        """(step, aa) passes: the mosaic, the refinements, then what antialiasing fits the budget.
+        Right after an interrupted render (a slider being dragged), a fast scene goes straight to
+        full resolution: otherwise a stream of edits would only ever show mosaics."""
+        if self.preview:
+            return self.preview_plan(density)
+        full = self.sample_seconds * density * density if self.sample_seconds else None
+        if interrupted and full is not None and full < FINISH_FULL_SECONDS:
+            return [(1, 1)] + self.aa_passes(density)
+        passes = [(8, 1)] if density > 8 else []
+        if full is not None and full < FAST_FULL_SECONDS:
+            passes.append((1, 1))
+        else:
+            passes += [(s, 1) for s in (4, 2) if s < density] + [(1, 1)]
+        return passes + self.aa_passes(density)
+
+    def preview_plan(self, density):
+        """The mosaics and the full pass, while each is predicted short enough; no antialiasing."""
+        steps = [s for s in (8, 4, 2) if s < density] + [1]
+        if self.sample_seconds is None:
+            return [(s, 1) for s in steps]
+        fits = [s for s in steps if self.sample_seconds * (density / s) ** 2 <= PREVIEW_PASS_SECONDS]
+        return [(s, 1) for s in (fits or steps[:1])]
+
+    def aa_passes(self, density):
+        if not self.sample_seconds or self.preview:
+            return []
+        full = self.sample_seconds * density * density
+        return [(1, aa) for aa in (2, 3) if full * aa * aa <= AA_BUDGET_SECONDS]
+
+    def finishes(self, density, step, aa):
+        """Whether this pass is rendered to its end even when a newer request comes."""
+        return (step, aa) == (1, 1) and self.sample_seconds is not None \
+            and self.sample_seconds * density * density < FINISH_FULL_SECONDS
+
+    def band_rows(self, density, step, aa):
+        if not self.sample_seconds:
+            return density if step > 1 else 4 * MIN_BAND_ROWS
+        per_row = self.sample_seconds * density * aa * aa / step
+        rows = int(BAND_SECONDS / per_row) if per_row > 0 else density
+        rows = max(MIN_BAND_ROWS, rows)
+        return max(step, rows - rows % step)
+
+    def measured(self, density, step, aa, seconds):
+        if seconds > 0:
+            self.sample_seconds = seconds / ((density / step) ** 2 * aa * aa)
+
+
+def progressive(packed, schedule, render_band, generation, cancelled, interrupted=False):
+    """Yield (image copy, PassInfo) after each pass, and for a partial update during a long one.
+    render_band(packed, out, j0, j1, step, aa, rays_per_row) renders rows j0..j1 and returns
+    the rays cast. Returns True when every planned pass was rendered, False when `cancelled()`
+    said a newer request is waiting."""
+    d = packed.density
+    image = np.zeros((d, d, 3), np.uint8)
+    rays_per_row = np.zeros(d, np.int64)
+    passes = schedule.plan(d, interrupted)
+    index = 0
+    while index < len(passes):
+        step, aa = passes[index]
+        index += 1
+        t0 = time.perf_counter()
+        last_emit, rays, j = t0, 0, 0
+        finish = schedule.finishes(d, step, aa)
+        while j < d:
+            j1 = min(d, j + schedule.band_rows(d, step, aa))
+            rays += render_band(packed, image, j, j1, step, aa, rays_per_row)
+            j = j1
+            if not finish and cancelled():
+                return False
+            now = time.perf_counter()
+            if now - last_emit > PARTIAL_EMIT_SECONDS and j < d:
+                last_emit = now
+                yield image.copy(), PassInfo(generation, index, len(passes), step, aa, now - t0, rays,
+                                             False, j / d, schedule.preview)
+        seconds = time.perf_counter() - t0
+        if step == 1 or schedule.preview:
+            schedule.measured(d, step, aa, seconds)
+        if (step, aa) == (1, 1) and index == len(passes):
+            passes += schedule.aa_passes(d)      # the first measurement decides the antialiasing
+        yield image.copy(), PassInfo(generation, index, len(passes), step, aa, seconds, rays,
+                                     index == len(passes), 1.0, schedule.preview)
+        if index < len(passes) and cancelled():
+            return False
+    return True

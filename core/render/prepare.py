@@ -1,0 +1,77 @@
+"""Compile the kernels in other processes, so that a first start shows images at once.
+
+numba compiles a kernel in the process that first calls it and holds the interpreter while it
+does (about 45 s for the render kernel on 2 cores). Run here in child processes, the compile
+keeps the window's event loop free and the window's three kernels compile two at a time; the
+children write numba's on-disk cache (kernel_cache.py), from which the caller then loads the
+kernels in about a second. `python -m rayscope.core.render.prepare KERNEL...` is the child.
+"""
+import os
+import subprocess
+import sys
+
+from rayscope.core.render import kernel_cache
+
+RENDER, TERMS, INSPECT = "render_rows", "render_terms", "inspect_sample"
+WHAT = {RENDER: "the render kernel", TERMS: "the term views' kernel", INSPECT: "the inspector's kernel"}
+CHILD_NICE = 10          # the compiling children yield the cores to the window
+
+
+def missing(kernels):
+    """The kernels that are not in the cache yet."""
+    return [k for k in kernels if not kernel_cache.is_cached(k)]
+
+
+def start(groups, detached=False):
+    """One child process for each group of kernel names (compiled in order), at low priority.
+    detached: the child outlives the caller (a command that prepares the next run)."""
+    out = subprocess.DEVNULL
+    return [subprocess.Popen([sys.executable, "-m", "rayscope.core.render.prepare", *group],
+                             stdin=subprocess.DEVNULL, stdout=out, stderr=out,
+                             start_new_session=detached)
+            for group in groups if group]
+
+
+def start_once_in_background(kernels):
+    """Compile `kernels` in a detached child unless one is doing it already (a lock file in the
+    cache folder names its pid)."""
+    lock = kernel_cache.active_dir() / "prepare.lock"
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        pid = int(lock.read_text())
+        os.kill(pid, 0)
+        return None                          # a child is compiling already
+    except (OSError, ValueError):
+        pass                                 # no lock, or its process is gone
+    child, = start([kernels], detached=True)
+    lock.write_text(str(child.pid))
+    return child
+
+
+def compile_kernel(name):
+    """Call kernel `name` once on a one-pixel scene: numba compiles it (or loads it)."""
+    import numpy as np
+
+    from rayscope.core.render import renderer
+    from rayscope.core.render.kernels.layout import A_LIGHTS, RAY_W, LREC_W
+    from rayscope.core.render.kernels.render import inspect_sample, render_terms
+    from rayscope.core.render.pack import pack
+    packed = pack(renderer.tiny_scene())
+    m, p = renderer.options("robust", "float64")
+    if name == RENDER:
+        renderer.warm_up()
+    elif name == TERMS:
+        render_terms(*packed, m, p, 0, 1, np.zeros((1, 1, A_LIGHTS + 1, 3), np.float32))
+    elif name == INSPECT:
+        inspect_sample(*packed, m, p, 1, 0, 0, 0, 0, np.zeros((8, RAY_W)), np.zeros((8, LREC_W)))
+    else:
+        raise ValueError(f"no kernel {name!r}")
+
+
+if __name__ == "__main__":
+    try:
+        os.nice(CHILD_NICE)
+    except (OSError, AttributeError):
+        pass
+    for kernel in sys.argv[1:]:
+        compile_kernel(kernel)

@@ -1,0 +1,70 @@
+"""Render a scene (or a part of it) with the numba kernels: the Python side validates and
+prepares, the kernels only compute."""
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from rayscope.core.errors import RayscopeError
+from rayscope.core.render.kernels import layout
+from rayscope.core.render.kernels.render import render_rows
+from rayscope.core.render.limits import check_image_fits
+from rayscope.core.render.pack import pack
+
+METHODS = {"robust": layout.ROBUST, "naive": layout.NAIVE}
+PRECISIONS = {"float64": layout.FLOAT64, "float32": layout.FLOAT32}
+
+
+@dataclass
+class Render:
+    image: np.ndarray     # uint8, density x density x 3, row 0 at the top
+    rays: int             # primary, shadow and secondary rays cast
+    seconds: float        # kernel time
+
+
+def options(method, precision):
+    if method not in METHODS:
+        raise RayscopeError(f"unknown method {method!r} (choose {' or '.join(METHODS)})")
+    if precision not in PRECISIONS:
+        raise RayscopeError(f"unknown precision {precision!r} (choose {' or '.join(PRECISIONS)})")
+    return METHODS[method], PRECISIONS[precision]
+
+
+def check_aa(aa):
+    if not 1 <= aa <= 16:
+        raise RayscopeError(f"antialiasing must be from 1 to 16 samples per axis, found {aa}")
+
+
+def render_part(packed, out, j0, j1, step=1, aa=1, method="robust", precision="float64", rays_per_row=None):
+    """Render rows j0..j1 of `out` at one pixel per step x step block; return the rays cast."""
+    m, p = options(method, precision)
+    if rays_per_row is None:
+        rays_per_row = np.zeros(packed.density, dtype=np.int64)
+    rays_per_row[j0:j1] = 0
+    render_rows(*packed, m, p, aa, j0, j1, step, out, rays_per_row)
+    return int(rays_per_row[j0:j1].sum())
+
+
+def tiny_scene():
+    """One pixel, one sphere, one light: what a kernel is compiled (or loaded) on."""
+    from rayscope.core.scene.model import Camera, Light, Scene, Sphere
+    return Scene(Camera(density=1), lights=(Light((0.0, 10.0, 10.0), (1.0, 1.0, 1.0)),),
+                 spheres=(Sphere((0.0, 0.0, 0.0), 1.0),))
+
+
+def warm_up(method="robust", precision="float64"):
+    """Compile (or load from the cache) the render kernel on a one-pixel image."""
+    render_part(pack(tiny_scene()), np.zeros((1, 1, 3), np.uint8), 0, 1, 1, 1, method, precision)
+
+
+def render(scene, aa=1, method="robust", precision="float64", bvh=None):
+    """The whole image of `scene` at its camera's density. bvh: see pack()."""
+    check_aa(aa)
+    options(method, precision)
+    density = scene.camera.density
+    check_image_fits(density)
+    packed = pack(scene, bvh)
+    image = np.zeros((density, density, 3), dtype=np.uint8)
+    start = time.perf_counter()
+    rays = render_part(packed, image, 0, density, 1, aa, method, precision)
+    return Render(image, rays, time.perf_counter() - start)

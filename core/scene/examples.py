@@ -1,0 +1,54 @@
+"""The classroom scenes that come with the install (package data under rayscope/scenes),
+grouped as the window's File > Examples menu shows them, each with what it teaches."""
+from pathlib import Path
+
+import rayscope
+
+SCENES = Path(rayscope.__file__).parent / "scenes"
+
+GROUPS = {
+    "The lecture's ideas": {
+        "lecture": "the slides' scene: one green, glossy, transparent sphere and one light (slide 24)",
+        "ambient": "ka·Ia·O alone: flat discs, no shading (slide 8)",
+        "diffuse": "kd·Ip·O·(N·L): brightest facing the light, fading as cos θ (slides 9-10)",
+        "specular_small_n": "Phong with n = 5: a broad, soft highlight (slides 11-14)",
+        "specular_large_n": "Phong with n = 300: a small, sharp highlight",
+        "lights": "three colored lights: the terms summed over every light (slide 26)",
+        "shadows": "a light counts only if nothing blocks the way to it (slides 27-28)",
+        "refraction": "kt·T: a glass sphere shows what is behind it upside down (Snell)",
+        "total_internal_reflection": "a diamond-like sphere (eta = 2.4): refraction near the critical angle",
+        "mirror": "kr·M, Whitted's mirror term: spheres reflecting each other",
+    },
+    "Where methods fail": {
+        "stress_far": "a small sphere 4100 radii away: the textbook quadratic in float32 loses it",
+        "stress_far2000": "the same at 2000 radii: textbook float32 bands it into rings",
+        "stress_ground": "a ground sphere of radius 1e4: shadow acne and contact shadows",
+        "stress_grazing": "lights at grazing angles: N·L near 0, a light 1e-6 above a surface",
+        "stress_inside": "the eye inside a sphere: flipped normals, refraction from inside",
+        "stress_nested": "glass holding diamond holding a core: nested refraction and TIR",
+    },
+    "Large scenes": {
+        "bench_20": "20 spheres, one light, shadows, at 1000 x 1000",
+        "bench_100": "100 spheres, one in five a mirror, at 2000 x 2000",
+        "cover_500": "500 spheres on a ground sphere, after Ray Tracing in One Weekend's cover",
+    },
+}
+
+
+def examples():
+    """(group, name, path, what it teaches) for every bundled scene, in the menu's order."""
+    return [(group, name, SCENES / f"{name}.pov", what)
+            for group, scenes in GROUPS.items() for name, what in scenes.items()]
+
+
+def example_path(name):
+    """The installed path of the example `name` (with or without .pov), or None."""
+    name = name[:-4] if name.endswith(".pov") else name
+    return next((path for _, n, path, _ in examples() if n == name), None)
+
+
+def scene_path(name):
+    """A scene file, or the name of a bundled example where no such file is (`rayscope mirror`)."""
+    if Path(name).exists():
+        return name
+    return str(example_path(name) or name)

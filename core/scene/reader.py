@@ -1,0 +1,283 @@
+"""Read scene text into a Scene, enforcing SPEC section 1, and keep where every number stands.
+
+`read_scene(text, filename)` returns a `Parsed`: the Scene and `spans`, a map from a
+parameter path ("sphere[0].finish.ambient", "camera.location[2]", "sphere[0]") to the
+(start, end) offsets of its text, so an editor can change one number and leave the rest.
+A block's span ends just after its closing brace.
+"""
+import difflib
+import math
+from dataclasses import dataclass
+
+from rayscope.core.scene import keywords as kw
+from rayscope.core.errors import SceneError
+from rayscope.core.scene.lexer import END, NUMBER, PUNCT, WORD, Source, tokenize
+from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere
+
+
+@dataclass(frozen=True)
+class Parsed:
+    scene: Scene
+    spans: dict
+    text: str
+
+
+def read_scene(text, filename="<text>"):
+    source = Source(text, filename)
+    return _Reader(source).scene()
+
+
+def read_text(path):
+    """A scene file's text; a missing or unreadable file is a SceneError naming it."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except FileNotFoundError:
+        raise SceneError("no such file", str(path), 1, 1) from None
+    except IsADirectoryError:
+        raise SceneError("is a directory, not a scene file", str(path), 1, 1) from None
+    except UnicodeDecodeError as e:
+        raise SceneError(f"not a text file (invalid UTF-8 at byte {e.start})", str(path), 1, 1) from None
+    except OSError as e:
+        raise SceneError(f"cannot read: {e.strerror}", str(path), 1, 1) from None
+
+
+def read_file(path):
+    return read_scene(read_text(path), str(path))
+
+
+def suggestion(word, choices):
+    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
+    return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+def _describe(token):
+    return "end of file" if token.kind == END else repr(token.text)
+
+
+class _Reader:
+    def __init__(self, source):
+        self.source = source
+        self.tokens = tokenize(source)
+        self.pos = 0
+        self.spans = {}
+
+    # -- token cursor ---------------------------------------------------------------
+    def peek(self):
+        return self.tokens[self.pos]
+
+    def take(self):
+        token = self.tokens[self.pos]
+        if token.kind != END:
+            self.pos += 1
+        return token
+
+    def fail(self, message, token):
+        return self.source.error(message, token.start, max(1, token.end - token.start))
+
+    def expect(self, text, what=None):
+        token = self.take()
+        if token.text != text or token.kind not in (PUNCT, WORD):
+            raise self.fail(f"expected {what or repr(text)}, found {_describe(token)}", token)
+        return token
+
+    def optional_comma(self):
+        if self.peek().kind == PUNCT and self.peek().text == ",":
+            self.take()
+
+    # -- values ---------------------------------------------------------------------
+    def number(self, path, what="a number"):
+        token = self.take()
+        if token.kind != NUMBER:
+            hint = " (numbers must be finite)" if token.text.lower() in ("nan", "inf", "infinity") else ""
+            raise self.fail(f"expected {what}, found {_describe(token)}{hint}", token)
+        value = float(token.text)
+        if not math.isfinite(value):
+            raise self.fail(f"number {token.text} is too large to be finite", token)
+        self.spans[path] = (token.start, token.end)
+        return value, token
+
+    def integer(self, path, what="an integer"):
+        value, token = self.number(path, what)
+        if value != int(value):
+            raise self.fail(f"expected {what}, found {token.text}", token)
+        return int(value), token
+
+    def vector(self, path):
+        opening = self.take()
+        if opening.text != "<":
+            raise self.fail(f"expected a vector '<x, y, z>', found {_describe(opening)}", opening)
+        values = []
+        for k in range(3):
+            if k:
+                self.expect(",", "',' between vector components")
+            values.append(self.number(f"{path}[{k}]", "a number (vector component)")[0])
+        closing = self.take()
+        if closing.text != ">":
+            raise self.fail(f"expected '>' to close the vector, found {_describe(closing)}", closing)
+        self.spans[path] = (opening.start, closing.end)
+        return tuple(values), opening
+
+    def color(self, path, keyword="rgb"):
+        self.expect(keyword, f"'{keyword}'")
+        value, opening = self.vector(path)
+        for k, c in enumerate(value):
+            if c < 0:
+                start, end = self.spans[f"{path}[{k}]"]
+                raise self.source.error(f"color components must be >= 0, found {c:g}", start, end - start)
+        return value
+
+    def check(self, ok, message, path):
+        if not ok:
+            start, end = self.spans[path]
+            raise self.source.error(message, start, end - start)
+
+    # -- blocks ---------------------------------------------------------------------
+    def fields(self, path, block, table):
+        """Read `keyword value` pairs until '}', each at most once; return {attribute: value}."""
+        values, seen = {}, {}
+        while True:
+            token = self.take()
+            if token.text == "}" and token.kind == PUNCT:
+                return values, token
+            if token.kind != WORD:
+                raise self.fail(f"expected a {block} field or '}}', found {_describe(token)}", token)
+            if token.text not in table:
+                raise self.fail(f"unknown {block} field {token.text!r}{suggestion(token.text, table)}", token)
+            if token.text in seen:
+                raise self.fail(f"duplicate {block} field {token.text!r} (first given at line {seen[token.text].line})", token)
+            seen[token.text] = token
+            attribute, kind = table[token.text]
+            field_path = f"{path}.{token.text}"
+            if kind == "vector":
+                values[attribute] = self.vector(field_path)[0]
+            elif kind == "integer":
+                values[attribute] = self.integer(field_path)[0]
+            else:
+                values[attribute] = self.number(field_path)[0]
+
+    def block(self, path, start, body):
+        self.expect("{", "'{'")
+        result, closing = body(path)
+        self.spans[path] = (start.start, closing.end)
+        return result
+
+    def close(self, block):
+        token = self.take()
+        if token.text != "}" or token.kind != PUNCT:
+            raise self.fail(f"expected '}}' to close {block}, found {_describe(token)}", token)
+        return token
+
+    # -- statements -----------------------------------------------------------------
+    def camera(self, path):
+        values, closing = self.fields(path, "camera", kw.CAMERA_FIELDS)
+        camera = Camera(**values)
+        if "screen_size" in values:
+            self.check(camera.screen_size > 0, f"screen_size must be > 0, found {camera.screen_size:g}", f"{path}.screen_size")
+        if "density" in values:
+            self.check(1 <= camera.density <= kw.MAX_DENSITY,
+                       f"density must be an integer from 1 to {kw.MAX_DENSITY}, found {camera.density}", f"{path}.density")
+        if "location" in values:
+            self.check(camera.location[2] != 0, "the eye must not lie in the canvas plane (location z must not be 0)",
+                       f"{path}.location[2]")
+        return camera, closing
+
+    def single_color(self, path):
+        values = {}
+        if self.peek().text == "rgb":
+            values["rgb"] = self.color(f"{path}.rgb")
+        return values.get("rgb", (0.0, 0.0, 0.0)), self.close(path.split("[")[0])
+
+    def light_source(self, path):
+        P, _ = self.vector(f"{path}.position")
+        self.optional_comma()
+        Ip = self.color(f"{path}.rgb")
+        return Light(P, Ip), self.close("light_source")
+
+    def finish(self, path):
+        values, closing = self.fields(path, "finish", kw.FINISH_FIELDS)
+        finish = Finish(**values)
+        for keyword, (attribute, _) in kw.FINISH_FIELDS.items():
+            if attribute not in values:
+                continue
+            value = values[attribute]
+            if attribute in ("n", "eta"):
+                self.check(value > 0, f"{keyword} must be > 0, found {value:g}", f"{path}.{keyword}")
+            else:
+                self.check(value >= 0, f"{keyword} must be >= 0, found {value:g}", f"{path}.{keyword}")
+        return finish, closing
+
+    def sphere_color(self, path):
+        if self.peek().text == "{":
+            self.take()
+            O = self.color(f"{path}.rgb")
+            closing = self.close("color")
+        else:  # `color rgb <...>` as POV-Ray also writes it
+            O = self.color(f"{path}.rgb")
+            closing = self.tokens[self.pos - 1]
+        return O, closing
+
+    def sphere(self, path):
+        center, _ = self.vector(f"{path}.center")
+        self.optional_comma()
+        radius, _ = self.number(f"{path}.radius", "the radius (a number)")
+        self.check(radius > 0, f"sphere radius must be > 0, found {radius:g}", f"{path}.radius")
+        parts, seen = {}, {}
+        while True:
+            token = self.take()
+            if token.kind == PUNCT and token.text == "}":
+                sphere = Sphere(center, radius, parts.get("color", (1.0, 1.0, 1.0)), parts.get("finish", Finish()))
+                return sphere, token
+            if token.kind != WORD:
+                raise self.fail(f"expected 'color', 'finish' or '}}' in sphere, found {_describe(token)}", token)
+            if token.text not in kw.SPHERE_PARTS:
+                raise self.fail(f"unknown sphere part {token.text!r}{suggestion(token.text, kw.SPHERE_PARTS)}", token)
+            if token.text in seen:
+                raise self.fail(f"duplicate {token.text!r} in sphere (first given at line {seen[token.text].line})", token)
+            seen[token.text] = token
+            part_path = f"{path}.{token.text}"
+            if token.text == "color":
+                O, closing = self.sphere_color(part_path)
+                self.spans[part_path] = (token.start, closing.end)
+                parts["color"] = O
+            else:
+                parts["finish"] = self.block(part_path, token, self.finish)
+
+    def global_settings(self, path):
+        values, closing = self.fields(path, "global_settings", kw.GLOBAL_FIELDS)
+        if "max_trace_level" in values:
+            self.check(values["max_trace_level"] >= 1,
+                       f"max_trace_level must be an integer >= 1, found {values['max_trace_level']}", f"{path}.max_trace_level")
+        if "adc_bailout" in values:
+            self.check(values["adc_bailout"] >= 0, f"adc_bailout must be >= 0, found {values['adc_bailout']:g}",
+                       f"{path}.adc_bailout")
+        return values, closing
+
+    def scene(self):
+        parts = {"lights": [], "spheres": []}
+        first = {}
+        while self.peek().kind != END:
+            token = self.take()
+            if token.kind != WORD:
+                raise self.fail(f"expected a statement ({', '.join(kw.STATEMENTS)}), found {_describe(token)}", token)
+            word = token.text
+            if word not in kw.STATEMENTS:
+                raise self.fail(f"unknown statement {word!r}{suggestion(word, kw.STATEMENTS)}", token)
+            if word in first and word not in ("light_source", "sphere"):
+                raise self.fail(f"duplicate {word!r} statement (first given at line {first[word].line})", token)
+            first.setdefault(word, token)
+            if word == "camera":
+                parts["camera"] = self.block("camera", token, self.camera)
+            elif word == "light_ambient":
+                parts["Ia"] = self.block("light_ambient", token, self.single_color)
+            elif word == "background":
+                parts["background"] = self.block("background", token, self.single_color)
+            elif word == "light_source":
+                parts["lights"].append(self.block(f"light_source[{len(parts['lights'])}]", token, self.light_source))
+            elif word == "sphere":
+                parts["spheres"].append(self.block(f"sphere[{len(parts['spheres'])}]", token, self.sphere))
+            else:
+                parts.update(self.block("global_settings", token, self.global_settings))
+        parts["lights"] = tuple(parts["lights"])
+        parts["spheres"] = tuple(parts["spheres"])
+        return Parsed(Scene(**parts), self.spans, self.source.text)
