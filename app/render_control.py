@@ -27,8 +27,7 @@ class RenderControl(QObject):
         self.worker.termsDone.connect(self._terms_done)
         self.worker.failed.connect(self.status.emit)
         self.worker.preparing.connect(lambda k, n, what: self.status.emit(
-            f"Numpy preview while the fast renderer compiles (first start only, about a minute): "
-            f"{k} of {n} kernels ready, now {what}"))
+            f"First start: compiling the fast renderer (about a minute), {k} of {n} ready"))
         self.generation = 0
         self.shown_generation = 0
         self.is_ready = False

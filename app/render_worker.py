@@ -51,9 +51,7 @@ class RenderWorker(QThread):
         with self._cv:
             self._stop = True
             self._cv.notify()
-        for child in self._children:
-            child.terminate()
-        self.wait()
+        self.wait()          # compiling children go on: they write the cache for the next start
 
     # -- worker thread --------------------------------------------------------------
     def run(self):
@@ -83,7 +81,7 @@ class RenderWorker(QThread):
         if not todo:
             return
         self._children = prepare.start([[k for k in todo if k == prepare.RENDER],
-                                        [k for k in todo if k != prepare.RENDER]])
+                                        [k for k in todo if k != prepare.RENDER]], detached=True)
         said = None
         while not self._stop:
             running = [c for c in self._children if c.poll() is None]

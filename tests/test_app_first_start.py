@@ -25,6 +25,7 @@ def make_window(qtbot, tmp_path, text=SMALL):
 
 
 def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_path, monkeypatch):
+    reference = render(read_scene(SMALL).scene).image      # before numba is pointed at an empty cache
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))       # nothing compiled there
     window = make_window(qtbot, tmp_path)
     shown = []
@@ -35,7 +36,6 @@ def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_
     assert not window.render.is_ready                       # the kernels are still compiling
     assert any(c.poll() is None for c in window.render.worker._children)
     assert "numpy preview" in window.pass_label.text()
-    reference = render(read_scene(SMALL).scene).image
     assert np.abs(image.astype(int) - reference.astype(int)).max() <= 1
     # a slider's edit is answered at once, by the preview too
     shown.clear()
@@ -43,8 +43,11 @@ def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_
     qtbot.waitUntil(lambda: any(info.final for _, info in shown), timeout=30_000)
     assert shown[-1][0][24, 30, 0] > 0 and shown[-1][0][24, 30, 1] == 0
     children = window.render.worker._children
+    window.document.undo_stack.setClean()                  # no "save your changes?" question
     window.close()
-    assert all(c.poll() is not None for c in children)     # closing ends the compiling children
+    assert any(c.poll() is None for c in children)         # they go on compiling for the next start
+    for child in children:
+        child.kill()
 
 
 def test_file_examples_lists_every_bundled_scene_and_opens_one_as_a_copy(qtbot, tmp_path):

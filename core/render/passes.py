@@ -37,7 +37,7 @@ class PassInfo:
     def label(self):
         what = f"mosaic {self.step}×{self.step}" if self.step > 1 else \
             ("full resolution" if self.aa == 1 else f"antialiasing {self.aa}×{self.aa}")
-        where = " (numpy preview while the fast renderer is prepared)" if self.preview else ""
+        where = " (numpy preview)" if self.preview else ""
         return f"pass {self.index}/{self.count}: {what}{where}"
 
 
