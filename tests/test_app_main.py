@@ -44,3 +44,17 @@ def test_errors_are_one_line_and_exit_2(tmp_path, capsys):
     assert run_app(["--screenshot", str(tmp_path / "x.png"), "--inspect", "300", "0"]) == 2
     assert "outside the 300 x 300 image" in capsys.readouterr().err
     assert not (tmp_path / "x.png").exists()
+
+
+def test_a_missing_qt_library_is_named_with_its_package():
+    from rayscope.app.platform_check import APT_LINE, missing_library_message
+    line = missing_library_message(OSError("libxcb-icccm.so.4: cannot open shared object file: No such file"))
+    assert "\n" not in line and "libxcb-icccm.so.4 is missing" in line and "libxcb-icccm4" in line
+    assert APT_LINE in line and "libxcb-keysyms1" in APT_LINE and "libxcb-cursor0" in APT_LINE
+
+
+def test_no_display_is_one_line_and_a_nonzero_exit(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    result = subprocess.run([sys.executable, "-m", "rayscope"], env=env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert result.stderr.strip().count("\n") == 0 and "no display" in result.stderr
