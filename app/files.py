@@ -39,7 +39,9 @@ class Files(QObject):
         if path:
             self.open_path(path, ask=False)
 
-    def open_path(self, path, ask=True):
+    def open_path(self, path, ask=True, as_copy=False):
+        """Load the scene file at `path`; as_copy: as a new, untitled document (a bundled example,
+        whose installed file stays as shipped: Save asks where to keep it)."""
         if ask and not self.maybe_save():
             return False
         try:
@@ -47,22 +49,13 @@ class Files(QObject):
         except SceneError as e:
             QMessageBox.warning(self.window, "Cannot open the scene", str(e))
             return False
-        self.document.load(text, os.path.basename(path), os.path.abspath(path))
-        self._remember(path)
-        self.window.statusBar().showMessage(f"Opened {path}", 4000)
-        return True
-
-    def open_example(self, path):
-        """A bundled scene as a new, untitled document (the installed file stays as shipped)."""
-        if not self.maybe_save():
-            return False
-        try:
-            text = read_text(path)
-        except SceneError as e:
-            QMessageBox.warning(self.window, "Cannot open the example", str(e))
-            return False
-        self.document.load(text, os.path.basename(path), "")
-        self.window.statusBar().showMessage(f"Example {os.path.basename(path)}: Save As keeps your own copy", 6000)
+        name = os.path.basename(path)
+        self.document.load(text, name, "" if as_copy else os.path.abspath(path))
+        if as_copy:
+            self.window.statusBar().showMessage(f"Example {name}: Save As keeps your own copy", 6000)
+        else:
+            self._remember(path)
+            self.window.statusBar().showMessage(f"Opened {path}", 4000)
         return True
 
     def save(self):

@@ -122,7 +122,7 @@ class MainWindow(QMainWindow):
             if g != group:
                 self.examples_menu.addSection(g)
                 group = g
-            action = self._action(self.examples_menu, name, lambda checked=False, p=path: self.files.open_example(p))
+            action = self._action(self.examples_menu, name, lambda checked=False, p=path: self.files.open_path(p, as_copy=True))
             action.setToolTip(what)
             action.setStatusTip(what)
         self.examples_menu.setToolTipsVisible(True)
