@@ -62,7 +62,7 @@ class RenderWorker(QThread):
             if self._stop:
                 return
             for k, kernel in enumerate(KERNELS, 1):      # loads from the cache, or compiles here
-                self.preparing.emit(k - 1, len(KERNELS), prepare.WHAT[kernel])
+                self.preparing.emit(k - 1, len(KERNELS), f"loading {prepare.WHAT[kernel]}")
                 prepare.compile_kernel(kernel)
         except Exception as e:                # a broken install: say so in the window
             self.failed.emit(f"the renderer could not start: {e}")
@@ -89,7 +89,9 @@ class RenderWorker(QThread):
             if left != said:
                 said = left
                 self.preparing.emit(len(KERNELS) - len(left), len(KERNELS),
-                                    ", ".join(prepare.WHAT[k] for k in left) or "loading them")
+                                    "first start: compiling " + ", ".join(prepare.WHAT[k] for k in left)
+                                    + " (about a minute; the image meanwhile comes from numpy)" if left else
+                                    "loading them")
             if not running:
                 return
             job = self._next_job(timeout=POLL_SECONDS)

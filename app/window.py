@@ -151,7 +151,7 @@ class MainWindow(QMainWindow):
             text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
-            f"Preparing the renderer…\n{k} of {n} kernels ready; now {what}"))
+            f"Preparing the renderer…\n{k} of {n} kernels ready"))
 
     # -- reacting -------------------------------------------------------------------
     def _text_changed(self, text, source):

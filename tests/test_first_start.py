@@ -16,19 +16,13 @@ from rayscope.core.scene.examples import examples
 from rayscope.core.scene.reader import read_file
 
 EXAMPLES = [(name, path) for _, name, path, _ in examples()]
-# Known: on the nested glass-in-diamond scene the numpy renderer and the kernels disagree on a
-# quarter of the pixels (by up to 66 levels): a real difference in the deep refraction tree that
-# is not found yet. strict: the day they agree, this test says so.
-DIVERGES = {"stress_nested"}
-AGREES = [pytest.param(n, p, marks=pytest.mark.xfail(strict=True, reason="numpy and kernels differ on nested refraction"))
-          if n in DIVERGES else (n, p) for n, p in EXAMPLES]
 
 
 def off_by(a, b):
     return int(np.abs(a.astype(np.int64) - b.astype(np.int64)).max())
 
 
-@pytest.mark.parametrize("name, path", AGREES, ids=[n for n, _ in EXAMPLES])
+@pytest.mark.parametrize("name, path", EXAMPLES, ids=[n for n, _ in EXAMPLES])
 def test_the_numpy_preview_agrees_with_the_kernels_to_one_level(name, path):
     scene = read_file(path).scene.with_density(40)
     assert off_by(numpy_renderer.render_numpy(scene), render(scene).image) <= 1
@@ -99,8 +93,7 @@ def test_a_cold_render_of_a_large_scene_compiles_instead(tmp_path, monkeypatch):
 
 
 def test_prepare_compiles_a_kernel_into_the_cache_in_a_child(tmp_path, monkeypatch):
-    """The child writes numba's cache, where the parent then finds it (the window's first start).
-    The inspector's kernel is the quickest of the three to compile."""
+    """The child writes numba's cache, where the parent then finds it (the window's first start)."""
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))
     assert prepare.missing([prepare.INSPECT]) == [prepare.INSPECT]
     child, = prepare.start([[prepare.INSPECT]])

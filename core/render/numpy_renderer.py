@@ -69,7 +69,9 @@ def shade(P, o, d, w, depth):
     while len(idx) and depth <= P.max_level:
         k, t = nearest(o, d, C, r)
         miss = ~np.isfinite(t)
-        color[idx[miss]] += w[miss, None] * P.bg
+        # np.add.at, not color[idx] += ...: a pixel whose ray split in two (kt and kr) has two
+        # rays in this generation, and a buffered += would keep only one of them
+        np.add.at(color, idx[miss], w[miss, None] * P.bg)
         hit = ~miss
         idx, o, d, w, k, t = idx[hit], o[hit], d[hit], w[hit], k[hit], t[hit]
         sp = S[k]
@@ -95,7 +97,7 @@ def shade(P, o, d, w, depth):
             phong = np.clip(np.einsum("ij,ij->i", R, -d), 0.0, 1.0) ** sp[:, PHONG_N]
             term = (sp[:, KD] * NL)[:, None] * L[i, IR:IR + 3] * O + (sp[:, KS] * phong)[:, None] * L[i, IR:IR + 3] * O
             local += np.where(lit[:, None], term, 0.0)
-        color[idx] += w[:, None] * local
+        np.add.at(color, idx, w[:, None] * local)
         kids = []
         kt, eta, kr = sp[:, KT], sp[:, ETA], sp[:, KR]
         cos_i = np.minimum(1.0, -np.einsum("ij,ij->i", d, N))
