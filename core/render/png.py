@@ -1,11 +1,11 @@
-"""Write the 8-bit image as PNG."""
-from rayscope.core.errors import RayscopeError
+"""Write the 8-bit image as PNG, whole or not at all."""
+import io
+
+from rayscope.core.files import write_whole
 
 
 def save_png(image, path):
     from PIL import Image
-    try:
-        Image.fromarray(image, "RGB").save(path, format="PNG")
-    except (OSError, ValueError) as e:
-        reason = getattr(e, "strerror", None) or str(e)
-        raise RayscopeError(f"{path}: cannot write the image: {reason}") from None
+    encoded = io.BytesIO()
+    Image.fromarray(image, "RGB").save(encoded, format="PNG")
+    write_whole(path, encoded.getvalue(), "the image")

@@ -10,6 +10,7 @@ import re
 import shutil
 import subprocess
 
+from rayscope.core.files import write_whole
 from rayscope.core.scene.writer import number
 
 DIFFERENCES = """\
@@ -85,8 +86,7 @@ def to_pov(scene, name="scene.pov"):
 
 def export(scene, path):
     path = str(path)
-    with open(path, "w", encoding="utf-8") as out:
-        out.write(to_pov(scene, path.replace("\\", "/").rsplit("/", 1)[-1]))
+    write_whole(path, to_pov(scene, path.replace("\\", "/").rsplit("/", 1)[-1]), "the POV-Ray scene")
 
 
 def povray_path():
