@@ -51,6 +51,7 @@ class Document(QObject):
         self.undo_stack = QUndoStack(self)
         self.path, self.name = path, name
         self.text, self.parsed, self.error = text, None, None
+        self.disk_text = text if path else None   # the file's text when last read or written
         self._reparse()
         if self.error is not None:
             self.parsed = None
@@ -81,13 +82,27 @@ class Document(QObject):
     def load(self, text, name, path):
         self.undo_stack.clear()
         self.path, self.name = path, name
+        self.disk_text = text if path else None
         self.parsed = None
         self._apply(text, "load")
         self.undo_stack.setClean()
         self.fileChanged.emit(path)
 
+    def recover(self, text, name, path, disk_text):
+        """Open text kept from a run that did not end cleanly: on top of the file's own text when
+        the file still exists (so Undo goes back to it), and modified either way, so that Save
+        writes it back to `path`."""
+        self.load(disk_text if disk_text is not None else text, name, path if disk_text is not None else "")
+        self.path = path
+        if text != self.text:
+            self.set_text(text, "load", None, "Recovered text")
+        if not self.is_modified():
+            self.undo_stack.resetClean()
+        self.fileChanged.emit(path)
+
     def saved_as(self, path, name):
         self.path, self.name = path, name
+        self.disk_text = self.text
         self.undo_stack.setClean()
         self.fileChanged.emit(path)
 

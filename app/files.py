@@ -5,11 +5,17 @@ from PySide6.QtCore import QObject
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from rayscope.core.errors import RayscopeError, SceneError
+from rayscope.core.files import write_whole
 from rayscope.core.render.png import save_png
 from rayscope.core.scene.reader import read_text
 
 MAX_RECENT = 8
 SCENE_FILTER = "Scenes (*.pov *.txt);;All files (*)"
+
+
+def with_suffix(path):
+    """A name typed without an extension is a scene: 'lesson' saves as 'lesson.pov'."""
+    return path if os.path.splitext(os.path.basename(path))[1] else path + ".pov"
 
 
 class Files(QObject):
@@ -18,6 +24,7 @@ class Files(QObject):
         self.window, self.settings = window, settings
         self.document = window.document
         self.ask = QMessageBox.question       # replaceable, so tests never block on a dialog
+        self.warn = QMessageBox.warning
 
     # -- recent files -----------------------------------------------------------------
     def recent(self):
@@ -66,14 +73,15 @@ class Files(QObject):
     def save_as(self):
         start = self.document.path or os.path.join(os.getcwd(), self.document.name)
         path, _ = QFileDialog.getSaveFileName(self.window, "Save the scene as", start, SCENE_FILTER)
-        return self._write(path) if path else False
+        return self._write(with_suffix(path)) if path else False
 
     def _write(self, path):
+        """Write the whole text or nothing (core.files); on failure the text, the file on disk
+        and the unsaved state stay as they were."""
         try:
-            with open(path, "w", encoding="utf-8") as f:
-                f.write(self.document.text)
-        except OSError as e:
-            QMessageBox.warning(self.window, "Cannot save the scene", f"{path}: {e.strerror}")
+            write_whole(path, self.document.text, "the scene")
+        except RayscopeError as e:
+            self._failed("Cannot save the scene", str(e))
             return False
         self.document.saved_as(os.path.abspath(path), os.path.basename(path))
         self._remember(path)
@@ -92,10 +100,14 @@ class Files(QObject):
         try:
             save_png(image, path)
         except RayscopeError as e:
-            QMessageBox.warning(self.window, "Cannot export the image", str(e))
+            self._failed("Cannot export the image", str(e))
             return False
         self.window.statusBar().showMessage(f"Exported {path}", 4000)
         return True
+
+    def _failed(self, title, line):
+        self.window.statusBar().showMessage(line, 15000)
+        self.warn(self.window, title, line)
 
     def maybe_save(self):
         """True when it is fine to discard the document (saved, discarded or unchanged)."""

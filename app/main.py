@@ -94,6 +94,8 @@ def _run(args, text, name, path):
         window.set_presentation(True)
     window.show()
     if not args.screenshot:
+        from rayscope.app.recovery import offer
+        QTimer.singleShot(0, lambda: offer(window))      # a crashed run's unsaved text, if any
         return app.exec()
     result = {"code": 1}
 

@@ -11,6 +11,8 @@ from rayscope.app.document import Document
 from rayscope.core.scene.examples import examples
 from rayscope.app.widgets.editor import Editor
 from rayscope.app.files import Files
+from rayscope.app.file_watch import FileWatch
+from rayscope.app.recovery import Recovery
 from rayscope.app.widgets.image_view import ImageView
 from rayscope.app.widgets.objects import ObjectList
 from rayscope.core.explain.projection import sphere_outline
@@ -26,7 +28,7 @@ EDITOR_DELAY_MS = 30           # or after a single move: the first image is pain
 
 
 class MainWindow(QMainWindow):
-    def __init__(self, document: Document, settings: QSettings = None):
+    def __init__(self, document: Document, settings: QSettings = None, recovery_folder=None):
         super().__init__()
         self.document = document
         document.setParent(self)              # one lifetime: the window owns its document
@@ -45,6 +47,8 @@ class MainWindow(QMainWindow):
         self.objects = ObjectList(document)
         self.properties = Properties(document)
         self.files = Files(self, self.settings)
+        self.recovery = Recovery(document, recovery_folder, self)
+        self.file_watch = FileWatch(self)
         self.render = RenderControl(document, self)
         self._docks()
         self._status_bar()
@@ -150,6 +154,7 @@ class MainWindow(QMainWindow):
         self.render.status.connect(lambda text: self.statusBar().showMessage(
             text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
+        self.recovery.failed.connect(lambda line: self.statusBar().showMessage(line, 15000))
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
             f"Preparing the renderer…\n{k} of {n} kernels ready"))
 
@@ -254,6 +259,7 @@ class MainWindow(QMainWindow):
         if not self.files.maybe_save():
             event.ignore()
             return
+        self.recovery.discard()               # saved or discarded on purpose: nothing to recover
         self.settings.setValue("geometry", self.saveGeometry())
         self.settings.setValue("state", self.saveState())
         self.render.stop()
