@@ -248,3 +248,43 @@ def test_the_wheel_does_not_change_a_value_it_passes_over(qtbot, window):
     row.slider.setFocus()
     QApplication.sendEvent(row.slider, wheel)
     assert window.document.text != before                  # once clicked (focused), it does
+
+
+def test_a_small_radius_typed_is_kept_to_its_last_digit(qtbot, window):
+    """0.001 in a two-decimal field must not become 0 (a radius the reader rejects)."""
+    spin = window.properties.rows["sphere[0].radius"].spin
+    spin.lineEdit().selectAll()
+    qtbot.keyClicks(spin.lineEdit(), "0.001")
+    qtbot.keyClick(spin.lineEdit(), Qt.Key_Return)
+    assert window.document.error is None and window.properties.isEnabled()
+    assert window.document.scene.spheres[0].radius == 0.001
+    assert "-20>, 0.001" in window.document.text and spin.text() == "0.001"
+    spin.setValue(12.5)
+    assert spin.text() == "12.50"                     # the usual two places when they suffice
+
+
+def test_fields_show_the_model_again_when_the_text_reads_again(qtbot, window):
+    row = window.properties.rows["sphere[0].radius"]
+    row.show_value(0.0)                               # a field left showing a value the text lost
+    window.editor.edit.setPlainText(SMALL.replace("35", "-35"))
+    assert window.document.error is not None
+    window.document.undo_stack.undo()                 # back to a scene equal to the last good one
+    assert window.document.error is None
+    assert row.spin.value() == 35 and row.slider.value() == row.to_position(35)
+
+
+def test_the_color_dialog_does_not_take_the_swatch_color(qtbot, window):
+    import numpy as np
+    from PySide6.QtGui import QColor, QImage
+    from PySide6.QtWidgets import QColorDialog
+    button = window.properties.rows["sphere[0].color.rgb"]
+    dialog = QColorDialog(QColor("#00ff00"), button)        # the chooser is the swatch's child
+    dialog.setOption(QColorDialog.DontUseNativeDialog)
+    qtbot.addWidget(dialog)
+    dialog.show()
+    image = dialog.grab().toImage().convertToFormat(QImage.Format_RGB888)
+    pixels = np.frombuffer(image.constBits(), np.uint8).reshape(image.height(), image.bytesPerLine())
+    pixels = pixels[:, :image.width() * 3].reshape(image.height(), image.width(), 3)
+    green = np.all(pixels == (0, 255, 0), axis=2).mean()
+    assert green < 0.05, f"{green:.0%} of the dialog is the swatch's green"
+    assert button.grab().toImage().pixelColor(button.width() // 2, 3) == QColor("#00ff00")

@@ -148,3 +148,74 @@ def test_side_view_draws_the_ray_in_its_plane(window):
     u, w = plane_axes(tree["ray"]["direction"])
     for a, b in g["canvas"][::50]:                                 # canvas points lie in z = 0
         assert E[2] + a * u[2] + b * w[2] == pytest.approx(0.0, abs=1e-9)
+
+
+def _pixels(widget):
+    from PySide6.QtGui import QImage
+    image = widget.grab().toImage().convertToFormat(QImage.Format_RGB888)
+    raw = np.frombuffer(image.constBits(), np.uint8).reshape(image.height(), image.bytesPerLine())
+    return raw[:, :image.width() * 3].reshape(image.height(), image.width(), 3).astype(int)
+
+
+def _near(pixels, color, tolerance=40):
+    return np.abs(pixels - np.array(color)).sum(axis=2) < tolerance
+
+
+BORDER = """\
+camera { location <0, 0, 80>  screen_size 60  density 40 }
+light_source { <-60, 80, 60>, rgb <1, 1, 1> }
+sphere { <30, 0, 0>, 20  finish { diffuse 0.6 } }
+"""
+
+
+def test_the_vectors_at_the_image_border_are_drawn_past_it_and_their_labels_inside_the_view(qtbot, tmp_path):
+    from rayscope.app.widgets.overlay import COLORS
+    w = MainWindow(Document(BORDER, "b.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
+    qtbot.addWidget(w)
+    w.show()
+    for dock in (w.editor_dock, w.teaching.dock, w.teaching.side_dock):
+        dock.hide()
+    w.resize(1400, 700)                         # the image is as tall as the view: margins left and right
+    qtbot.waitUntil(lambda: w.render.done and w.render.is_ready, timeout=WAIT_MS)
+    assert w.view.width() > w.view.image_rect().width() + 100
+    w.teaching.inspect(39, 20, show_panel=False)     # the right column: R points out of the image
+    pixels = _pixels(w.view)
+    right = int(w.view.image_rect().right()) + 2
+    r = COLORS["R"]
+    assert _near(pixels[:, right:], (r.red(), r.green(), r.blue())).sum() > 20
+    w.close()
+
+
+SHADOW = """\
+camera { location <0, 0, 80>  screen_size 60  density 40 }
+light_source { <0, 100, 30>, rgb <1, 1, 1> }
+sphere { <0, -8, 0>, 14  finish { diffuse 0.6 } }
+sphere { <0, 22, 10>, 5  color { rgb <0.3, 0.3, 1> } }
+"""
+
+
+def test_a_blocked_shadow_ray_is_drawn_red_to_its_blocker(qtbot, tmp_path):
+    from rayscope.app.widgets.overlay import COLORS
+    from rayscope.core.scene.reader import read_scene
+    scene = read_scene(SHADOW).scene
+    tree = None
+    for j in range(40):                         # the big sphere's top, in the small one's shadow
+        t = inspect_pixel(scene, 20, j)
+        if t["ray"]["hit"] and t["ray"]["lights"][0]["blocked_by"] == 1:
+            tree = t
+            break
+    assert tree is not None
+    light = next(lt for lt in tree["ray"]["lights"] if lt["blocked_by"] is not None)
+    sphere = scene.spheres[light["blocked_by"]]
+    X = np.array(light["blocked_at"])
+    assert abs(np.linalg.norm(X - np.array(sphere.center)) - sphere.radius) < 1e-9
+    assert np.dot(X - np.array(light["shadow_origin"]), light["L"]) > 0       # ahead, toward the light
+    w = MainWindow(Document(SHADOW, "s.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitUntil(lambda: w.render.done and w.render.is_ready, timeout=WAIT_MS)
+    red = COLORS["blocked"]
+    assert _near(_pixels(w.view), (red.red(), red.green(), red.blue())).sum() == 0
+    w.inspect_pixel(*tree["pixel"])
+    assert _near(_pixels(w.view), (red.red(), red.green(), red.blue())).sum() > 30
+    w.close()

@@ -87,7 +87,8 @@ class ImageView(QWidget):
                 path.lineTo(self.to_widget(x, y))
             p.setPen(QPen(OUTLINE, 2, Qt.DashLine))
             p.drawPath(path)
-        if self.overlay is not None:
+        if self.overlay is not None:            # the whole view: arrows at the image's border stay visible
+            p.setClipping(False)
             self.overlay.paint(p, self)
 
     def mousePressEvent(self, event):

@@ -9,9 +9,11 @@ from rayscope.core.explain.projection import sphere_outline, to_pixel
 
 COLORS = {"N": QColor(80, 160, 255), "V": QColor(255, 255, 255), "L": QColor(255, 220, 0),
           "R": QColor(255, 90, 200), "shadow": QColor(255, 220, 0), "refracted": QColor(0, 230, 230),
-          "mirror": QColor(255, 150, 40)}
+          "mirror": QColor(255, 150, 40), "blocked": QColor(255, 70, 70)}
 LEGEND = [("N", "normal N"), ("V", "V (toward the eye)"), ("L", "L (toward the light)"),
-          ("R", "R (reflected L)"), ("refracted", "refracted ray"), ("mirror", "mirror ray")]
+          ("R", "R (reflected L)"), ("blocked", "blocked shadow ray"), ("refracted", "refracted ray"),
+          ("mirror", "mirror ray")]
+MARGIN = 4                 # arrows and labels stay this far inside the view
 ARROW_FRACTION = 0.18      # an arrow is this fraction of the canvas side long in the scene
 
 
@@ -43,6 +45,29 @@ def arrows(scene, tree):
     return out
 
 
+def _toward(cam, Q, X):
+    """The pixel of X, or, when X is behind the eye, of the farthest point toward it that is not."""
+    t = 1.0
+    while t > 1e-3:
+        end = to_pixel(cam, [Q[k] + t * (X[k] - Q[k]) for k in range(3)])
+        if end is not None:
+            return end
+        t /= 2
+    return None
+
+
+def _inside(a, b, rect):
+    """b, or the point where the segment a→b leaves rect (shrunk by MARGIN); a is inside."""
+    r = QRectF(rect).adjusted(MARGIN, MARGIN, -MARGIN, -MARGIN)
+    t = 1.0
+    for lo, hi, start, delta in ((r.left(), r.right(), a.x(), b.x() - a.x()), (r.top(), r.bottom(), a.y(), b.y() - a.y())):
+        if start + t * delta > hi and delta > 0:
+            t = max(0.0, (hi - start) / delta)
+        if start + t * delta < lo and delta < 0:
+            t = max(0.0, (lo - start) / delta)
+    return a + (b - a) * t
+
+
 class Overlay:
     def __init__(self, scene, tree):
         self.scene, self.tree = scene, tree
@@ -63,13 +88,14 @@ class Overlay:
                 at -= QPointF(p.fontMetrics().horizontalAdvance("miss: the background") + 18, 0)
             if at.y() > view.image_rect().center().y():
                 at -= QPointF(0, 30)
-            self._label(p, at, "miss: the background", QColor(255, 255, 255))
+            self._label(p, at, "miss: the background", QColor(255, 255, 255), view)
             self._legend(p, view)
             return
         self._secondary(p, view, ray)
         Q = ray["hit"]["Q"]
         for light in ray["lights"]:
-            self._shadow(p, view, Q, light)
+            if light["reaches"]:
+                self._shadow(p, view, Q, light)
         for name, a, b in arrows(self.scene, self.tree):
             color = COLORS[name[0]]
             if name == "V" and abs(a[0] - b[0]) + abs(a[1] - b[1]) < 2:
@@ -77,36 +103,46 @@ class Overlay:
                 p.setPen(QPen(color, 2))
                 p.drawEllipse(c, 7, 7)
                 p.drawPoint(c)
-                self._label(p, c + QPointF(9, -9), "V", color)
+                self._label(p, c + QPointF(9, -9), "V", color, view)
                 continue
-            self._arrow(p, view.to_widget(*a), view.to_widget(*b), color, name)
+            self._arrow(p, view.to_widget(*a), view.to_widget(*b), color, name, view)
+        for light in ray["lights"]:              # over the L arrow it shares a direction with
+            if not light["reaches"]:
+                self._shadow(p, view, Q, light)
         self._legend(p, view)
 
     def _shadow(self, p, view, Q, light):
+        """A shadow ray that reaches: thin, solid, toward the light (up to the view's border when
+        the light is behind the eye). A blocked one in its own style: red, dashed, from Q to the
+        point where it meets the blocker, marked with a cross, the blocker outlined."""
         cam = self.scene.camera
         if light["status"] not in ("reaches", "blocked"):
             return
-        a, b = to_pixel(cam, Q), to_pixel(cam, light["P"])
-        if a is None:
+        a = to_pixel(cam, Q)
+        blocked = not light["reaches"] and light["blocked_at"] is not None
+        end = light["blocked_at"] if blocked else light["P"]
+        b = _toward(cam, Q, end)
+        if a is None or b is None:
             return
-        if b is None:                       # the light is behind the eye: draw toward it
-            P = light["P"]
-            b = to_pixel(cam, [Q[k] + 0.05 * (P[k] - Q[k]) for k in range(3)])
-            if b is None:
-                return
-        pen = QPen(COLORS["shadow"], 1.5, Qt.SolidLine if light["reaches"] else Qt.DashLine)
-        p.setPen(pen)
-        p.drawLine(view.to_widget(*a), view.to_widget(*b))
-        if not light["reaches"] and light["blocked_by"] is not None:
-            outline = sphere_outline(cam, self.scene.spheres[light["blocked_by"]])
-            if outline:
-                path = QPainterPath(view.to_widget(*outline[0]))
-                for x, y in outline[1:]:
-                    path.lineTo(view.to_widget(x, y))
-                p.setPen(QPen(QColor(255, 60, 60), 2, Qt.DotLine))
-                p.drawPath(path)
-            mid = (view.to_widget(*a) + view.to_widget(*b)) / 2
-            self._label(p, mid, f"✕ blocked by sphere {light['blocked_by']}", QColor(255, 90, 90))
+        a, b = view.to_widget(*a), view.to_widget(*b)
+        if not blocked:
+            p.setPen(QPen(COLORS["shadow"], 1.5))
+            p.drawLine(a, _inside(a, b, view.rect()))
+            return
+        p.setPen(QPen(COLORS["blocked"], 3, Qt.DashLine))
+        p.drawLine(a, b)
+        p.setPen(QPen(COLORS["blocked"], 3))
+        for dx, dy in ((7, 7), (7, -7)):
+            p.drawLine(b + QPointF(-dx, -dy), b + QPointF(dx, dy))
+        outline = sphere_outline(cam, self.scene.spheres[light["blocked_by"]])
+        if outline:
+            path = QPainterPath(view.to_widget(*outline[0]))
+            for x, y in outline[1:]:
+                path.lineTo(view.to_widget(x, y))
+            p.setPen(QPen(COLORS["blocked"], 2, Qt.DotLine))
+            p.drawPath(path)
+        self._label(p, b + QPointF(10, -10), f"shadow ray to light {light['light']} blocked by sphere {light['blocked_by']}",
+                    COLORS["blocked"], view)
 
     def _secondary(self, p, view, ray):
         cam = self.scene.camera
@@ -123,7 +159,8 @@ class Overlay:
                 p.setBrush(Qt.NoBrush)
             self._secondary(p, view, child)
 
-    def _arrow(self, p, a, b, color, name):
+    def _arrow(self, p, a, b, color, name, view):
+        b = _inside(a, b, QRectF(view.rect()).adjusted(14, 14, -14, -14))   # room for the label
         p.setPen(QPen(color, 3))
         p.drawLine(a, b)
         v = b - a
@@ -136,11 +173,17 @@ class Overlay:
         p.setBrush(color)
         p.drawPolygon(head)
         p.setBrush(Qt.NoBrush)
-        self._label(p, b + u * 8, name, color)
+        self._label(p, b + u * 8, name, color, view)
 
-    def _label(self, p, at, text, color):
+    def _label(self, p, at, text, color, view=None):
         rect = p.fontMetrics().boundingRect(text)
         box = QRectF(at.x() - 2, at.y() - rect.height() + 2, rect.width() + 6, rect.height() + 2)
+        if view is not None:                 # keep the whole label in the view
+            r = QRectF(view.rect()).adjusted(MARGIN, MARGIN, -MARGIN, -MARGIN)
+            dx = max(0.0, r.left() - box.left()) - max(0.0, box.right() - r.right())
+            dy = max(0.0, r.top() - box.top()) - max(0.0, box.bottom() - r.bottom())
+            box.translate(dx, dy)
+            at = QPointF(at.x() + dx, at.y() + dy)
         p.fillRect(box, QColor(0, 0, 0, 150))
         p.setPen(color)
         p.drawText(QPointF(at.x() + 1, at.y()), text)

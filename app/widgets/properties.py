@@ -7,7 +7,7 @@ import itertools
 import math
 
 from PySide6.QtCore import QEvent, Qt, Signal
-from PySide6.QtGui import QColor
+from PySide6.QtGui import QColor, QValidator
 from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton,
                                QScrollArea, QSlider, QVBoxLayout, QWidget)
 
@@ -15,6 +15,40 @@ from rayscope.app.widgets.params import TABLE, kind_of, title, value_at
 
 SLIDER_STEPS = 1000
 _drags = itertools.count(1)
+
+
+class NumberField(QDoubleSpinBox):
+    """A number field that keeps every digit typed: it shows `decimals` places (35.00) unless the
+    value needs more (0.001, 1e-05), and never rounds a value to one the reader rejects (a
+    radius of 0.001 shown and written as 0)."""
+    DIGITS = 12
+
+    def __init__(self, decimals, parent=None):
+        super().__init__(parent)
+        self.shown_decimals = decimals
+        self.setDecimals(self.DIGITS)           # what the field holds; textFromValue is what it shows
+
+    def textFromValue(self, value):
+        plain = f"{value:.{self.shown_decimals}f}"
+        if abs(float(plain) - value) <= 1e-12 * max(1.0, abs(value)):
+            return plain
+        return f"{value:.6g}"
+
+    def valueFromText(self, text):
+        try:
+            return float(text.replace(",", "."))
+        except ValueError:
+            return self.value()
+
+    def validate(self, text, pos):
+        stripped = text.strip()
+        if stripped in ("", "-", "+", ".", "-.", "e") or stripped.lower().endswith(("e", "e-", "e+")):
+            return QValidator.Intermediate, text, pos
+        try:
+            value = float(stripped.replace(",", "."))
+        except ValueError:
+            return QValidator.Invalid, text, pos
+        return (QValidator.Acceptable if math.isfinite(value) else QValidator.Invalid), text, pos
 
 
 class NumberRow(QWidget):
@@ -26,8 +60,7 @@ class NumberRow(QWidget):
         self.param = param
         self.slider = QSlider(Qt.Horizontal)
         self.slider.setRange(0, SLIDER_STEPS)
-        self.spin = QDoubleSpinBox()
-        self.spin.setDecimals(param.decimals)
+        self.spin = NumberField(param.decimals)
         self.spin.setRange(param.spin_lo, param.spin_hi)
         self.spin.setKeyboardTracking(False)
         self._fit_spin()
@@ -120,6 +153,7 @@ class ColorButton(QPushButton):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.rgb = (1.0, 1.0, 1.0)
+        self.setObjectName("swatch")
         self.setMinimumHeight(28)
         self.clicked.connect(self._choose)
 
@@ -128,7 +162,9 @@ class ColorButton(QPushButton):
         c = QColor.fromRgbF(*(min(1.0, max(0.0, x)) for x in rgb))
         text = "#000" if c.lightnessF() > 0.5 else "#fff"
         self.setText(" ".join(f"{x:g}" for x in rgb))
-        self.setStyleSheet(f"background: {c.name()}; color: {text}; border: 1px solid #888; border-radius: 4px;")
+        # scoped to the button: a bare style sheet would also paint the color dialog, its child
+        self.setStyleSheet(f"QPushButton#swatch {{ background: {c.name()}; color: {text}; "
+                           f"border: 1px solid #888; border-radius: 4px; }}")
 
     def _choose(self):
         c = QColor.fromRgbF(*(min(1.0, max(0.0, x)) for x in self.rgb))
@@ -145,6 +181,9 @@ class Properties(QScrollArea):
         self.key = None
         self.rows = {}            # full path -> NumberRow or ColorButton
         document.sceneChanged.connect(self.refresh)
+        # back to a text that reads (an undo after an invalid edit): the scene may equal the last
+        # good one, so no sceneChanged; the fields may still show the invalid value
+        document.errorChanged.connect(lambda error: error is None and self.refresh(document.scene))
         self.select(None)
 
     def select(self, key):

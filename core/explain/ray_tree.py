@@ -27,6 +27,21 @@ def _vec(row, col):
     return [float(row[col]), float(row[col + 1]), float(row[col + 2])]
 
 
+def _first_hit(sphere, origin, d):
+    """Where the ray origin + t·d (|d| = 1) first meets the sphere: the point the overlay draws a
+    blocked shadow ray to. The roots as q and c/q, so that neither is a difference of near-equal
+    numbers (ACCURACY-NOTES)."""
+    oc = [origin[k] - sphere.center[k] for k in range(3)]
+    b = sum(oc[k] * d[k] for k in range(3))
+    c = sum(x * x for x in oc) - sphere.radius ** 2
+    disc = b * b - c
+    if disc < 0:
+        return None
+    q = -b - math.copysign(math.sqrt(disc), b)
+    roots = sorted(t for t in (q, c / q if q != 0 else q) if t > 0)
+    return [origin[k] + roots[0] * d[k] for k in range(3)] if roots else None
+
+
 def _record(packed, m, p, aa, i, j, sp, sq):
     """Run the kernel for one sample with the recorder, growing it until the tree fits."""
     capacity = 256
@@ -85,6 +100,7 @@ def _build(scene, rec, rec_lights):
             "R": _vec(lrow, K.L_R), "RdotV": float(lrow[K.L_RDOTV]), "V": ray["hit"]["V"],
             "reaches": status == K.REACHES, "status": STATUS[status],
             "blocked_by": blocker if blocker >= 0 else None,
+            "blocked_at": _first_hit(scene.spheres[blocker], _vec(lrow, K.L_ORIGIN), _vec(lrow, K.L_L)) if blocker >= 0 else None,
             "shadow_origin": _vec(lrow, K.L_ORIGIN), "distance": float(lrow[K.L_DIST]),
             "diffuse": _vec(lrow, K.L_DIFFUSE), "specular": _vec(lrow, K.L_SPECULAR)})
     for m, row in enumerate(rec):

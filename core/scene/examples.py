@@ -16,7 +16,7 @@ GROUPS = {
         "lights": "three colored lights: the terms summed over every light (slide 26)",
         "shadows": "a light counts only if nothing blocks the way to it (slides 27-28)",
         "refraction": "kt·T: a glass sphere shows what is behind it upside down (Snell)",
-        "total_internal_reflection": "a diamond-like sphere (eta = 2.4): refraction near the critical angle",
+        "total_internal_reflection": "a bubble of air in glass (eta = 0.67): its rim totally reflects two balls outside the view",
         "mirror": "kr·M, Whitted's mirror term: spheres reflecting each other",
     },
     "Where methods fail": {
