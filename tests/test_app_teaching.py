@@ -123,31 +123,69 @@ def test_term_views_sum_to_the_full_image(qtbot, window):
     assert window.view.array() is window.render.last_image
 
 
-def test_presentation_mode_enlarges_the_fonts_and_hides_the_text(qtbot, window):
-    size = window.font().pointSize()
-    window.set_presentation(True)
-    assert window.font().pointSize() > size and window.editor_dock.isHidden()
-    window.set_presentation(False)
-    assert window.font().pointSize() == size and not window.editor_dock.isHidden()
+def test_presentation_mode_enlarges_the_fonts_and_gives_the_image_more_room(qtbot, window):
+    screen = window.screen().availableGeometry()
+    window.setGeometry(screen)                     # normal mode, as large as the screen
+    qtbot.wait(50)
+    size, image = window.font().pointSize(), window.view.image_rect().height()
+    widths = {d.objectName(): d.width() for d in (window.properties_dock, window.editor_dock)}
+    for _ in range(2):                             # back and forth
+        window.set_presentation(True)
+        qtbot.wait(50)
+        assert window.font().pointSize() > size and window.editor_dock.isHidden()
+        assert window.objects_dock.isHidden() and window.statusBar().isHidden()
+        assert window.view.image_rect().height() > image
+        window.set_presentation(False)
+        window.setGeometry(screen)
+        qtbot.wait(50)
+        assert window.font().pointSize() == size and not window.editor_dock.isHidden()
+        assert {d.objectName(): d.width() for d in (window.properties_dock, window.editor_dock)} == widths
+        assert window.view.image_rect().height() == image
 
 
-def test_side_view_draws_the_ray_in_its_plane(window):
-    from rayscope.app.widgets.side_view import plane_axes, side_geometry
+def test_presentation_from_the_start_hides_the_docks_too(qtbot, tmp_path):
+    w = MainWindow(Document(SCENE, "t.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
+    qtbot.addWidget(w)
+    w.set_presentation(True)                       # as `rayscope --presentation` does, before show
+    w.show()
+    qtbot.wait(50)
+    assert w.isFullScreen() and w.editor_dock.isHidden() and w.objects_dock.isHidden()
+    assert w.teaching.dock.isHidden() and not w.properties_dock.isHidden()
+    w.close()
+
+
+def test_side_view_draws_the_ray_in_its_plane_with_the_canvas_upright(window):
+    from rayscope.app.widgets.side_view import frame, plane_axes, side_geometry
     scene = window.document.scene
-    tree = inspect_pixel(scene, 20, 20)
+    tree = inspect_pixel(scene, 25, 14)
     g = side_geometry(scene, tree)
+    E, Q = np.array(scene.camera.location), np.array(tree["ray"]["hit"]["Q"])
+    u, w = plane_axes(tree["ray"]["direction"])
     kind, start, end, hit = g["segments"][0]
     assert kind == "primary" and hit and start == pytest.approx((0.0, 0.0), abs=1e-9)
-    assert end[1] == pytest.approx(0.0, abs=1e-9)                 # the primary ray lies on the axis
-    assert end[0] == pytest.approx(tree["ray"]["hit"]["t"])        # at distance t from the eye
+    assert end == pytest.approx((E[2] - Q[2], np.dot(Q - E, w)))         # Q at its depth and height
+    assert np.cross(u, w) @ (Q - E) == pytest.approx(0.0, abs=1e-9)      # the ray lies in the plane
     k, centre, r = next(c for c in g["circles"] if c[0] == tree["ray"]["hit"]["sphere"])
     assert np.hypot(end[0] - centre[0], end[1] - centre[1]) == pytest.approx(r)   # Q on the cut circle
     assert len(g["segments"]) > 2                                  # refracted and mirror rays follow
-    assert len(g["canvas"]) > 10
-    E = scene.camera.location
-    u, w = plane_axes(tree["ray"]["direction"])
-    for a, b in g["canvas"][::50]:                                 # canvas points lie in z = 0
-        assert E[2] + a * u[2] + b * w[2] == pytest.approx(0.0, abs=1e-9)
+    (a0, b0), (a1, b1) = g["canvas"]
+    assert a0 == a1 == pytest.approx(E[2])                          # upright, at z = 0, as slide 5
+    assert b1 - b0 > 0
+    (lo_a, hi_a, lo_b, hi_b), near = frame(g)
+    for _, (a, b), radius in g["circles"]:                          # every cut sphere whole in view
+        assert lo_a <= a - radius and a + radius <= hi_a and lo_b <= b - radius and b + radius <= hi_b
+    assert lo_a <= 0 <= hi_a and lo_a <= a0 <= hi_a and lo_b <= b0 and b1 <= hi_b
+    assert {i for i, _, _ in g["lights"]} == near                   # the lights of this scene are near
+    assert g["shadows"] and all(len(v[2]) == 2 for v in g["vectors"])
+
+
+def test_a_light_far_away_is_an_arrow_not_a_tiny_scene(window):
+    from rayscope.app.widgets.side_view import frame, side_geometry
+    from rayscope.core.scene.reader import read_scene
+    scene = read_scene(SCENE.replace("<-60, 80, 60>", "<-6000, 8000, 6000>")).scene
+    g = side_geometry(scene, inspect_pixel(scene, 20, 20))
+    (lo_a, hi_a, lo_b, hi_b), near = frame(g)
+    assert 0 not in near and hi_a - lo_a < 500
 
 
 def _pixels(widget):

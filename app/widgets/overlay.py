@@ -75,9 +75,11 @@ class Overlay:
     def paint(self, p, view):
         ray = self.tree["ray"]
         font = QFont(p.font())
-        font.setPointSize(12)
+        points = view.window().font().pointSize()     # the window's: presentation mode is larger
+        font.setPointSize(max(12, points))
         font.setBold(True)
         p.setFont(font)
+        self.pen = 3 * max(1.0, points / 12)
         i, j = self.tree["pixel"]
         p.setPen(QPen(QColor(255, 255, 255), 1))
         p.setBrush(Qt.NoBrush)
@@ -161,7 +163,7 @@ class Overlay:
 
     def _arrow(self, p, a, b, color, name, view):
         b = _inside(a, b, QRectF(view.rect()).adjusted(14, 14, -14, -14))   # room for the label
-        p.setPen(QPen(color, 3))
+        p.setPen(QPen(color, self.pen))
         p.drawLine(a, b)
         v = b - a
         n = (v.x() ** 2 + v.y() ** 2) ** 0.5
@@ -169,7 +171,8 @@ class Overlay:
             return
         u = v / n
         w = QPointF(-u.y(), u.x())
-        head = QPolygonF([b, b - u * 12 + w * 5, b - u * 12 - w * 5])
+        k = self.pen / 3
+        head = QPolygonF([b, b - u * 12 * k + w * 5 * k, b - u * 12 * k - w * 5 * k])
         p.setBrush(color)
         p.drawPolygon(head)
         p.setBrush(Qt.NoBrush)
@@ -190,10 +193,11 @@ class Overlay:
 
     def _legend(self, p, view):
         font = QFont(p.font())
-        font.setPointSize(10)
+        font.setPointSize(max(10, view.window().font().pointSize() - 2))
         p.setFont(font)
         r = view.image_rect()
-        y = r.bottom() - 8 - 20 * (len(LEGEND) - 1)
+        step = p.fontMetrics().height() + 2
+        y = r.bottom() - 8 - step * (len(LEGEND) - 1)
         for key, text in LEGEND:
             self._label(p, QPointF(r.left() + 8, y), "■ " + text, COLORS[key])
-            y += 20
+            y += step

@@ -1,60 +1,55 @@
-"""A side view, as the lecture's diagrams draw it: the plane through the clicked primary ray and
-the vertical, with the eye, the canvas, the spheres cut as circles, the lights (projected onto the
-plane), and the pixel's ray tree with N, L and R at the first hit."""
+"""A side view, as slide 5 draws it: the eye on the left, the canvas upright, depth to the right.
+
+The plane drawn holds the eye, the view axis (-z) and the clicked pixel's ray: its horizontal axis
+`a` is the depth along -z (so the canvas z = 0 is the vertical line a = E_z), its vertical axis `b`
+the direction from the view axis toward the pixel. The spheres the plane cuts are circles; the
+lights, the secondary and the shadow rays are projected onto it. The frame holds the eye, the
+canvas, every circle and the rays; a light far outside is an arrow at the border.
+"""
 import math
 
-from PySide6.QtCore import QPointF, Qt
-from PySide6.QtGui import QColor, QPainter, QPen
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import QColor, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import QWidget
 
 from rayscope.app.widgets.overlay import COLORS
+
+FAR_LIGHT = 1.0          # a light more than this many frame spans outside is drawn as an arrow
+VECTOR_FRACTION = 0.12   # N, L, R are this fraction of the view's smaller side long
 
 
 def _dot(a, b):
     return sum(x * y for x, y in zip(a, b))
 
 
-def _unit(v):
-    n = math.sqrt(_dot(v, v))
-    return [c / n for c in v]
-
-
 def plane_axes(d):
-    """u along the ray, w the vertical made perpendicular to it (the drawing's up)."""
-    u = _unit(d)
-    up = (0.0, 1.0, 0.0) if abs(u[1]) < 0.95 else (1.0, 0.0, 0.0)
-    w = _unit([up[k] - _dot(up, u) * u[k] for k in range(3)])
-    return u, w
+    """a along the view axis -z, b toward the pixel (perpendicular to it); up when d is the axis."""
+    a = (0.0, 0.0, -1.0)
+    n = math.hypot(d[0], d[1])
+    b = (d[0] / n, d[1] / n, 0.0) if n > 1e-12 else (0.0, 1.0, 0.0)
+    return a, b
 
 
 def side_geometry(scene, tree):
-    """Everything to draw, in plane coordinates (a along the ray, b up), the eye at (0, 0)."""
-    E = scene.camera.location
+    """Everything to draw, in plane coordinates (a, b), the eye at (0, 0)."""
+    E, s = scene.camera.location, scene.camera.screen_size
     u, w = plane_axes(tree["ray"]["direction"])
-    n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]]
+    n = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
+
+    def rel(X):
+        return [X[k] - E[k] for k in range(3)]
 
     def to2(X):
-        r = [X[k] - E[k] for k in range(3)]
+        r = rel(X)
         return (_dot(r, u), _dot(r, w))
+
     circles = []
     for k, sp in enumerate(scene.spheres):
-        off = _dot([sp.center[i] - E[i] for i in range(3)], n)
+        off = _dot(rel(sp.center), n)
         if abs(off) < sp.radius:
             circles.append((k, to2(sp.center), math.sqrt(sp.radius ** 2 - off ** 2)))
-    lights = [(i, to2(light.P), _dot([light.P[k] - E[k] for k in range(3)], n))
-              for i, light in enumerate(scene.lights)]
-    s = scene.camera.screen_size
-    canvas = []                                  # where the plane meets the canvas square
-    q = u[2] ** 2 + w[2] ** 2                   # the line a·u_z + b·w_z = -E_z of the plane z = 0
-    if q > 1e-24:
-        a0, b0 = -E[2] * u[2] / q, -E[2] * w[2] / q
-        da, db = -w[2] / math.sqrt(q), u[2] / math.sqrt(q)
-        for m in range(-400, 401):
-            t = m / 400 * 2 * s
-            a, b = a0 + t * da, b0 + t * db
-            X = [E[k] + a * u[k] + b * w[k] for k in range(3)]
-            if abs(X[0]) <= s / 2 + 1e-9 and abs(X[1]) <= s / 2 + 1e-9:
-                canvas.append((a, b))
+    lights = [(i, to2(light.P), _dot(rel(light.P), n)) for i, light in enumerate(scene.lights)]
+    canvas = _canvas(E, s, w)
     segments = []
 
     def walk(ray):
@@ -64,19 +59,53 @@ def side_geometry(scene, tree):
         for child in ray["children"]:
             walk(child)
     walk(tree["ray"])
-    vectors = []
+    vectors, shadows = [], []
     hit = tree["ray"]["hit"]
     if hit:
-        Q, length = hit["Q"], 0.15 * s
-        vectors.append(("N", to2(Q), to2([Q[k] + length * hit["N"][k] for k in range(3)])))
+        Q = hit["Q"]
+        vectors.append(("N", to2(Q), (_dot(hit["N"], u), _dot(hit["N"], w))))
         for light in tree["ray"]["lights"]:
-            for name, v in (("L", light["L"]), ("R", light["R"])):
-                if name == "R" and light["NdotL"] <= 0:
-                    continue
-                vectors.append((f"{name}{light['light']}", to2(Q),
-                                to2([Q[k] + length * v[k] for k in range(3)])))
+            i = light["light"]
+            if light["status"] in ("reaches", "blocked", "faces away"):
+                vectors.append((f"L{i}", to2(Q), (_dot(light["L"], u), _dot(light["L"], w))))
+            if light["reaches"]:
+                vectors.append((f"R{i}", to2(Q), (_dot(light["R"], u), _dot(light["R"], w))))
+                shadows.append((i, to2(Q), to2(light["P"]), False))
+            elif light["blocked_at"] is not None:
+                shadows.append((i, to2(Q), to2(light["blocked_at"]), True))
     return {"eye": (0.0, 0.0), "circles": circles, "lights": lights, "canvas": canvas,
-            "segments": segments, "vectors": vectors}
+            "segments": segments, "vectors": vectors, "shadows": shadows}
+
+
+def _canvas(E, s, w):
+    """The canvas line in the plane: the points E + (E_z)·(-z) + t·w inside the square, as
+    [(a, b) at the low end, (a, b) at the high end], or [] when the plane misses the square."""
+    lo, hi = -math.inf, math.inf
+    for k in (0, 1):
+        if abs(w[k]) < 1e-12:
+            if abs(E[k]) > s / 2:
+                return []
+            continue
+        t1, t2 = (-s / 2 - E[k]) / w[k], (s / 2 - E[k]) / w[k]
+        lo, hi = max(lo, min(t1, t2)), min(hi, max(t1, t2))
+    return [(E[2], lo), (E[2], hi)] if lo <= hi else []
+
+
+def frame(g):
+    """The box to show (lo_a, hi_a, lo_b, hi_b): eye, canvas, circles, rays; and which lights fit."""
+    pts = [g["eye"]] + list(g["canvas"])
+    pts += [pt for seg in g["segments"] for pt in seg[1:3]] + [sh[2] for sh in g["shadows"] if sh[3]]
+    for _, (a, b), r in g["circles"]:
+        pts += [(a - r, b - r), (a + r, b + r)]
+    lo_a, hi_a = min(p[0] for p in pts), max(p[0] for p in pts)
+    lo_b, hi_b = min(p[1] for p in pts), max(p[1] for p in pts)
+    span = max(hi_a - lo_a, hi_b - lo_b, 1e-9)
+    near = [(i, pt) for i, pt, _ in g["lights"]
+            if lo_a - FAR_LIGHT * span <= pt[0] <= hi_a + FAR_LIGHT * span
+            and lo_b - FAR_LIGHT * span <= pt[1] <= hi_b + FAR_LIGHT * span]
+    for _, (a, b) in near:
+        lo_a, hi_a, lo_b, hi_b = min(lo_a, a), max(hi_a, a), min(lo_b, b), max(hi_b, b)
+    return (lo_a, hi_a, lo_b, hi_b), {i for i, _ in near}
 
 
 class SideView(QWidget):
@@ -97,37 +126,79 @@ class SideView(QWidget):
             p.drawText(self.rect(), Qt.AlignCenter, "Click a pixel: its ray, seen from the side")
             return
         p.setRenderHint(QPainter.Antialiasing)
-        xs = [0.0] + [pt[0] for seg in g["segments"] for pt in seg[1:3]] + [c[1][0] for c in g["circles"]]
-        ys = [0.0] + [pt[1] for seg in g["segments"] for pt in seg[1:3]] + [c[1][1] for c in g["circles"]]
-        xs += [pt[0] for pt in g["canvas"]]
-        ys += [pt[1] for pt in g["canvas"]]
-        lo_x, hi_x, lo_y, hi_y = min(xs), max(xs), min(ys), max(ys)
-        span = max(hi_x - lo_x, hi_y - lo_y, 1e-9) * 1.15
-        scale = min(self.width(), self.height()) / span
-        cx, cy = (lo_x + hi_x) / 2, (lo_y + hi_y) / 2
-        P = lambda a, b: QPointF(self.width() / 2 + (a - cx) * scale, self.height() / 2 - (b - cy) * scale)
+        (lo_a, hi_a, lo_b, hi_b), near = frame(g)
+        margin = 1.5 * p.fontMetrics().height() + 10
+        scale = min((self.width() - 2 * margin) / max(hi_a - lo_a, 1e-9),
+                    (self.height() - 2 * margin) / max(hi_b - lo_b, 1e-9))
+        ca, cb = (lo_a + hi_a) / 2, (lo_b + hi_b) / 2
+
+        def P(a, b):
+            return QPointF(self.width() / 2 + (a - ca) * scale, self.height() / 2 - (b - cb) * scale)
+        box = QRectF(self.rect()).adjusted(6, 6, -6, -6)
         p.setPen(QPen(QColor(120, 120, 120), 1))
         for k, (a, b), r in g["circles"]:
             p.drawEllipse(P(a, b), r * scale, r * scale)
-            p.drawText(P(a, b), f"sphere {k}")
+            p.drawText(P(a, b) - QPointF(p.fontMetrics().horizontalAdvance(f"sphere {k}") / 2, 0), f"sphere {k}")
         if g["canvas"]:
             p.setPen(QPen(QColor(60, 60, 60), 3))
-            p.drawLine(P(*g["canvas"][0]), P(*g["canvas"][-1]))
-            p.drawText(P(*g["canvas"][-1]) + QPointF(4, 0), "canvas")
+            p.drawLine(P(*g["canvas"][0]), P(*g["canvas"][1]))
+            p.drawText(P(*g["canvas"][1]) + QPointF(6, p.fontMetrics().ascent()), "canvas")
         p.setPen(QPen(QColor(0, 0, 0), 1))
         p.setBrush(QColor(0, 0, 0))
         p.drawEllipse(P(0, 0), 4, 4)
         p.drawText(P(0, 0) + QPointF(6, -6), "eye E")
         for i, (a, b), off in g["lights"]:
-            p.setBrush(COLORS["L"])
-            p.drawEllipse(P(a, b), 5, 5)
-            p.drawText(P(a, b) + QPointF(7, 4), f"light {i} ({off:+.0f} off the plane)")
+            p.setPen(QPen(QColor(0, 0, 0), 1))
+            label = f"light {i}" + (f" ({off:+.0f} off the plane)" if abs(off) > 1e-6 else "")
+            if i in near:
+                p.setBrush(COLORS["L"])
+                p.drawEllipse(P(a, b), 6, 6)
+                p.drawText(P(a, b) + QPointF(9, 4), label)
+            else:
+                self._toward(p, QPointF(self.width() / 2, self.height() / 2), P(a, b), box, label)
         p.setBrush(Qt.NoBrush)
         kinds = {"primary": QColor(0, 0, 0), "mirror": COLORS["mirror"]}
         for kind, a, b, hit in g["segments"]:
             p.setPen(QPen(kinds.get(kind, COLORS["refracted"]), 2, Qt.SolidLine if hit else Qt.DashLine))
             p.drawLine(P(*a), P(*b))
-        for name, a, b in g["vectors"]:
-            p.setPen(QPen(COLORS[name[0]], 2.5))
-            p.drawLine(P(*a), P(*b))
-            p.drawText(P(*b) + QPointF(3, -3), name)
+        for i, a, b, blocked in g["shadows"]:
+            if blocked:
+                p.setPen(QPen(COLORS["blocked"], 2.5, Qt.DashLine))
+                p.drawLine(P(*a), P(*b))
+                p.setPen(QPen(COLORS["blocked"], 2.5))
+                for dx, dy in ((6, 6), (6, -6)):
+                    p.drawLine(P(*b) + QPointF(-dx, -dy), P(*b) + QPointF(dx, dy))
+            else:
+                p.setPen(QPen(QColor(200, 160, 0), 1.5, Qt.DotLine))
+                p.drawLine(P(*a), P(*b))
+        length = VECTOR_FRACTION * min(self.width(), self.height())
+        for name, a, d in g["vectors"]:
+            start = P(*a)
+            end = start + QPointF(d[0], -d[1]) * length
+            p.setPen(QPen(COLORS[name[0]].darker(130), 3))
+            p.drawLine(start, end)
+            p.drawText(end + QPointF(3, -3), name)
+
+    def _toward(self, p, origin, target, box, label):
+        """An arrow at the border of the view pointing at a light outside it."""
+        v = target - origin
+        n = math.hypot(v.x(), v.y())
+        if n < 1e-9:
+            return
+        u = v / n
+        t = min([(box.right() - origin.x()) / u.x() if u.x() > 1e-9 else math.inf,
+                 (box.left() - origin.x()) / u.x() if u.x() < -1e-9 else math.inf,
+                 (box.bottom() - origin.y()) / u.y() if u.y() > 1e-9 else math.inf,
+                 (box.top() - origin.y()) / u.y() if u.y() < -1e-9 else math.inf])
+        tip = origin + u * t
+        w = QPointF(-u.y(), u.x())
+        p.setPen(QPen(QColor(200, 160, 0), 2))
+        p.setBrush(COLORS["L"])
+        p.drawPolygon(QPolygonF([tip, tip - u * 16 + w * 7, tip - u * 16 - w * 7]))
+        text = label + " →"
+        width = p.fontMetrics().horizontalAdvance(text)
+        at = tip - u * 24 - QPointF(width if u.x() > 0 else 0, 0)
+        at.setX(min(max(at.x(), box.left()), box.right() - width))
+        at.setY(min(max(at.y(), box.top() + p.fontMetrics().ascent()), box.bottom()))
+        p.setPen(QColor(0, 0, 0))
+        p.drawText(at, text)

@@ -1,6 +1,6 @@
 """The teaching tools of the window: the clicked pixel (inspector panel and vectors over the image,
 following every edit), the term views, and presentation mode."""
-from PySide6.QtCore import QObject, Qt
+from PySide6.QtCore import QObject, Qt, QTimer
 from PySide6.QtGui import QAction, QFont, QKeySequence
 from PySide6.QtWidgets import QComboBox, QLabel
 
@@ -73,8 +73,11 @@ class Teaching(QObject):
         self.w.view.overlay = Overlay(scene, self.tree)
         self.w.view.update()
         if show_panel:
+            shown = not self.dock.isHidden()
             self.dock.show()
             self.dock.raise_()
+            if not shown and self.presentation.isChecked():
+                self._fit_properties()
         return self.tree
 
     def _scene_changed(self, scene):
@@ -129,30 +132,45 @@ class Teaching(QObject):
 
     # -- presentation mode ------------------------------------------------------------------
     def set_presentation(self, on):
+        """Full screen, large type, and the room to the image: the editor, the object list and the
+        status bar go; the properties and, once a pixel is clicked, the inspector share one narrow
+        column. Off again restores the layout as it was."""
+        w = self.w
         if on:
-            self._normal_font = QFont(self.w.font())
-            big = QFont(self.w.font())
+            self._state = w.saveState()
+            self._normal_font = QFont(w.font())
+            big = QFont(w.font())
             big.setPointSize(max(PRESENTATION_POINTS, big.pointSize()))
-            self.w.setFont(big)
+            w.setFont(big)
             self._text_points = self.inspector.text.font().pointSize()
             self._set_text_points(PRESENTATION_POINTS - 2)
-            self._hidden = [d for d in (self.w.editor_dock, self.w.objects_dock) if d.isVisible()]
-            for d in self._hidden:
+            # one column beside the image: the sliders above, the ray tree (or side view) below,
+            # so the image keeps the rest of the width and its full height
+            w.splitDockWidget(w.properties_dock, self.dock, Qt.Vertical)
+            w.tabifyDockWidget(self.dock, self.side_dock)
+            self.dock.raise_()
+            hide = [w.editor_dock, w.objects_dock] + ([self.dock, self.side_dock] if self.tree is None else [])
+            for d in hide:                        # isHidden, not isVisible: also before the first show
                 d.hide()
-            self.w.showFullScreen()
-            if self.tree is None:                 # nothing clicked yet: the room goes to the image
-                for d in (self.dock, self.side_dock):
-                    if d.isVisible():
-                        self._hidden.append(d)
-                        d.hide()
-            self.w.resizeDocks([self.w.properties_dock, self.dock], [440, 400], Qt.Horizontal)
-        else:
-            if self._normal_font is not None:
-                self.w.setFont(self._normal_font)
-                self._set_text_points(self._text_points)
-            for d in getattr(self, "_hidden", []):
-                d.show()
-            self.w.showNormal()
+            w.statusBar().hide()
+            w.showFullScreen()
+            QTimer.singleShot(0, self._fit_properties)        # once the large type is laid out
+        elif self._normal_font is not None:
+            w.setFont(self._normal_font)
+            self._set_text_points(self._text_points)
+            self._normal_font = None
+            w.statusBar().show()
+            w.showNormal()
+            w.restoreState(self._state)
+
+    def _fit_properties(self):
+        """The column as narrow as the sliders allow; its height shared with the ray tree."""
+        panel = self.w.properties
+        width = panel.widget().sizeHint().width() + panel.verticalScrollBar().sizeHint().width() + 2 * panel.frameWidth()
+        self.w.resizeDocks([self.w.properties_dock], [width], Qt.Horizontal)
+        if not self.dock.isHidden():
+            half = self.w.height() // 2
+            self.w.resizeDocks([self.w.properties_dock, self.dock], [half, half], Qt.Vertical)
 
     def _set_text_points(self, points):
         font = QFont(self.inspector.text.font())
