@@ -4,7 +4,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from rayscope.core.explain.ray_tree import inspect_pixel
+from rayscope.core.explain.ray_tree import format_tree, inspect_pixel
 from rayscope.core.render.kernels.render import ROW_CHUNK
 from rayscope.core.scene.reader import read_file
 from rayscope.core.render.renderer import render
@@ -90,6 +90,23 @@ def test_a_refracting_pixel_shows_its_children_and_the_snell_numbers():
     cos_i = -np.dot(d, N)
     cos_t = -np.dot(refracted["direction"], N)
     assert np.sqrt(1 - cos_t ** 2) == pytest.approx(np.sqrt(1 - cos_i ** 2) / 1.33, rel=1e-12)
+
+
+def test_the_board_writes_the_normal_from_c_and_r_and_explains_a_shadow_under_glass():
+    scene = read_file("scenes/lecture.pov").scene
+    tree = inspect_pixel(scene, 150, 150)
+    hit = tree["ray"]["hit"]
+    C, r = np.array(hit["C"]), hit["r"]
+    assert (C, r) == (pytest.approx(scene.spheres[0].center), scene.spheres[0].radius)
+    assert np.array(hit["N0"]) == pytest.approx((np.array(hit["Q"]) - C) / r, abs=1e-15)
+    text = format_tree(tree)
+    from rayscope.core.explain.ray_tree import num, vec
+    assert f"N0 = (Q - C) / r = ({vec(hit['Q'])} - {vec(hit['C'])}) / {num(r)} = {vec(hit['N0'])}" in text
+    # inside the glass sphere its own surface blocks the light: the board says why that is right
+    assert "is transparent, kt = 0.900, but in this model every sphere blocks light" in text
+    opaque = read_file("scenes/shadows.pov").scene
+    lines = [format_tree(inspect_pixel(opaque, i, opaque.camera.density // 2)) for i in range(0, opaque.camera.density, 10)]
+    assert any("is blocked by sphere" in t for t in lines) and not any("is transparent" in t for t in lines)
 
 
 def stops(scene):

@@ -75,7 +75,8 @@ def _build(scene, rec, rec_lights):
         if k >= 0:
             sphere = scene.spheres[k]
             f = sphere.finish
-            ray["hit"] = {"sphere": k, "t": float(row[K.R_T]), "Q": _vec(row, K.R_Q), "N0": _vec(row, K.R_N0),
+            ray["hit"] = {"sphere": k, "C": list(sphere.center), "r": sphere.radius,
+                          "t": float(row[K.R_T]), "Q": _vec(row, K.R_Q), "N0": _vec(row, K.R_N0),
                           "N": _vec(row, K.R_N), "inside": bool(row[K.R_INSIDE]),
                           "V": [-c for c in _vec(row, K.R_D)], "O": list(sphere.O), "Ia": list(scene.Ia),
                           "finish": {"ka": f.ka, "kd": f.kd, "ks": f.ks, "n": f.n, "kt": f.kt, "eta": f.eta, "kr": f.kr}}
@@ -100,6 +101,7 @@ def _build(scene, rec, rec_lights):
             "R": _vec(lrow, K.L_R), "RdotV": float(lrow[K.L_RDOTV]), "V": ray["hit"]["V"],
             "reaches": status == K.REACHES, "status": STATUS[status],
             "blocked_by": blocker if blocker >= 0 else None,
+            "blocker_kt": scene.spheres[blocker].finish.kt if blocker >= 0 else None,
             "blocked_at": _first_hit(scene.spheres[blocker], _vec(lrow, K.L_ORIGIN), _vec(lrow, K.L_L)) if blocker >= 0 else None,
             "shadow_origin": _vec(lrow, K.L_ORIGIN), "distance": float(lrow[K.L_DIST]),
             "diffuse": _vec(lrow, K.L_DIFFUSE), "specular": _vec(lrow, K.L_SPECULAR)})
@@ -220,8 +222,9 @@ def _format_ray(ray, lines, pad):
         return
     f = hit["finish"]
     side = "from inside, N = -N0" if hit["inside"] else "from outside, N = N0"
-    lines.append(f"{pad2}hits sphere {hit['sphere']} at t = {num(hit['t'])}: Q = {vec(hit['Q'])}, "
-                 f"N0 = {vec(hit['N0'])} ({side}), V = -d = {vec(hit['V'])}")
+    lines.append(f"{pad2}hits sphere {hit['sphere']} at t = {num(hit['t'])}: Q = O + t·d = {vec(hit['Q'])}")
+    lines.append(f"{pad2}N0 = (Q - C) / r = ({vec(hit['Q'])} - {vec(hit['C'])}) / {num(hit['r'])} = {vec(hit['N0'])} "
+                 f"({side}), V = -d = {vec(hit['V'])}")
     lines.append(f"{pad2}ambient = ka·Ia·O = {num(f['ka'])} × {vec(hit['Ia'])} × {vec(hit['O'])} = {vec(ray['ambient'])}")
     for light in ray["lights"]:
         k = light["light"]
@@ -239,6 +242,9 @@ def _format_ray(ray, lines, pad):
             continue
         if light["status"] == "blocked":
             lines.append(f"{pad3}shadow ray from Q toward light {k} is blocked by sphere {light['blocked_by']}")
+            if light["blocker_kt"]:
+                lines.append(f"{pad3}(sphere {light['blocked_by']} is transparent, kt = {num(light['blocker_kt'])}, but in "
+                             f"this model every sphere blocks light: a black shadow under glass is expected)")
             continue
         lines.append(f"{pad3}shadow ray from Q toward light {k} reaches it (distance {num(light['distance'])})")
         lines.append(f"{pad3}diffuse = kd·Ip·O·(N·L) = {num(f['kd'])} × {vec(light['Ip'])} × {vec(hit['O'])} × "
