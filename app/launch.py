@@ -1,6 +1,6 @@
 """The `rayscope` command: the window, or one of core's commands (which need no Qt).
 
-    rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--presentation]   the window
+    rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--show VIEW] [--presentation]   the window
     rayscope render|inspect|accuracy|bench|export-pov|examples ...             core/cli.py
 """
 import sys

@@ -24,6 +24,7 @@ def parse_args(argv):
     p.add_argument("--screenshot", metavar="OUT.png", help="save a screenshot of the window after the final pass, then exit")
     p.add_argument("--inspect", nargs=2, type=int, metavar=("I", "J"), help="click pixel (I, J) first (column, row)")
     p.add_argument("--presentation", action="store_true", help="start in presentation mode (large, full screen)")
+    p.add_argument("--show", metavar="VIEW", help="start on one view: diffuse, specular, 'light 0', shadow, normals, depth, ...")
     return p.parse_args(argv)
 
 
@@ -41,6 +42,10 @@ def run_app(argv):
     try:
         args = parse_args(list(argv))
         text, name, path = load_document_text(args.scene)
+        if args.show:
+            from rayscope.core.explain.term_views import resolve_view
+            from rayscope.core.scene.reader import read_scene
+            args.show = resolve_view(args.show, len(read_scene(text, args.scene or name).scene.lights))
         if args.screenshot:
             from rayscope.core.scene.reader import read_scene
             scene = read_scene(text, args.scene or name).scene      # a broken scene cannot be shot
@@ -52,13 +57,27 @@ def run_app(argv):
         print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
         return 2
     if args.screenshot and not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
-        os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+        os.environ.setdefault("QT_QPA_PLATFORM", offscreen_screen())
     from rayscope.app.platform_check import platform_problem
     problem = platform_problem()
     if problem:
         print(problem, file=sys.stderr)
         return 2
     return _run(args, text, name, path)
+
+
+SCREEN = (1600, 1000)      # the offscreen screen of a screenshot (a classroom projector's size)
+
+
+def offscreen_screen():
+    """Qt's offscreen platform with a SCREEN-sized screen, so that screenshots (presentation
+    mode's full screen too) look the same on every machine."""
+    import json
+    config = os.path.join(tempfile.mkdtemp(prefix="rayscope-"), "screen.json")
+    with open(config, "w", encoding="utf-8") as f:
+        json.dump({"screens": [{"name": "screen", "x": 0, "y": 0, "width": SCREEN[0], "height": SCREEN[1],
+                                "logicalDpi": 96, "logicalBaseDpi": 96, "dpr": 1}]}, f)
+    return f"offscreen:configfile={config}"
 
 
 def _check_pixel(scene, i, j):
@@ -92,6 +111,8 @@ def _run(args, text, name, path):
     window = MainWindow(Document(text, name, path), settings)
     if args.presentation:
         window.set_presentation(True)
+    if args.show:
+        window.teaching.views.setCurrentText(args.show)
     window.show()
     if not args.screenshot:
         from rayscope.app.recovery import offer
@@ -121,7 +142,8 @@ def _run(args, text, name, path):
         preview's full-resolution image will do, unless a pixel is to be inspected (that needs
         the inspector's kernel)."""
         info = window.render.last_info
-        if result.get("shot") or (args.inspect and not window.render.is_ready) or info.step != 1:
+        needs_kernels = args.inspect or window.teaching.showing_terms()     # numpy previews have neither
+        if result.get("shot") or (needs_kernels and not window.render.is_ready) or info.step != 1:
             return
         result["shot"] = True
         QTimer.singleShot(50, shoot)

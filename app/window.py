@@ -11,6 +11,7 @@ from rayscope.app.document import Document
 from rayscope.core.scene.examples import examples
 from rayscope.app.widgets.editor import Editor
 from rayscope.app.files import Files
+from rayscope.app.help import show_about, show_help
 from rayscope.app.file_watch import FileWatch
 from rayscope.app.recovery import Recovery
 from rayscope.app.widgets.image_view import ImageView
@@ -117,6 +118,9 @@ class MainWindow(QMainWindow):
         self.view_menu = self.menuBar().addMenu("&View")
         for dock in (self.objects_dock, self.properties_dock, self.editor_dock):
             self.view_menu.addAction(dock.toggleViewAction())
+        h = self.menuBar().addMenu("&Help")
+        self._action(h, "Rayscope &Help", lambda: show_help(self), QKeySequence.HelpContents)
+        self._action(h, "&About Rayscope", lambda: show_about(self))
 
     def _fill_examples(self):
         """The bundled scenes, grouped, each with what it teaches as its tooltip; one opens as an

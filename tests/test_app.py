@@ -288,3 +288,20 @@ def test_the_color_dialog_does_not_take_the_swatch_color(qtbot, window):
     green = np.all(pixels == (0, 255, 0), axis=2).mean()
     assert green < 0.05, f"{green:.0%} of the dialog is the swatch's green"
     assert button.grab().toImage().pixelColor(button.width() // 2, 3) == QColor("#00ff00")
+
+
+def test_f1_opens_the_help_and_about_names_the_version(qtbot, window):
+    import rayscope
+    from PySide6.QtWidgets import QDialog, QTextBrowser
+    from rayscope.app.help import about_text
+    window.activateWindow()
+    window.setFocus()
+    qtbot.keyClick(window, Qt.Key_F1)
+    dialogs = [d for d in window.findChildren(QDialog) if d.isVisible() and d.windowTitle() == "Rayscope Help"]
+    assert len(dialogs) == 1
+    text = dialogs[0].findChild(QTextBrowser).toPlainText()
+    assert "Properties" in text and "presentation mode" in text and "R = 2N(N·L) − L" in text
+    dialogs[0].close()
+    assert f"Rayscope {rayscope.__version__}" in about_text()
+    menus = [a.text() for a in window.menuBar().actions()]
+    assert menus[-1] == "&Help"

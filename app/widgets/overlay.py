@@ -191,13 +191,31 @@ class Overlay:
         p.setPen(color)
         p.drawText(QPointF(at.x() + 1, at.y()), text)
 
+    def _drawn(self):
+        """The legend's keys of what this overlay draws."""
+        ray = self.tree["ray"]
+        if ray["hit"] is None:
+            return []
+        keys = {"N", "V"} | {name[0] for name, _, _ in arrows(self.scene, self.tree)}
+        keys |= {"blocked" for light in ray["lights"] if not light["reaches"] and light["blocked_at"] is not None}
+
+        def walk(r):
+            for child in r["children"]:
+                keys.add("mirror" if child["kind"] == "mirror" else "refracted")
+                walk(child)
+        walk(ray)
+        return [key for key, _ in LEGEND if key in keys]
+
     def _legend(self, p, view):
+        shown = self._drawn()
+        if not shown:
+            return
         font = QFont(p.font())
         font.setPointSize(max(10, view.window().font().pointSize() - 2))
         p.setFont(font)
         r = view.image_rect()
         step = p.fontMetrics().height() + 2
-        y = r.bottom() - 8 - step * (len(LEGEND) - 1)
-        for key, text in LEGEND:
+        y = r.bottom() - 8 - step * (len(shown) - 1)
+        for key, text in (entry for entry in LEGEND if entry[0] in shown):
             self._label(p, QPointF(r.left() + 8, y), "■ " + text, COLORS[key])
             y += step

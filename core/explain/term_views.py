@@ -3,6 +3,8 @@ terms together (core.kernels.render.render_terms), so switching views costs no r
 No Qt: each view is a uint8 image made from the float32 terms array (density x density x k x 3)."""
 import numpy as np
 
+from rayscope.core.errors import RayscopeError
+
 from rayscope.core.render.kernels.layout import A_INFO, A_LIGHTS, A_NORMAL, INFO_DEPTH, INFO_HIT, INFO_LIT
 
 TERMS = ["ambient", "diffuse", "specular", "transmitted", "mirror", "background"]   # rows 0..5
@@ -13,6 +15,17 @@ FULL = "full image"
 def view_names(n_lights):
     return [FULL] + [f"{t} term" for t in TERMS] + [f"light {i} alone" for i in range(n_lights)] \
         + ["normals N", "shadow mask", "depth reached"]
+
+
+def resolve_view(name, n_lights):
+    """A view named as a user types it: 'diffuse', 'light 0', 'shadow', 'full', or a whole name."""
+    names = view_names(n_lights)
+    wanted = " ".join(name.lower().split())
+    found = [v for v in names if v == wanted] or [v for v in names if v.startswith(wanted)] \
+        or [v for v in names if wanted in v]
+    if len(found) != 1:
+        raise RayscopeError(f"--show: no single view called {name!r}; the views of this scene: " + ", ".join(names))
+    return found[0]
 
 
 def to_8bit(values):

@@ -9,6 +9,7 @@ SCENES = Path(rayscope.__file__).parent / "scenes"
 GROUPS = {
     "The lecture's ideas": {
         "lecture": "the slides' scene: one green, glossy, transparent sphere and one light (slide 24)",
+        "lecture_40": "the same scene at density 40: 40 x 40 pixels in the 60 x 60 window, dw = 1.5 (slide 25)",
         "ambient": "ka·Ia·O alone: flat discs, no shading (slide 8)",
         "diffuse": "kd·Ip·O·(N·L): brightest facing the light, fading as cos θ (slides 9-10)",
         "specular_small_n": "Phong with n = 5: a broad, soft highlight (slides 11-14)",
