@@ -15,7 +15,7 @@ from rayscope.app.help import show_about, show_help
 from rayscope.app.file_watch import FileWatch
 from rayscope.app.recovery import Recovery
 from rayscope.app.widgets.image_view import ImageView
-from rayscope.app.widgets.objects import ObjectList
+from rayscope.app.widgets.objects import ObjectPanel
 from rayscope.core.explain.projection import sphere_outline
 from rayscope.app.widgets.properties import Properties
 from rayscope.app.render_control import RenderControl
@@ -45,7 +45,8 @@ class MainWindow(QMainWindow):
         self._editor_timer.setSingleShot(True)
         self._editor_timer.setInterval(EDITOR_DRAG_DELAY_MS)
         self._editor_timer.timeout.connect(lambda: self.editor.set_text(self.document.text))
-        self.objects = ObjectList(document)
+        self.object_panel = ObjectPanel(document)
+        self.objects = self.object_panel.list
         self.properties = Properties(document)
         self.files = Files(self, self.settings)
         self.recovery = Recovery(document, recovery_folder, self)
@@ -74,7 +75,7 @@ class MainWindow(QMainWindow):
         return dock
 
     def _docks(self):
-        self.objects_dock = self._dock("Objects", self.objects, Qt.LeftDockWidgetArea, "objects")
+        self.objects_dock = self._dock("Objects", self.object_panel, Qt.LeftDockWidgetArea, "objects")
         self.properties_dock = self._dock("Properties", self.properties, Qt.LeftDockWidgetArea, "properties")
         self.editor_dock = self._dock("Scene text", self.editor, Qt.RightDockWidgetArea, "editor")
         self.resizeDocks([self.objects_dock, self.properties_dock], [180, 520], Qt.Vertical)

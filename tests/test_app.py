@@ -305,3 +305,27 @@ def test_f1_opens_the_help_and_about_names_the_version(qtbot, window):
     assert f"Rayscope {rayscope.__version__}" in about_text()
     menus = [a.text() for a in window.menuBar().actions()]
     assert menus[-1] == "&Help"
+
+
+def test_objects_are_added_duplicated_and_deleted_from_the_list_and_undo(qtbot, window):
+    panel = window.object_panel
+    window.objects.select_key("sphere[0]")
+    panel.add_sphere.trigger()
+    assert len(window.document.scene.spheres) == 2 and window.objects.current_key() == "sphere[1]"
+    assert window.properties.heading.text() == "Sphere 1"
+    panel.duplicate.trigger()
+    assert len(window.document.scene.spheres) == 3 and window.objects.current_key() == "sphere[2]"
+    panel.add_light.trigger()
+    assert len(window.document.scene.lights) == 2 and window.objects.current_key() == "light_source[1]"
+    panel.delete.trigger()
+    assert len(window.document.scene.lights) == 1
+    window.objects.select_key("sphere[0]")
+    panel.delete.trigger()
+    assert len(window.document.scene.spheres) == 2
+    qtbot.waitUntil(lambda: window.editor.text() == window.document.text, timeout=1000)
+    for _ in range(5):
+        window.document.undo_stack.undo()
+    assert window.document.text == SMALL and window.objects.count() == 6
+    window.objects.select_key("camera")
+    assert not panel.delete.isEnabled() and not panel.duplicate.isEnabled()
+    assert [a.text() for a in window.objects.actions()] == ["+ Sphere", "+ Light", "Duplicate", "Delete"]

@@ -78,3 +78,36 @@ def test_the_model_side_of_the_app_never_imports_qt():
             "rayscope.core.explain.term_views; "
             "sys.exit('PySide6' in sys.modules)")
     assert subprocess.run([sys.executable, "-c", code], cwd=__file__.rsplit("/tests/", 1)[0]).returncode == 0
+
+
+# -- whole objects ------------------------------------------------------------------------------
+
+def test_add_duplicate_and_delete_write_the_text_as_a_person_would():
+    from rayscope.core.scene.edit import add_object, delete_object, duplicate_object
+    from rayscope.core.scene.lecture import LECTURE_TEXT
+    parsed = read_scene(LECTURE_TEXT)
+    text, key = add_object(parsed, "sphere")
+    added = read_scene(text)
+    assert key == "sphere[1]" and len(added.scene.spheres) == 2
+    assert added.scene.spheres[0] == parsed.scene.spheres[0] and text.startswith(LECTURE_TEXT.rstrip("\n"))
+    text, key = add_object(parsed, "light_source")
+    assert key == "light_source[1]" and len(read_scene(text).scene.lights) == 2
+    text, copy = duplicate_object(parsed, "sphere[0]")
+    twins = read_scene(text).scene.spheres
+    assert copy == "sphere[1]" and twins[1].finish == twins[0].finish and twins[1].radius == twins[0].radius
+    assert twins[1].center == (twins[0].center[0] + twins[0].radius,) + twins[0].center[1:]
+    text = delete_object(read_scene(text), "sphere[0]")
+    assert read_scene(text).scene.spheres == (twins[1],)
+    assert text.count("\n") == LECTURE_TEXT.count("\n")        # its lines went with it, no blank left
+    text, copy = duplicate_object(parsed, "light_source[0]")
+    lights = read_scene(text).scene.lights
+    assert copy == "light_source[1]" and lights[1].P[0] == lights[0].P[0] + 20
+
+
+def test_adding_to_a_scene_without_that_kind_and_deleting_a_one_line_object():
+    from rayscope.core.scene.edit import add_object, delete_object
+    text = "camera { location <0, 0, 80> screen_size 60 density 10 }  sphere { <0, 0, 0>, 5 }"
+    text, key = add_object(read_scene(text), "light_source")
+    assert key == "light_source[0]" and len(read_scene(text).scene.lights) == 1
+    text = delete_object(read_scene(text), "sphere[0]")
+    assert read_scene(text).scene.spheres == () and text.startswith("camera { location <0, 0, 80>")

@@ -1,9 +1,12 @@
-"""The list of the scene's objects: camera, ambient light, background, settings, each light and sphere."""
+"""The list of the scene's objects: camera, ambient light, background, settings, each light and
+sphere; with buttons (and a right-click menu) to add, duplicate and delete spheres and lights.
+The edits are written into the scene text by core.scene.edit, as the sliders write, and undo."""
 from PySide6.QtCore import Qt, Signal
-from PySide6.QtWidgets import QListWidget, QListWidgetItem
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QToolButton, QVBoxLayout, QWidget
 
-from rayscope.app.widgets.params import object_keys, title
-
+from rayscope.app.widgets.params import kind_of, object_keys, title
+from rayscope.core.scene.edit import add_object, delete_object, duplicate_object
 
 
 class ObjectList(QListWidget):
@@ -47,3 +50,77 @@ class ObjectList(QListWidget):
 
     def _changed(self, item, _previous):
         self.selected.emit(item.data(Qt.UserRole) if item else None)
+
+
+class ObjectPanel(QWidget):
+    """The list, and under it: + Sphere, + Light, Duplicate, Delete."""
+
+    def __init__(self, document, parent=None):
+        super().__init__(parent)
+        self.document = document
+        self.list = ObjectList(document)
+        self.add_sphere = self._action("+ Sphere", "Add a sphere", lambda: self._add("sphere"))
+        self.add_light = self._action("+ Light", "Add a point light", lambda: self._add("light_source"))
+        self.duplicate = self._action("Duplicate", "Duplicate the selected sphere or light", self._duplicate)
+        self.delete = self._action("Delete", "Delete the selected sphere or light", self._delete)
+        self.delete.setShortcut(QKeySequence.Delete)
+        self.delete.setShortcutContext(Qt.WidgetShortcut)     # only while the list has the focus
+        self.list.setContextMenuPolicy(Qt.ActionsContextMenu)
+        self.list.addActions([self.add_sphere, self.add_light, self.duplicate, self.delete])
+        buttons = QHBoxLayout()
+        buttons.setContentsMargins(0, 0, 0, 0)
+        for action in (self.add_sphere, self.add_light, self.duplicate, self.delete):
+            button = QToolButton()
+            button.setDefaultAction(action)
+            buttons.addWidget(button)
+        buttons.addStretch(1)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.list, 1)
+        layout.addLayout(buttons)
+        self.list.selected.connect(lambda key: self._enable())
+        document.errorChanged.connect(lambda error: self._enable())
+        self._enable()
+
+    def _action(self, text, tip, slot):
+        action = QAction(text, self)
+        action.setToolTip(tip)
+        action.triggered.connect(slot)
+        return action
+
+    def _editable(self):
+        """The selected sphere or light, when the text reads (edits need its spans)."""
+        key = self.list.current_key()
+        ok = self.document.parsed is not None and self.document.error is None
+        return key if ok and key and kind_of(key) in ("sphere", "light_source") else None
+
+    def _enable(self):
+        readable = self.document.parsed is not None and self.document.error is None
+        self.add_sphere.setEnabled(readable)
+        self.add_light.setEnabled(readable)
+        self.duplicate.setEnabled(self._editable() is not None)
+        self.delete.setEnabled(self._editable() is not None)
+
+    def _edit(self, text, label, select):
+        self.document.set_text(text, "control", None, label)
+        self.list.select_key(select)
+
+    def _add(self, kind):
+        if self.add_sphere.isEnabled():
+            text, key = add_object(self.document.parsed, kind)
+            self._edit(text, f"Add {title(key).lower()}", key)
+
+    def _duplicate(self):
+        key = self._editable()
+        if key:
+            text, copy = duplicate_object(self.document.parsed, key)
+            self._edit(text, f"Duplicate {title(key).lower()}", copy)
+
+    def _delete(self):
+        key = self._editable()
+        if key:
+            kind, k = kind_of(key), int(key[key.index("[") + 1:-1])
+            self._edit(delete_object(self.document.parsed, key), f"Delete {title(key).lower()}",
+                       f"{kind}[{max(0, k - 1)}]")
+            if self.list.current_key() is None or kind_of(self.list.current_key()) != kind:
+                self.list.select_key("camera")

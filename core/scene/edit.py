@@ -10,6 +10,7 @@ import re
 
 from rayscope.core.scene import keywords as kw
 from rayscope.core.errors import RayscopeError
+from rayscope.core.scene.reader import read_scene
 from rayscope.core.scene.writer import number, vector
 
 _INDEXED = re.compile(r"^(.*)\[(\d)\]$")
@@ -114,3 +115,60 @@ def _new_statement(parsed, statement, head):
     line_end = text.find("\n", anchor[1])
     line_end = len(text) if line_end < 0 else line_end
     return text[:line_end] + "\n" + statement + text[line_end:]
+
+
+# -- whole objects: add, duplicate, delete (the Objects list's buttons) ------------------------
+
+NEW = {"sphere": "sphere { <0, 0, 0>, 10  color { rgb <1, 1, 1> }  finish { diffuse 0.6 } }",
+       "light_source": "light_source { <0, 100, 100>, rgb <1, 1, 1> }"}
+
+
+def _count(scene, kind):
+    return len(scene.spheres) if kind == "sphere" else len(scene.lights)
+
+
+def _line_after(text, offset):
+    end = text.find("\n", offset)
+    return len(text) if end < 0 else end
+
+
+def add_object(parsed, kind):
+    """(text, key): a new sphere or light, on its own line after the last of its kind (or at
+    the end), at a place the default camera sees."""
+    n = _count(parsed.scene, kind)
+    last = parsed.spans.get(f"{kind}[{n - 1}]")
+    text = parsed.text
+    if last is None:
+        sep = "" if text == "" or text.endswith("\n") else "\n"
+        return text + sep + NEW[kind] + "\n", f"{kind}[{n}]"
+    at = _line_after(text, last[1])
+    return text[:at] + "\n" + NEW[kind] + text[at:], f"{kind}[{n}]"
+
+
+def duplicate_object(parsed, key):
+    """(text, key of the copy): the object's text again on the next line, moved aside (a sphere
+    by its radius to the right, a light by 20) so that both can be seen."""
+    start, end = parsed.spans[key]
+    text = parsed.text
+    at = _line_after(text, end)
+    copy = text[start:end]
+    kind, k = key.split("[")[0], int(key[key.index("[") + 1:-1])
+    new_text = text[:at] + "\n" + copy + text[at:]
+    new_key = f"{kind}[{k + 1}]"
+    again = read_scene(new_text, "<duplicate>")
+    if kind == "sphere":
+        sphere = again.scene.spheres[k + 1]
+        return set_value(again, f"{new_key}.center[0]", sphere.center[0] + sphere.radius), new_key
+    light = again.scene.lights[k + 1]
+    return set_value(again, f"{new_key}.position[0]", light.P[0] + 20), new_key
+
+
+def delete_object(parsed, key):
+    """The text without the object's statement (and without its line, when it had one alone)."""
+    start, end = parsed.spans[key]
+    text = parsed.text
+    line_start = text.rfind("\n", 0, start) + 1
+    line_end = _line_after(text, end)
+    if text[line_start:start].strip() == "" and text[end:line_end].strip() == "":
+        return text[:line_start] + text[min(len(text), line_end + 1):]
+    return text[:start] + text[end:]
