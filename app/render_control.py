@@ -68,6 +68,11 @@ class RenderControl(QObject):
             if on:
                 self.request(self.scene)
 
+    def set_aa(self, aa):
+        """Antialiasing: None as the time budget allows, 1 off, n an n x n pass after the full one."""
+        self.worker.schedule.aa = aa
+        self.request(self.scene)
+
     def _ready(self, seconds):
         self.is_ready = True
         self.readyChanged.emit(True)

@@ -257,3 +257,34 @@ def test_a_blocked_shadow_ray_is_drawn_red_to_its_blocker(qtbot, tmp_path):
     w.inspect_pixel(*tree["pixel"])
     assert _near(_pixels(w.view), (red.red(), red.green(), red.blue())).sum() > 30
     w.close()
+
+
+def test_the_antialiasing_choice_sets_the_last_pass_and_the_inspected_samples(qtbot, window):
+    window.inspect_pixel(20, 20)
+    window.teaching.aa.setCurrentText("off")
+    qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)
+    assert window.render.last_info.aa == 1 and window.teaching.tree["aa"] == 1
+    window.teaching.aa.setCurrentText("4×4")
+    qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)
+    assert window.render.last_info.aa == 4
+    tree = window.teaching.tree
+    assert tree["aa"] == 4 and len(tree["samples"]) == 16
+    assert list(window.view.array()[20, 20]) == tree["rgb8"]      # the board's color is the pixel's
+    window.teaching.aa.setCurrentText("auto")
+
+
+def test_the_pixel_grid_shows_slide_25(qtbot, window):
+    from rayscope.app.widgets.canvas_grid import grid_step
+    from rayscope.core.explain.projection import canvas_point
+    camera = window.document.scene.camera
+    assert canvas_point(camera, 0, 0) == (-30 + 0.75, 30 - 0.75, 0.0)           # Δw = 60 / 40 = 1.5
+    assert canvas_point(camera, 39, 39) == (30 - 0.75, -30 + 0.75, 0.0)
+    assert grid_step(40, 800) == 1 and grid_step(300, 600) == 5 and grid_step(2000, 600) == 20
+    before = _pixels(window.view)
+    window.teaching.grid.setChecked(True)
+    window.inspect_pixel(3, 4)
+    assert window.view.grid.pixel == (3, 4)
+    after = _pixels(window.view)
+    assert (np.abs(after - before).sum(axis=2) > 0).mean() > 0.02             # lines and labels drawn
+    window.teaching.grid.setChecked(False)
+    assert window.view.grid is None

@@ -28,6 +28,7 @@ class ImageView(QWidget):
         self._image = None
         self.outline = []             # pixel points of the selected sphere's silhouette
         self.overlay = None           # object with paint(painter, view) or None
+        self.grid = None              # the canvas grid of slide 25 (same interface), or None
         self.message = ""             # shown centred when there is no image yet
         self.setAutoFillBackground(True)
         self.setStyleSheet("background: #202124;")
@@ -87,6 +88,8 @@ class ImageView(QWidget):
                 path.lineTo(self.to_widget(x, y))
             p.setPen(QPen(OUTLINE, 2, Qt.DashLine))
             p.drawPath(path)
+        if self.grid is not None:
+            self.grid.paint(p, self)
         if self.overlay is not None:            # the whole view: arrows at the image's border stay visible
             p.setClipping(False)
             self.overlay.paint(p, self)

@@ -6,6 +6,7 @@ from PySide6.QtWidgets import QComboBox, QLabel
 
 from rayscope.core.explain.ray_tree import inspect_pixel
 
+from rayscope.app.widgets.canvas_grid import CanvasGrid
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.overlay import Overlay
 from rayscope.core.explain.projection import pixel_of_canvas
@@ -13,6 +14,7 @@ from rayscope.app.widgets.side_view import SideView
 from rayscope.core.explain.term_views import FULL, view, view_names
 
 PRESENTATION_POINTS = 18
+AA_CHOICES = ["auto", "off", "2×2", "3×3", "4×4"]
 
 
 class Teaching(QObject):
@@ -38,6 +40,18 @@ class Teaching(QObject):
         bar.setObjectName("views")
         bar.addWidget(QLabel("  Show: "))
         bar.addWidget(self.views)
+        self.aa = QComboBox()
+        self.aa.addItems(AA_CHOICES)
+        self.aa.setToolTip("Antialiasing: auto adds 2×2 and 3×3 passes while each takes under 2 s")
+        bar.addWidget(QLabel("  Antialiasing: "))
+        bar.addWidget(self.aa)
+        self.aa.currentTextChanged.connect(self._aa_changed)
+        self.grid = QAction("Pixel grid", window)
+        self.grid.setCheckable(True)
+        self.grid.setShortcut(QKeySequence("Ctrl+G"))
+        self.grid.setToolTip("Slide 25: the canvas window, its pixels, P(i, j) and Δw (Ctrl+G)")
+        self.grid.toggled.connect(lambda on: self._show_grid())
+        bar.addAction(self.grid)
         self.presentation = QAction("Presentation mode", window)
         self.presentation.setCheckable(True)
         self.presentation.setShortcut(QKeySequence("F11"))
@@ -45,6 +59,7 @@ class Teaching(QObject):
         bar.addAction(self.presentation)
         window.view_menu.addSeparator()
         window.view_menu.addAction(self.presentation)
+        window.view_menu.addAction(self.grid)
         window.view_menu.addAction(self.dock.toggleViewAction())
         window.view_menu.addAction(self.side_dock.toggleViewAction())
         self._normal_font = None
@@ -67,7 +82,8 @@ class Teaching(QObject):
         """Show pixel (i, j)'s ray tree in the panel and its vectors over the image."""
         scene = self.w.document.scene
         self.pixel = (i, j)
-        self.tree = inspect_pixel(scene, i, j)
+        self.tree = inspect_pixel(scene, i, j, aa=self.aa_level() or 1)
+        self._show_grid()
         self.inspector.show_tree(self.tree)
         self.side.show_tree(scene, self.tree)
         self.w.view.overlay = Overlay(scene, self.tree)
@@ -80,16 +96,31 @@ class Teaching(QObject):
                 self._fit_properties()
         return self.tree
 
+    def aa_level(self):
+        """The chosen antialiasing, None for auto."""
+        text = self.aa.currentText()
+        return None if text == AA_CHOICES[0] else 1 if text == "off" else int(text[0])
+
+    def _aa_changed(self, text):
+        self.w.render.set_aa(self.aa_level())
+        if self.pixel is not None and self.w.render.is_ready:
+            self.inspect(*self.pixel, show_panel=False)      # the board lists the pixel's samples
+
+    def _show_grid(self):
+        scene = self.w.document.scene
+        self.w.view.grid = CanvasGrid(scene.camera, self.pixel) if self.grid.isChecked() and scene else None
+        self.w.view.update()
+
     def _scene_changed(self, scene):
         self._fill_views(scene)
-        if self.pixel is None or not self.w.render.is_ready:
-            return
-        d = scene.camera.density
-        if self.pixel[0] < d and self.pixel[1] < d:
-            self.inspect(*self.pixel, show_panel=False)     # the panel follows the sliders
-        else:
-            self.pixel, self.tree, self.w.view.overlay = None, None, None
-            self.inspector.clear("The clicked pixel is outside the new image; click again.")
+        if self.pixel is not None and self.w.render.is_ready:
+            d = scene.camera.density
+            if self.pixel[0] < d and self.pixel[1] < d:
+                self.inspect(*self.pixel, show_panel=False)     # the panel follows the sliders
+            else:
+                self.pixel, self.tree, self.w.view.overlay = None, None, None
+                self.inspector.clear("The clicked pixel is outside the new image; click again.")
+        self._show_grid()
 
     # -- term views -----------------------------------------------------------------------
     def _fill_views(self, scene):

@@ -18,6 +18,13 @@ def to_pixel(camera, X):
     return ((px + s / 2) / s * d, (s / 2 - py) / s * d)
 
 
+def canvas_point(camera, i, j):
+    """P(i, j), the centre of pixel (i, j) on the canvas (SPEC section 2, slide 25)."""
+    s, d = camera.screen_size, camera.density
+    dw = s / d
+    return (-s / 2 + (i + 0.5) * dw, s / 2 - (j + 0.5) * dw, 0.0)
+
+
 def pixel_of_canvas(camera, x, y):
     """The pixel (i, j) under pixel coordinates (x, y), or None outside the image."""
     i, j = math.floor(x), math.floor(y)

@@ -48,6 +48,7 @@ class Schedule:
     def __init__(self, preview=False):
         self.preview = preview
         self.sample_seconds = None
+        self.aa = None              # None: as the budget allows (up to 3x3); 1: off; n: n x n
 
     def plan(self, density, interrupted=False):
         """(step, aa) passes: the mosaic, the refinements, then what antialiasing fits the budget.
@@ -74,7 +75,11 @@ class Schedule:
         return [(s, 1) for s in (fits or steps[:1])]
 
     def aa_passes(self, density):
-        if not self.sample_seconds or self.preview:
+        if self.preview:
+            return []
+        if self.aa is not None:
+            return [(1, self.aa)] if self.aa > 1 else []
+        if not self.sample_seconds:
             return []
         full = self.sample_seconds * density * density
         return [(1, aa) for aa in (2, 3) if full * aa * aa <= AA_BUDGET_SECONDS]
