@@ -17,7 +17,10 @@ vectors at the hit are drawn over the image: <b>N</b> the normal, <b>V</b> towar
 each light, <b>R</b> = 2N(N·L) − L, the refracted and mirror rays, and a blocked shadow ray in red to
 the sphere that blocks it.</td></tr>
 <tr><td><b>Show</b> (toolbar)</td><td>The full image, or one term alone: ambient, diffuse,
-specular, each light, the shadow mask, depth, normals, the transmitted and mirror terms.</td></tr>
+specular, each light, the shadow mask (lit, blocked, facing away), depth, normals, the
+transmitted and mirror terms, each with a legend. <i>Normalize</i> brightens a dim term (its
+factor is shown); <i>Antialiasing</i> chooses the passes; <i>Pixel grid</i> (Ctrl+G) draws the
+canvas of slide 25 with Δw and the clicked pixel's P(i, j).</td></tr>
 <tr><td><b>Objects</b> (left, top)</td><td>The camera, the lights and the spheres; select one to edit it.
 Clicking the image selects the sphere the pixel sees.</td></tr>
 <tr><td><b>Properties</b> (left)</td><td>A slider and a number field per value (ka, kd, ks, n, kt,

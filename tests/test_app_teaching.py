@@ -13,6 +13,7 @@ from PySide6.QtWidgets import QMessageBox  # noqa: E402
 
 from rayscope.app.document import Document  # noqa: E402
 from rayscope.app.widgets.overlay import arrows  # noqa: E402
+from rayscope.core.render.kernels.layout import A_LIGHTS  # noqa: E402
 from rayscope.core.explain.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
 from rayscope.app.window import MainWindow  # noqa: E402
 from rayscope.core.explain.ray_tree import format_tree, inspect_pixel  # noqa: E402
@@ -109,7 +110,7 @@ def test_term_views_sum_to_the_full_image(qtbot, window):
         window.teaching.views.setCurrentText("diffuse term")
     terms = window.teaching.terms
     scene = window.document.scene
-    assert terms.shape == (40, 40, 8 + 2, 3)
+    assert terms.shape == (40, 40, A_LIGHTS + 2, 3)
     assert np.array_equal(to_8bit(unclamped(terms)), render(scene).image) or \
         np.mean(to_8bit(unclamped(terms)) != render(scene).image) < 0.01        # float32 terms
     for i, j in [(20, 20), (5, 5), (24, 14), (14, 10)]:

@@ -4,7 +4,7 @@ It draws, over the image, the outline of the selected sphere and whatever the ov
 (the vectors at a clicked pixel); a click reports the pixel under the mouse.
 """
 from PySide6.QtCore import QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QColor, QImage, QPainter, QPainterPath, QPen
+from PySide6.QtGui import QColor, QFont, QImage, QPainter, QPainterPath, QPen
 from PySide6.QtWidgets import QSizePolicy, QWidget
 
 OUTLINE = QColor(255, 200, 0)
@@ -29,6 +29,7 @@ class ImageView(QWidget):
         self.outline = []             # pixel points of the selected sphere's silhouette
         self.overlay = None           # object with paint(painter, view) or None
         self.grid = None              # the canvas grid of slide 25 (same interface), or None
+        self.legend = []              # what a term view's colors mean: [(rgb 0..1 or None, text)]
         self.message = ""             # shown centred when there is no image yet
         self.setAutoFillBackground(True)
         self.setStyleSheet("background: #202124;")
@@ -93,6 +94,31 @@ class ImageView(QWidget):
         if self.overlay is not None:            # the whole view: arrows at the image's border stay visible
             p.setClipping(False)
             self.overlay.paint(p, self)
+        if self.legend:
+            self._paint_legend(p)
+
+    def _paint_legend(self, p):
+        """The view's legend at the image's bottom right: a swatch and a line per entry."""
+        font = QFont(self.font())
+        font.setPointSize(max(11, self.window().font().pointSize() - 1))
+        p.setFont(font)
+        m = p.fontMetrics()
+        rows = [(rgb, text) for rgb, text in self.legend]
+        width = max(m.horizontalAdvance(text) for _, text in rows) + 34
+        height = len(rows) * (m.height() + 4) + 8
+        r = self.image_rect()
+        box = QRectF(min(r.right(), self.width()) - width - 8, r.bottom() - height - 8, width, height)
+        p.fillRect(box, QColor(0, 0, 0, 190))
+        y = box.top() + 6
+        for rgb, text in rows:
+            x = box.left() + 8
+            if rgb is not None:
+                p.fillRect(QRectF(x, y + 3, m.height() - 6, m.height() - 6), QColor.fromRgbF(*rgb))
+                p.setPen(QColor(160, 160, 160))
+                p.drawRect(QRectF(x, y + 3, m.height() - 6, m.height() - 6))
+            p.setPen(QColor(240, 240, 240))
+            p.drawText(QPointF(x + (m.height() if rgb is not None else 0), y + m.ascent() + 2), text)
+            y += m.height() + 4
 
     def mousePressEvent(self, event):
         if self._image is None or event.button() != Qt.LeftButton:

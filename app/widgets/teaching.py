@@ -11,7 +11,7 @@ from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.overlay import Overlay
 from rayscope.core.explain.projection import pixel_of_canvas
 from rayscope.app.widgets.side_view import SideView
-from rayscope.core.explain.term_views import FULL, view, view_names
+from rayscope.core.explain.term_views import FULL, legend, normalizing_factor, scalable, view, view_names
 
 PRESENTATION_POINTS = 18
 AA_CHOICES = ["auto", "off", "2×2", "3×3", "4×4"]
@@ -40,6 +40,13 @@ class Teaching(QObject):
         bar.setObjectName("views")
         bar.addWidget(QLabel("  Show: "))
         bar.addWidget(self.views)
+        self.normalize = QAction("Normalize", window)
+        self.normalize.setCheckable(True)
+        self.normalize.setToolTip("Brighten a term or light view so that its brightest pixel is white "
+                                  "(the factor is shown on the image)")
+        self.normalize.toggled.connect(lambda on: self.terms is not None and self.showing_terms() and self._show_terms())
+        bar.addAction(self.normalize)
+        self.normalize.setEnabled(False)          # only for a term or light view
         self.aa = QComboBox()
         self.aa.addItems(AA_CHOICES)
         self.aa.setToolTip("Antialiasing: auto adds 2×2 and 3×3 passes while each takes under 2 s")
@@ -146,7 +153,9 @@ class Teaching(QObject):
 
     def _view_changed(self, name):
         self.w.render.set_want_terms(name != FULL)
+        self.normalize.setEnabled(scalable(name))
         if name == FULL:
+            self.w.view.legend = []
             if self.w.render.last_image is not None:
                 self.w.view.set_array(self.w.render.last_image)
         elif self.terms is not None:
@@ -158,8 +167,11 @@ class Teaching(QObject):
             self._show_terms()
 
     def _show_terms(self):
-        scene = self.w.render.scene
-        self.w.view.set_array(view(self.terms, self.current_view(), scene.max_trace_level if scene else 5))
+        scene, name = self.w.render.scene, self.current_view()
+        level = scene.max_trace_level if scene else 5
+        factor = normalizing_factor(self.terms, name) if self.normalize.isChecked() and scalable(name) else 1.0
+        self.w.view.legend = legend(name, level, factor)
+        self.w.view.set_array(view(self.terms, name, level, factor))
 
     # -- presentation mode ------------------------------------------------------------------
     def set_presentation(self, on):

@@ -55,7 +55,8 @@ A_AMBIENT, A_DIFFUSE, A_SPECULAR, A_TRANSMITTED, A_MIRROR, A_BACKGROUND = 0, 1, 
 A_NORMAL = 6        # N at the primary hit (0 on a miss)
 A_INFO = 7          # (lights reaching the primary hit, deepest depth traced, primary hit: 1 or 0)
 INFO_LIT, INFO_DEPTH, INFO_HIT = 0, 1, 2        # the columns of row A_INFO
-A_LIGHTS = 8        # row A_LIGHTS + i: light i's diffuse + specular over the whole tree
+A_SHADE = 8         # at the primary hit: (lights blocked by a sphere, lights facing away N·L <= 0, 0)
+A_LIGHTS = 9        # row A_LIGHTS + i: light i's diffuse + specular over the whole tree
 
 # hit0[:, m] : the primary hit of sample m of a row, found by the row pass (primary.py)
 H_K, H_T, H_Q, H_N0, H_N, H_INSIDE, HIT_W = columns(1, 1, 3, 3, 3, 1)

@@ -13,7 +13,7 @@ import math
 from numba import njit
 
 from .hit import interaction, nearest_hit, occluder, offset_origin
-from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL,
+from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL, A_SHADE,
                      A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, G_DIST, G_L,
                      G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, IR,
                      KA, KD, KR, KS, KT, L_BLOCKER, L_DIFFUSE, L_DIST, L_L, L_LIGHT, L_NDOTL,
@@ -185,6 +185,8 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                 status = NOT_NEEDED_LIGHT
             elif inside and light_outside and not record:    # hidden by Q's own sphere (below): adds 0
                 rays += 1
+                if want_aux and branch < 0:
+                    aux[A_SHADE, 0] += 1.0
             else:
                 if pre >= 0:
                     L = (lits[g, i, G_L, pre], lits[g, i, G_L + 1, pre], lits[g, i, G_L + 2, pre])
@@ -231,6 +233,11 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                                     aux[branch, c] += w * (diffuse[c] + specular[c])
                             for c in range(3):
                                 aux[A_LIGHTS + i, c] += w * (diffuse[c] + specular[c])
+            if want_aux and branch < 0:                      # the shadow mask tells the two causes apart
+                if status == BLOCKED:
+                    aux[A_SHADE, 0] += 1.0
+                elif status == FACES_AWAY:
+                    aux[A_SHADE, 1] += 1.0
             if me >= 0 and n_lrec < rec_lights.shape[0]:
                 m = n_lrec
                 n_lrec += 1
