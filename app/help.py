@@ -21,8 +21,12 @@ specular, each light, the shadow mask (lit, blocked, facing away), depth, normal
 transmitted and mirror terms, each with a legend. <i>Normalize</i> brightens a dim term (its
 factor is shown); <i>Antialiasing</i> chooses the passes; <i>Pixel grid</i> (Ctrl+G) draws the
 canvas of slide 25 with Δw and the clicked pixel's P(i, j).</td></tr>
+<tr><td><b>Pin Q</b> (toolbar)</td><td>Keeps the inspector on the clicked surface point while the
+eye moves: watch R·V and the specular term change at one point (slides 11-14). Without it the
+inspector stays on the pixel (on the same canvas point when the density changes).</td></tr>
 <tr><td><b>Objects</b> (left, top)</td><td>The camera, the lights and the spheres; select one to edit it.
-Clicking the image selects the sphere the pixel sees.</td></tr>
+Clicking the image selects the sphere the pixel sees. <i>+ Sphere</i>, <i>+ Light</i>,
+<i>Duplicate</i> and <i>Delete</i> (or a right click) edit the scene text; Undo takes them back.</td></tr>
 <tr><td><b>Properties</b> (left)</td><td>A slider and a number field per value (ka, kd, ks, n, kt,
 η, kr, positions, colors). The image follows while you drag; the scene text changes with it.
 The number fields keep every digit you type.</td></tr>

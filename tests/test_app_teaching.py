@@ -289,3 +289,31 @@ def test_the_pixel_grid_shows_slide_25(qtbot, window):
     assert (np.abs(after - before).sum(axis=2) > 0).mean() > 0.02             # lines and labels drawn
     window.teaching.grid.setChecked(False)
     assert window.view.grid is None
+
+
+def test_pin_q_keeps_the_surface_point_while_the_eye_moves(qtbot, window):
+    d = window.document
+    window.inspect_pixel(22, 18)                          # on the glass sphere
+    Q = np.array(window.teaching.tree["ray"]["hit"]["Q"])
+    window.teaching.pin.setChecked(True)
+    d.set_value("camera.location[0]", 12.0)              # the eye moves right
+    tree = window.teaching.tree
+    assert tuple(tree["pixel"]) != (22, 18)
+    assert tree["ray"]["hit"]["sphere"] == 0
+    assert np.linalg.norm(np.array(tree["ray"]["hit"]["Q"]) - Q) < 2.0     # within a pixel's footprint
+    window.teaching.pin.setChecked(False)
+    d.set_value("camera.location[0]", 0.0)               # unpinned: the same pixel again
+    assert tuple(window.teaching.tree["pixel"]) == tuple(tree["pixel"])
+
+
+def test_a_new_density_keeps_the_clicked_point(qtbot, window):
+    from rayscope.core.explain.projection import canvas_point, pixel_now
+    window.inspect_pixel(10, 30)
+    before = window.document.scene.camera
+    window.document.set_value("camera.density", 80)
+    after = window.document.scene.camera
+    assert tuple(window.teaching.tree["pixel"]) == (21, 61) == pixel_now(before, after, (10, 30))  # holds the centre
+    P0, P1 = np.array(canvas_point(before, 10, 30)), np.array(canvas_point(after, 21, 61))
+    assert np.linalg.norm(P0 - P1) <= 60 / 80                     # the same canvas point
+    window.document.set_value("camera.density", 20)
+    assert tuple(window.teaching.tree["pixel"]) == (5, 15)

@@ -9,7 +9,7 @@ from rayscope.core.explain.ray_tree import inspect_pixel
 from rayscope.app.widgets.canvas_grid import CanvasGrid
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.overlay import Overlay
-from rayscope.core.explain.projection import pixel_of_canvas
+from rayscope.core.explain.projection import pixel_now, pixel_of_canvas
 from rayscope.app.widgets.side_view import SideView
 from rayscope.core.explain.term_views import FULL, legend, normalizing_factor, scalable, view, view_names
 
@@ -53,6 +53,15 @@ class Teaching(QObject):
         bar.addWidget(QLabel("  Antialiasing: "))
         bar.addWidget(self.aa)
         self.aa.currentTextChanged.connect(self._aa_changed)
+        self.pin = QAction("Pin Q", window)
+        self.pin.setCheckable(True)
+        self.pin.setToolTip("Keep the inspector on the clicked surface point Q while the eye moves "
+                            "(slides 11-14: watch R·V and the specular term change at one point)")
+        self.pin.toggled.connect(self._pin_toggled)
+        bar.addAction(self.pin)
+        self.pin.setEnabled(False)                # until a pixel that sees a sphere is clicked
+        self.pinned = None                 # the surface point Q held by Pin Q
+        self.camera = None                 # the camera the clicked pixel was seen with
         self.grid = QAction("Pixel grid", window)
         self.grid.setCheckable(True)
         self.grid.setShortcut(QKeySequence("Ctrl+G"))
@@ -85,11 +94,18 @@ class Teaching(QObject):
             self.inspect(*pixel)
         return pixel
 
-    def inspect(self, i, j, show_panel=True):
-        """Show pixel (i, j)'s ray tree in the panel and its vectors over the image."""
+    def inspect(self, i, j, show_panel=True, clicked=True):
+        """Show pixel (i, j)'s ray tree in the panel and its vectors over the image; a click
+        (not an edit's follow-up) also moves a pin to the new hit point."""
         scene = self.w.document.scene
-        self.pixel = (i, j)
+        self.pixel, self.camera = (i, j), scene.camera
         self.tree = inspect_pixel(scene, i, j, aa=self.aa_level() or 1)
+        hit = self.tree["ray"]["hit"]
+        if clicked:
+            self.pin.setEnabled(hit is not None)
+            if hit is None:
+                self.pin.setChecked(False)
+            self.pinned = hit["Q"] if hit and self.pin.isChecked() else None
         self._show_grid()
         self.inspector.show_tree(self.tree)
         self.side.show_tree(scene, self.tree)
@@ -111,22 +127,29 @@ class Teaching(QObject):
     def _aa_changed(self, text):
         self.w.render.set_aa(self.aa_level())
         if self.pixel is not None and self.w.render.is_ready:
-            self.inspect(*self.pixel, show_panel=False)      # the board lists the pixel's samples
+            self.inspect(*self.pixel, show_panel=False, clicked=False)      # the board lists its samples
 
     def _show_grid(self):
         scene = self.w.document.scene
         self.w.view.grid = CanvasGrid(scene.camera, self.pixel) if self.grid.isChecked() and scene else None
         self.w.view.update()
 
+    def _pin_toggled(self, on):
+        hit = self.tree["ray"]["hit"] if self.tree else None
+        self.pinned = hit["Q"] if on and hit else None
+
     def _scene_changed(self, scene):
+        """The panel follows the sliders: the same pixel, or with a new density the same canvas
+        point, or with Pin Q the pixel that now sees Q."""
         self._fill_views(scene)
         if self.pixel is not None and self.w.render.is_ready:
-            d = scene.camera.density
-            if self.pixel[0] < d and self.pixel[1] < d:
-                self.inspect(*self.pixel, show_panel=False)     # the panel follows the sliders
+            pixel = pixel_now(self.camera, scene.camera, self.pixel, self.pinned)
+            if pixel is not None:
+                self.inspect(*pixel, show_panel=False, clicked=False)
             else:
                 self.pixel, self.tree, self.w.view.overlay = None, None, None
-                self.inspector.clear("The clicked pixel is outside the new image; click again.")
+                self.inspector.clear("Q is not seen from here (outside the image); move back or click again."
+                                     if self.pinned else "The clicked point is outside the new image; click again.")
         self._show_grid()
 
     # -- term views -----------------------------------------------------------------------

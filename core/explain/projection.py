@@ -32,6 +32,18 @@ def pixel_of_canvas(camera, x, y):
     return (i, j) if 0 <= i < d and 0 <= j < d else None
 
 
+def pixel_now(before, camera, pixel, Q=None):
+    """After an edit, the pixel to inspect in place of `pixel` (clicked under camera `before`):
+    with a pinned surface point Q, the pixel that sees Q from the camera as it is now (slides
+    11-14: the eye moves, the point stays); else the same canvas point, which a density change
+    moves to another pixel number. None when that falls outside the image."""
+    if Q is not None:
+        at = to_pixel(camera, Q)
+        return pixel_of_canvas(camera, *at) if at is not None else None
+    scale = camera.density / before.density
+    return pixel_of_canvas(camera, (pixel[0] + 0.5) * scale, (pixel[1] + 0.5) * scale)
+
+
 def sphere_outline(camera, sphere, n=96):
     """The sphere's silhouette seen from the eye, as a closed list of pixel points
     (the circle where the cone from the eye touches the sphere, projected); [] if the eye is
