@@ -109,6 +109,9 @@ def _run(args, text, name, path):
     if args.screenshot:             # a fresh layout, so handouts look the same everywhere
         settings = QSettings(os.path.join(tempfile.mkdtemp(prefix="rayscope-"), "s.ini"), QSettings.IniFormat)
     window = MainWindow(Document(text, name, path), settings)
+    if args.screenshot:
+        from rayscope.app.window import DEFAULT_SIZE
+        window.resize(*DEFAULT_SIZE)          # whatever the screen, a handout has the same size
     if args.presentation:
         window.set_presentation(True)
     if args.show:

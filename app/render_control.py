@@ -27,7 +27,7 @@ class RenderControl(QObject):
         self.worker.termsDone.connect(self._terms_done)
         self.worker.failed.connect(self.status.emit)
         self.worker.preparing.connect(lambda k, n, what: self.status.emit(
-            f"Preparing the renderer: {k} of {n} kernels ready; {what}"))
+            f"Renderer: {k} of {n} kernels ready, {what}"))
         self.generation = 0
         self.shown_generation = 0
         self.is_ready = False

@@ -89,9 +89,7 @@ class RenderWorker(QThread):
             if left != said:
                 said = left
                 self.preparing.emit(len(KERNELS) - len(left), len(KERNELS),
-                                    "first start: compiling " + ", ".join(prepare.WHAT[k] for k in left)
-                                    + " (about a minute; the image meanwhile comes from numpy)" if left else
-                                    "loading them")
+                                    "compiling (first start only, about a minute)" if left else "loading them")
             if not running:
                 return
             job = self._next_job(timeout=POLL_SECONDS)

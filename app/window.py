@@ -58,7 +58,7 @@ class MainWindow(QMainWindow):
         self.teaching = Teaching(self)
         self._wire()
         self._title()
-        self.resize(*DEFAULT_SIZE)
+        self.resize(*self._fitting(DEFAULT_SIZE))
         self.restore_layout()
         self.editor.show_error(document.error)
         self.render.request()
@@ -67,6 +67,11 @@ class MainWindow(QMainWindow):
         self.objects.select_key(spheres[0] if spheres else "camera")
 
     # -- building -------------------------------------------------------------------
+    def _fitting(self, size):
+        """The size, made smaller to fit the screen (a 1280 x 800 classroom laptop)."""
+        screen = self.screen().availableGeometry()
+        return min(size[0], screen.width()), min(size[1], screen.height())
+
     def _dock(self, title, widget, area, name):
         dock = QDockWidget(title, self)
         dock.setObjectName(name)
