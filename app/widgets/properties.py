@@ -163,7 +163,8 @@ class ColorButton(QPushButton):
         text = "#000" if c.lightnessF() > 0.5 else "#fff"
         self.setText(" ".join(f"{x:g}" for x in rgb))
         # scoped to the button: a bare style sheet would also paint the color dialog, its child
-        self.setStyleSheet(f"QPushButton#swatch {{ background: {c.name()}; color: {text}; "
+        points = self.window().font().pointSize()     # a style sheet stops the font's propagation
+        self.setStyleSheet(f"QPushButton#swatch {{ background: {c.name()}; color: {text}; font-size: {points}pt; "
                            f"border: 1px solid #888; border-radius: 4px; }}")
 
     def _choose(self):
@@ -216,6 +217,11 @@ class Properties(QScrollArea):
                 self.rows[path] = widget
         self.setWidget(body)
         self.refresh(scene)
+
+    def changeEvent(self, event):
+        super().changeEvent(event)
+        if event.type() == QEvent.FontChange and self.document.scene is not None:
+            self.refresh(self.document.scene)        # the swatches take the new size too
 
     def dragging(self):
         """True while one of the sliders is held down."""

@@ -5,7 +5,8 @@ import numpy as np
 
 from rayscope.core.errors import RayscopeError
 
-from rayscope.core.render.kernels.layout import A_INFO, A_LIGHTS, A_NORMAL, A_SHADE, INFO_DEPTH, INFO_HIT, INFO_LIT
+from rayscope.core.render.kernels.layout import (A_INFO, A_LIGHTS, A_NORMAL, A_SHADE, INFO_DEPTH, INFO_HIT, INFO_LIT,
+                                                 SHADE_AWAY, SHADE_BLOCKED)
 
 TERMS = ["ambient", "diffuse", "specular", "transmitted", "mirror", "background"]   # rows 0..5
 NORMAL, INFO, SHADE, LIGHTS = A_NORMAL, A_INFO, A_SHADE, A_LIGHTS
@@ -71,7 +72,8 @@ def view(terms, name, max_trace_level=5, factor=1.0):
         return to_8bit(np.where(hit, (terms[:, :, NORMAL, :] + 1.0) / 2.0, 0.0))
     if name == "shadow mask":                     # each light's share: lit, blocked or facing away
         n_lights = max(1, terms.shape[2] - LIGHTS)
-        shares = [terms[:, :, INFO, INFO_LIT:INFO_LIT + 1], terms[:, :, SHADE, 0:1], terms[:, :, SHADE, 1:2]]
+        shares = [terms[:, :, INFO, INFO_LIT:INFO_LIT + 1], terms[:, :, SHADE, SHADE_BLOCKED:SHADE_BLOCKED + 1],
+                  terms[:, :, SHADE, SHADE_AWAY:SHADE_AWAY + 1]]
         color = sum(share / n_lights * np.array(rgb) for share, rgb in zip(shares, (LIT, BLOCKED, FACES_AWAY)))
         return to_8bit(np.where(hit, color, 0.0))
     if name == "depth reached":                   # the deepest ray of each pixel's tree

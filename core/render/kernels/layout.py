@@ -56,6 +56,7 @@ A_NORMAL = 6        # N at the primary hit (0 on a miss)
 A_INFO = 7          # (lights reaching the primary hit, deepest depth traced, primary hit: 1 or 0)
 INFO_LIT, INFO_DEPTH, INFO_HIT = 0, 1, 2        # the columns of row A_INFO
 A_SHADE = 8         # at the primary hit: (lights blocked by a sphere, lights facing away N·L <= 0, 0)
+SHADE_BLOCKED, SHADE_AWAY = 0, 1                 # the columns of row A_SHADE
 A_LIGHTS = 9        # row A_LIGHTS + i: light i's diffuse + specular over the whole tree
 
 # hit0[:, m] : the primary hit of sample m of a row, found by the row pass (primary.py)

@@ -14,6 +14,7 @@ from numba import njit
 
 from .hit import interaction, nearest_hit, occluder, offset_origin
 from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL, A_SHADE,
+                     SHADE_AWAY, SHADE_BLOCKED,
                      A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, G_DIST, G_L,
                      G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, IR,
                      KA, KD, KR, KS, KT, L_BLOCKER, L_DIFFUSE, L_DIST, L_L, L_LIGHT, L_NDOTL,
@@ -186,7 +187,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             elif inside and light_outside and not record:    # hidden by Q's own sphere (below): adds 0
                 rays += 1
                 if want_aux and branch < 0:
-                    aux[A_SHADE, 0] += 1.0
+                    aux[A_SHADE, SHADE_BLOCKED] += 1.0
             else:
                 if pre >= 0:
                     L = (lits[g, i, G_L, pre], lits[g, i, G_L + 1, pre], lits[g, i, G_L + 2, pre])
@@ -235,9 +236,9 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                                 aux[A_LIGHTS + i, c] += w * (diffuse[c] + specular[c])
             if want_aux and branch < 0:                      # the shadow mask tells the two causes apart
                 if status == BLOCKED:
-                    aux[A_SHADE, 0] += 1.0
+                    aux[A_SHADE, SHADE_BLOCKED] += 1.0
                 elif status == FACES_AWAY:
-                    aux[A_SHADE, 1] += 1.0
+                    aux[A_SHADE, SHADE_AWAY] += 1.0
             if me >= 0 and n_lrec < rec_lights.shape[0]:
                 m = n_lrec
                 n_lrec += 1
