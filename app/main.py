@@ -24,6 +24,9 @@ def parse_args(argv):
     p.add_argument("--screenshot", metavar="OUT.png", help="save a screenshot of the window after the final pass, then exit")
     p.add_argument("--inspect", nargs=2, type=int, metavar=("I", "J"), help="click pixel (I, J) first (column, row)")
     p.add_argument("--presentation", action="store_true", help="start in presentation mode (large, full screen)")
+    p.add_argument("--method", choices=["robust", "naive"], default="robust",
+                   help="ray-sphere intersection: robust (default) or naive (the textbook quadratic)")
+    p.add_argument("--precision", choices=["float64", "float32"], default="float64", help="geometry precision")
     p.add_argument("--show", metavar="VIEW", help="start on one view: diffuse, specular, 'light 0', shadow, normals, depth, ...")
     return p.parse_args(argv)
 
@@ -114,6 +117,8 @@ def _run(args, text, name, path):
         window.resize(*DEFAULT_SIZE)          # whatever the screen, a handout has the same size
     if args.presentation:
         window.set_presentation(True)
+    if (args.method, args.precision) != ("robust", "float64"):
+        window.methods.set(args.method, args.precision)
     if args.show:
         window.teaching.views.setCurrentText(args.show)
     window.show()

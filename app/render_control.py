@@ -14,6 +14,7 @@ from rayscope.app.render_worker import RenderWorker
 class RenderControl(QObject):
     imageReady = Signal(object, object)       # uint8 array, PassInfo (of the current request)
     termsReady = Signal(object)               # float32 terms of the current scene
+    differenceReady = Signal(object, object)  # the method's full image and float64 robust's, of the current scene
     finished = Signal()                       # the last planned pass of the current scene is shown
     status = Signal(str)                      # a sentence for the status bar
     readyChanged = Signal(bool)
@@ -25,6 +26,7 @@ class RenderControl(QObject):
         self.worker.ready.connect(self._ready)
         self.worker.passDone.connect(self._pass_done)
         self.worker.termsDone.connect(self._terms_done)
+        self.worker.differenceDone.connect(self._difference_done)
         self.worker.failed.connect(self.status.emit)
         self.worker.preparing.connect(lambda k, n, what: self.status.emit(
             f"Renderer: {k} of {n} kernels ready, {what}"))
@@ -32,6 +34,8 @@ class RenderControl(QObject):
         self.shown_generation = 0
         self.is_ready = False
         self.want_terms = False
+        self.want_difference = False
+        self.method = ("robust", "float64")
         self.done = False
         self.requested_at = None       # perf_counter of the latest request (for the benchmark)
         self.last_info = None
@@ -60,13 +64,25 @@ class RenderControl(QObject):
         self.done = False
         self.requested_at = time.perf_counter()
         # before the kernels are ready the worker answers with numpy previews
-        self.worker.request(self.generation, pack(scene), self.want_terms)
+        self.worker.request(self.generation, pack(scene), self.want_terms, self.want_difference)
 
     def set_want_terms(self, on):
         if on != self.want_terms:
             self.want_terms = on
             if on:
                 self.request(self.scene)
+
+    def set_want_difference(self, on):
+        if on != self.want_difference:
+            self.want_difference = on
+            if on:
+                self.request(self.scene)
+
+    def set_method(self, method, precision):
+        """The intersection and precision of every pass from now on (the reference stays float64 robust)."""
+        self.method = (method, precision)
+        self.worker.method = self.method
+        self.request(self.scene)
 
     def set_aa(self, aa):
         """Antialiasing: None as the time budget allows, 1 off, n an n x n pass after the full one."""
@@ -81,7 +97,7 @@ class RenderControl(QObject):
         # rendered by the kernels anyway)
         if self.scene is not None and self.last_info is not None and self.last_info.preview:
             self.done = False
-            self.worker.request(self.generation, pack(self.scene), self.want_terms)
+            self.worker.request(self.generation, pack(self.scene), self.want_terms, self.want_difference)
 
     def _pass_done(self, image, info):
         # A pass of a request older than the image on screen is never shown; one of a newer
@@ -95,6 +111,10 @@ class RenderControl(QObject):
         if info.final and info.generation == self.generation:
             self.done = True
             self.finished.emit()
+
+    def _difference_done(self, generation, image, reference):
+        if generation == self.generation:
+            self.differenceReady.emit(image, reference)
 
     def _terms_done(self, generation, terms):
         if generation == self.generation:

@@ -29,6 +29,7 @@ class RenderWorker(QThread):
     preparing = Signal(int, int, str)        # kernels ready, of kernels, what is being prepared
     passDone = Signal(object, object)        # image (uint8 copy), PassInfo
     termsDone = Signal(int, object)          # generation, terms (float32 density x density x k x 3)
+    differenceDone = Signal(int, object, object)   # generation, the method's full image, float64 robust's
     failed = Signal(str)
 
     def __init__(self, parent=None):
@@ -40,11 +41,13 @@ class RenderWorker(QThread):
         self.schedule = Schedule()
         self.preview_schedule = Schedule(preview=True)
         self.interrupted = False             # the last render was cancelled by a newer request
+        self.method = REFERENCE              # (intersection, precision), set from the GUI thread
+        self._reference = None               # (packed, image): float64 robust's image of that scene
 
     # -- GUI thread -----------------------------------------------------------------
-    def request(self, generation, packed, want_terms=False):
+    def request(self, generation, packed, want_terms=False, want_difference=False):
         with self._cv:
-            self._pending = (generation, packed, want_terms)
+            self._pending = (generation, packed, want_terms, want_difference)
             self._cv.notify()
 
     def stop(self):
@@ -109,9 +112,13 @@ class RenderWorker(QThread):
     def _cancelled(self):
         return self._pending is not None or self._stop
 
-    def _render(self, generation, packed, want_terms, preview=False):
+    def _render(self, generation, packed, want_terms, want_difference=False, preview=False):
+        method = REFERENCE if preview else self.method        # the same for every pass of a render
+
+        def kernel_band(packed, out, j0, j1, step, aa, rays_per_row):
+            return R.render_part(packed, out, j0, j1, step, aa, *method, rays_per_row=rays_per_row)
         schedule, band = (self.preview_schedule, numpy_renderer.render_part) if preview else \
-            (self.schedule, self._kernel_band)
+            (self.schedule, kernel_band)
         try:
             passes = progressive(packed, schedule, band, generation, self._cancelled, self.interrupted)
             while True:
@@ -121,24 +128,40 @@ class RenderWorker(QThread):
                     self.interrupted = not end.value
                     return
                 self.passDone.emit(image, info)
-                if (info.step, info.aa, info.fraction) == (1, 1, 1.0) and want_terms and not preview:
-                    self._terms(generation, packed)
+                if (info.step, info.aa, info.fraction) == (1, 1, 1.0) and not preview:
+                    if want_terms:
+                        self._terms(generation, packed, method)
+                    if want_difference:
+                        self.differenceDone.emit(generation, image, self._reference_image(packed, method, image))
         except Exception as e:
             self.failed.emit(f"render failed: {e}")
 
-    @staticmethod
-    def _kernel_band(packed, out, j0, j1, step, aa, rays_per_row):
-        return R.render_part(packed, out, j0, j1, step, aa, rays_per_row=rays_per_row)
+    def _reference_image(self, packed, method, image):
+        """float64 robust's full image of this scene: the one just rendered when that is the
+        method, else rendered once and kept while the user switches methods."""
+        if method == REFERENCE:
+            return image
+        if self._reference is None or not _same(self._reference[0], packed):
+            reference = np.zeros_like(image)
+            R.render_part(packed, reference, 0, packed.density)
+            self._reference = (packed, reference)
+        return self._reference[1]
 
-    def _terms(self, generation, packed):
-        m, p = R.options("robust", "float64")
+    def _terms(self, generation, packed, method):
+        m, p = R.options(*method)
         d = packed.density
         terms = np.zeros((d, d, A_LIGHTS + packed.lights.shape[0], 3), np.float32)
         render_terms(*packed, m, p, 0, d, terms)
         self.termsDone.emit(generation, terms)
 
 
+REFERENCE = ("robust", "float64")
 RENDER_NICE = 5
+
+
+def _same(a, b):
+    """Whether two packed scenes are the same scene."""
+    return all(np.array_equal(x, y) for x, y in zip(a, b))
 
 
 def _threads():

@@ -12,6 +12,7 @@ from rayscope.core.scene.examples import examples
 from rayscope.app.widgets.editor import Editor
 from rayscope.app.files import Files
 from rayscope.app.help import show_about, show_help
+from rayscope.app.widgets.methods import REFERENCE, Methods, label
 from rayscope.app.file_watch import FileWatch
 from rayscope.app.recovery import Recovery
 from rayscope.app.widgets.image_view import ImageView
@@ -56,6 +57,7 @@ class MainWindow(QMainWindow):
         self._status_bar()
         self._menus()
         self.teaching = Teaching(self)
+        self.methods.add_toolbar()
         self._wire()
         self._title()
         self.resize(*self._fitting(DEFAULT_SIZE))
@@ -124,6 +126,7 @@ class MainWindow(QMainWindow):
         self.view_menu = self.menuBar().addMenu("&View")
         for dock in (self.objects_dock, self.properties_dock, self.editor_dock):
             self.view_menu.addAction(dock.toggleViewAction())
+        self.methods = Methods(self)
         h = self.menuBar().addMenu("&Help")
         self._action(h, "Rayscope &Help", lambda: show_help(self), QKeySequence.HelpContents)
         self._action(h, "&About Rayscope", lambda: show_about(self))
@@ -165,6 +168,7 @@ class MainWindow(QMainWindow):
             text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
         self.recovery.failed.connect(lambda line: self.statusBar().showMessage(line, 15000))
+        self.methods.changed.connect(self._method_changed)
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
             f"Preparing the renderer…\n{k} of {n} kernels ready"))
 
@@ -179,6 +183,10 @@ class MainWindow(QMainWindow):
         else:
             self._editor_timer.stop()
             self.editor.set_text(text)
+
+    def _method_changed(self, method, precision):
+        self.render.set_method(method, precision)
+        self.teaching.reinspect()
 
     def _title(self, *_):
         star = " *" if self.document.is_modified() else ""
@@ -237,7 +245,8 @@ class MainWindow(QMainWindow):
         if not self.teaching.showing_terms():
             self.view.set_array(image)
         rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and not info.preview else ""
-        self.pass_label.setText(f"{info.label} · {info.seconds * 1000:.1f} ms{rate}")
+        method = "" if self.render.method == REFERENCE else f" · {label(*self.render.method)}"
+        self.pass_label.setText(f"{info.label}{method} · {info.seconds * 1000:.1f} ms{rate}")
         # a progress bar only for a long render: updating it costs more than a fast pass
         long_render = time.perf_counter() - self.render.requested_at > LONG_RENDER_SECONDS
         if info.final or not long_render:

@@ -83,6 +83,8 @@ def cmd_render(args):
     R.options(args.method, args.precision)
     check_image_fits(scene.camera.density)
     check_writable(args.output)
+    if args.show:
+        return show_view(scene, args)
     if numpy_first_run(scene, args):
         return numpy_render(scene, args)
     say_if_compiling("render_rows")
@@ -95,6 +97,27 @@ def cmd_render(args):
         mrays = result.rays / result.seconds / 1e6 if result.seconds > 0 else float("inf")
         print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {ms:.1f} ms, {mrays:.1f} Mrays/s "
               f"({result.rays} rays)")
+
+
+def show_view(scene, args):
+    """`render --show TERM`: one view of the window's Show list, made by the kernels with the
+    chosen method; `difference` against float64 robust's image, with --stats its count."""
+    from rayscope.core.explain import difference as D
+    from rayscope.core.explain.term_views import DIFFERENCE, resolve_view, terms_of, view
+    from rayscope.core.render import renderer as R
+    from rayscope.core.render.png import save_png
+    name = resolve_view(args.show, len(scene.lights))
+    say_if_compiling("render_rows" if name == DIFFERENCE else "render_terms")
+    if name != DIFFERENCE:
+        save_png(view(terms_of(scene, args.method, args.precision), name, scene.max_trace_level), args.output)
+        return
+    chosen = R.render(scene, args.aa, args.method, args.precision).image
+    reference = R.render(scene, args.aa).image
+    diff = D.difference(chosen, reference)
+    save_png(D.heat(diff), args.output)
+    if args.stats:
+        n, total, worst = D.off(diff)
+        print(f"pixels off by more than 1/255: {n} of {total} (the largest difference {worst}/255)")
 
 
 def numpy_render(scene, args):
@@ -198,6 +221,8 @@ def parser():
     add_scene_args(r)
     r.add_argument("-o", "--output", required=True, help="output PNG file")
     r.add_argument("--stats", action="store_true", help="print size, samples, kernel time and Mrays/s")
+    r.add_argument("--show", metavar="TERM", help="write one view instead: ambient, diffuse, specular, transmitted, "
+                   "mirror, background, light0 ..., normals, shadows, depth, or difference (to float64 robust)")
     r.set_defaults(run=cmd_render)
     i = sub.add_parser("inspect", help="the ray tree behind one pixel",
                        usage="rayscope inspect (SCENE | --default) I J [--aa A] [--json]")

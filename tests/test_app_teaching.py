@@ -317,3 +317,39 @@ def test_a_new_density_keeps_the_clicked_point(qtbot, window):
     assert np.linalg.norm(P0 - P1) <= 60 / 80                     # the same canvas point
     window.document.set_value("camera.density", 20)
     assert tuple(window.teaching.tree["pixel"]) == (5, 15)
+
+
+FAR = """\
+camera { location <0, 0, 4000>  screen_size 1.2  density 24 }
+light_source { <3000, 3000, 4000>, rgb <1, 1, 1> }
+sphere { <0.1, -0.05, -100>, 0.3  color { rgb <1, 0.6, 0.2> }  finish { diffuse 0.8 } }
+"""
+
+
+def test_the_method_menu_rerenders_and_the_difference_view_maps_its_error(qtbot, tmp_path):
+    from rayscope.core.explain.difference import LEVELS
+    w = MainWindow(Document(FAR, "far.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitUntil(lambda: w.render.done and w.render.is_ready, timeout=WAIT_MS)
+    w.teaching.aa.setCurrentText("off")
+    qtbot.waitUntil(lambda: w.render.done, timeout=WAIT_MS)
+    robust = w.view.array().copy()
+    w.teaching.views.setCurrentText("difference")
+    qtbot.waitUntil(lambda: "against float64 robust" in w.statusBar().currentMessage(), timeout=WAIT_MS)
+    assert not w.view.array().any() and " 0 of 576 pixels" in w.statusBar().currentMessage()
+    w.methods.actions["naive"].trigger()
+    w.methods.actions["float32"].trigger()
+    assert w.render.method == ("naive", "float32")
+    qtbot.waitUntil(lambda: "textbook float32 against" in w.statusBar().currentMessage(), timeout=WAIT_MS)
+    n = int(w.statusBar().currentMessage().split(": ")[1].split(" of ")[0])
+    assert n > 0.05 * 576
+    colors = {tuple(c) for c in w.view.array().reshape(-1, 3)}
+    assert colors <= {color for _, _, color, _ in LEVELS} and len(colors) > 1
+    w.teaching.views.setCurrentText("full image")
+    qtbot.waitUntil(lambda: w.render.done, timeout=WAIT_MS)
+    assert not np.array_equal(w.view.array(), robust)
+    assert "textbook float32" in w.pass_label.text()
+    w.inspect_pixel(12, 12)
+    assert w.teaching.tree["method"] == "naive" and w.teaching.tree["precision"] == "float32"
+    w.close()

@@ -92,3 +92,39 @@ def test_inspect_prints_the_board(capsys):
     assert "diffuse = kd·Ip·O·(N·L) = 0.400 × (1.000, 1.000, 1.000) × (0, 1.000, 0) × 0.755 = (0, 0.302, 0)" in out
     assert "blocked by sphere 0" in out              # inside the glass, the light is behind its own wall
     assert out.strip().splitlines()[-1] == "color: unclamped (0, 0.340, 0), clamped (0, 0.340, 0), 8-bit (0, 87, 0)"
+
+
+FAR = """\
+camera { location <0, 0, 4000>  screen_size 1.2  density 24 }
+light_source { <3000, 3000, 4000>, rgb <1, 1, 1> }
+sphere { <0.1, -0.05, -100>, 0.3  color { rgb <1, 0.6, 0.2> }  finish { diffuse 0.8 } }
+"""
+
+
+def test_render_show_difference_counts_the_pixels_a_method_gets_wrong(tmp_path, capsys):
+    """A small sphere about 4100 radii from the eye: the textbook float32 quadratic loses it."""
+    scene = tmp_path / "far.pov"
+    scene.write_text(FAR)
+    out = tmp_path / "d.png"
+    assert main(["render", str(scene), "--show", "difference", "--stats", "-o", str(out)]) == 0
+    assert capsys.readouterr().out.startswith("pixels off by more than 1/255: 0 of 576")
+    assert not np.asarray(Image.open(out)).any()                      # float64 robust: black
+    assert main(["render", str(scene), "--show", "difference", "--stats", "-o", str(out),
+                 "--method", "naive", "--precision", "float32"]) == 0
+    n, total = capsys.readouterr().out.split(": ")[1].split(" (")[0].split(" of ")
+    assert int(total) == 576 and int(n) > 0.05 * 576
+    assert np.asarray(Image.open(out)).any()
+
+
+def test_render_show_writes_the_term_views_of_the_window(tmp_path):
+    from rayscope.core.explain.term_views import terms_of, view
+    from rayscope.core.scene.lecture import LECTURE_TEXT
+    from rayscope.core.scene.reader import read_scene
+    scene = read_scene(LECTURE_TEXT).scene.with_density(32)
+    terms = terms_of(scene)
+    for name, window_name in (("diffuse", "diffuse term"), ("light0", "light 0 alone"), ("shadows", "shadow mask"),
+                              ("normals", "normals N"), ("depth", "depth reached")):
+        out = tmp_path / f"{name}.png"
+        assert main(["render", "--default", "--density", "32", "--show", name, "-o", str(out)]) == 0
+        assert np.array_equal(np.asarray(Image.open(out)), view(terms, window_name, scene.max_trace_level)), name
+    assert main(["render", "--default", "--show", "speculr", "-o", str(tmp_path / "x.png")]) == 2

@@ -130,3 +130,40 @@ def test_each_antialiasing_sample_has_its_tree():
     tree = inspect_pixel(scene, 7, 8, aa=3)
     assert len(tree["samples"]) == 9
     assert tree["rgb8"] == image[8, 7].tolist()
+
+
+def test_both_roots_of_slide_22_agree_with_an_independent_solve():
+    import mpmath
+    scene = read_file("scenes/lecture.pov").scene
+    tree = inspect_pixel(scene, 150, 150)
+    for ray in (tree["ray"], tree["ray"]["children"][0]):      # entering, then inside the sphere
+        hit = ray["hit"]
+        sphere = scene.spheres[hit["sphere"]]
+        o, d, C = (mpmath.matrix(v) for v in (ray["origin"], ray["direction"], sphere.center))
+        mpmath.mp.dps = 40
+        f = o - C
+        a, b, c = (d.T * d)[0], 2 * (f.T * d)[0], (f.T * f)[0] - sphere.radius ** 2
+        root = mpmath.sqrt(b * b - 4 * a * c)
+        expected = sorted([(-b - root) / (2 * a), (-b + root) / (2 * a)])
+        for got, want in zip(hit["roots"], expected):
+            assert abs(got - float(want)) <= 1e-9 * max(1.0, abs(float(want)))
+        assert hit["discriminant"] == pytest.approx(float((b * b - 4 * a * c) / 4), rel=1e-9)
+        taken = hit["roots"][0] if hit["roots"][0] > 0 else hit["roots"][1]
+        assert hit["t"] == taken
+    assert tree["ray"]["hit"]["root_taken"] == "t0"
+    inside = tree["ray"]["children"][0]["hit"]
+    assert inside["root_taken"] == "t1" and inside["roots"][0] <= 1e-9       # it starts on the surface
+    assert "reference_roots" not in tree["ray"]["hit"]
+    assert "slide 22: |O + t·d - C|² = r²" in format_tree(tree)
+
+
+def test_another_method_shows_the_reference_roots_and_its_error():
+    scene = read_file("scenes/stress_far2000.pov").scene
+    hit = inspect_pixel(scene, 20, 20, method="naive", precision="float32")["ray"]["hit"]
+    reference = inspect_pixel(scene, 20, 20)["ray"]["hit"]
+    assert hit["reference_roots"] == reference["roots"]
+    assert hit["roots"] != reference["roots"]
+    assert hit["root_error_radii"] == pytest.approx((hit["t"] - reference["t"]) / scene.spheres[hit["sphere"]].radius)
+    far = read_file("scenes/stress_far.pov").scene              # there it hits what float64 robust misses
+    text = format_tree(inspect_pixel(far, 20, 20, method="naive", precision="float32"))
+    assert "float64 robust: discriminant" in text and "this hit is the method's error" in text

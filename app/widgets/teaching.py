@@ -8,10 +8,12 @@ from rayscope.core.explain.ray_tree import inspect_pixel
 
 from rayscope.app.widgets.canvas_grid import CanvasGrid
 from rayscope.app.widgets.inspector import Inspector
+from rayscope.app.widgets.methods import label
 from rayscope.app.widgets.overlay import Overlay
 from rayscope.core.explain.projection import pixel_now, pixel_of_canvas
 from rayscope.app.widgets.side_view import SideView
-from rayscope.core.explain.term_views import FULL, legend, normalizing_factor, scalable, view, view_names
+from rayscope.core.explain import difference as D
+from rayscope.core.explain.term_views import DIFFERENCE, FULL, legend, normalizing_factor, scalable, view, view_names
 
 PRESENTATION_POINTS = 18
 AA_CHOICES = ["auto", "off", "2×2", "3×3", "4×4"]
@@ -83,6 +85,7 @@ class Teaching(QObject):
         self.views.currentTextChanged.connect(self._view_changed)
         window.document.sceneChanged.connect(self._scene_changed)
         window.render.termsReady.connect(self._terms_ready)
+        window.render.differenceReady.connect(self._difference_ready)
 
     # -- the clicked pixel --------------------------------------------------------------
     def click(self, x, y):
@@ -99,7 +102,8 @@ class Teaching(QObject):
         (not an edit's follow-up) also moves a pin to the new hit point."""
         scene = self.w.document.scene
         self.pixel, self.camera = (i, j), scene.camera
-        self.tree = inspect_pixel(scene, i, j, aa=self.aa_level() or 1)
+        method, precision = self.w.render.method
+        self.tree = inspect_pixel(scene, i, j, aa=self.aa_level() or 1, method=method, precision=precision)
         hit = self.tree["ray"]["hit"]
         if clicked:
             self.pin.setEnabled(hit is not None)
@@ -126,8 +130,12 @@ class Teaching(QObject):
 
     def _aa_changed(self, text):
         self.w.render.set_aa(self.aa_level())
+        self.reinspect()                      # the board lists the pixel's samples
+
+    def reinspect(self):
+        """The clicked pixel again, after a change of method or antialiasing."""
         if self.pixel is not None and self.w.render.is_ready:
-            self.inspect(*self.pixel, show_panel=False, clicked=False)      # the board lists its samples
+            self.inspect(*self.pixel, show_panel=False, clicked=False)
 
     def _show_grid(self):
         scene = self.w.document.scene
@@ -175,19 +183,29 @@ class Teaching(QObject):
         return self.current_view() != FULL
 
     def _view_changed(self, name):
-        self.w.render.set_want_terms(name != FULL)
+        self.w.render.set_want_terms(name not in (FULL, DIFFERENCE))
+        self.w.render.set_want_difference(name == DIFFERENCE)
         self.normalize.setEnabled(scalable(name))
         if name == FULL:
             self.w.view.legend = []
             if self.w.render.last_image is not None:
                 self.w.view.set_array(self.w.render.last_image)
-        elif self.terms is not None:
+        elif name != DIFFERENCE and self.terms is not None:
             self._show_terms()
 
     def _terms_ready(self, terms):
         self.terms = terms
-        if self.showing_terms():
+        if self.showing_terms() and self.current_view() != DIFFERENCE:
             self._show_terms()
+
+    def _difference_ready(self, image, reference):
+        """Show > difference: the heat map of the method's image against float64 robust's."""
+        if self.current_view() != DIFFERENCE:
+            return
+        diff = D.difference(image, reference)
+        self.w.view.legend = D.legend()
+        self.w.view.set_array(D.heat(diff))
+        self.w.statusBar().showMessage(D.summary(diff, label(*self.w.render.method)))
 
     def _show_terms(self):
         scene, name = self.w.render.scene, self.current_view()

@@ -11,6 +11,7 @@ import numpy as np
 
 from rayscope.core.errors import RayscopeError
 from rayscope.core.render.kernels import layout as K
+from rayscope.core.render.kernels.intersect import sphere_roots
 from rayscope.core.render.kernels.render import inspect_sample
 from rayscope.core.render.pack import pack
 from rayscope.core.render.renderer import check_aa, options
@@ -146,6 +147,43 @@ def to_8bit(v):
     return int(math.floor(255.0 * v + 0.5))
 
 
+def quadratic(sphere, o, d, m, p):
+    """Slide 22 for one ray and one sphere, as method m in precision p computes it: (t0, t1, the
+    discriminant). The roots are the kernels' own (intersect.sphere_roots); the discriminant is
+    that method's: b² - c for the textbook quadratic, r² - |f - b·d|² for the robust form."""
+    t0, t1 = sphere_roots(tuple(o), tuple(d), tuple(sphere.center), sphere.radius, m, p)
+    real = np.float32 if p == K.FLOAT32 else np.float64
+    f = [real(o[k]) - real(sphere.center[k]) for k in range(3)]
+    dd = [real(x) for x in d]
+    r = real(sphere.radius)
+    b = f[0] * dd[0] + f[1] * dd[1] + f[2] * dd[2]
+    if m == K.NAIVE:
+        disc = b * b - ((f[0] * f[0] + f[1] * f[1] + f[2] * f[2]) - r * r)
+    else:
+        lx, ly, lz = f[0] - b * dd[0], f[1] - b * dd[1], f[2] - b * dd[2]
+        disc = r * r - (lx * lx + ly * ly + lz * lz)
+    return float(t0), float(t1), float(disc)
+
+
+def _add_roots(ray, scene, m, p):
+    """Each hit's two roots and discriminant; which root was taken and why; and, for another
+    method than float64 robust, the reference's roots at the same ray."""
+    hit = ray["hit"]
+    if hit is not None:
+        sphere = scene.spheres[hit["sphere"]]
+        t0, t1, disc = quadratic(sphere, ray["origin"], ray["direction"], m, p)
+        hit["roots"], hit["discriminant"] = [t0, t1], disc
+        hit["root_taken"] = "t0" if t0 > 0 else "t1"
+        if (m, p) != (K.ROBUST, K.FLOAT64):
+            r0, r1, rdisc = quadratic(sphere, ray["origin"], ray["direction"], K.ROBUST, K.FLOAT64)
+            missed = not math.isfinite(r1)           # the reference misses this sphere (JSON: null)
+            hit["reference_roots"] = None if missed else [r0, r1]
+            hit["reference_discriminant"] = rdisc
+            hit["root_error_radii"] = None if missed else (hit["t"] - (r0 if r0 > 0 else r1)) / sphere.radius
+    for child in ray["children"]:
+        _add_roots(child, scene, m, p)
+
+
 def check_pixel(scene, i, j):
     density = scene.camera.density
     if not (0 <= i < density and 0 <= j < density):
@@ -167,6 +205,7 @@ def inspect_pixel(scene, i, j, aa=1, sample=None, method="robust", precision="fl
     for sp, sq in grid:
         color, rays, rec, rec_lights, truncated = _record(packed, m, p, aa, i, j, sp, sq)
         tree = _build(scene, rec, rec_lights)
+        _add_roots(tree, scene, m, p)
         samples.append({"sample": [sp, sq], "unclamped": list(color),
                         "clamped": [min(1.0, max(0.0, c)) for c in color],
                         "rays": rays, "truncated": truncated, "ray": tree})
@@ -222,6 +261,18 @@ def _format_ray(ray, lines, pad):
         return
     f = hit["finish"]
     side = "from inside, N = -N0" if hit["inside"] else "from outside, N = N0"
+    t0, t1 = hit["roots"]
+    why = "the nearer root, in front of the ray" if hit["root_taken"] == "t0" else \
+        "t0 <= 0 is behind the ray's start: it starts inside the sphere (or on it)"
+    lines.append(f"{pad2}slide 22: |O + t·d - C|² = r²: discriminant {num(hit['discriminant'])}, "
+                 f"roots t0 = {num(t0)}, t1 = {num(t1)}; takes {hit['root_taken']}: {why}")
+    if "reference_roots" in hit and hit["reference_roots"] is None:
+        lines.append(f"{pad2}float64 robust: discriminant {num(hit['reference_discriminant'])} < 0, the ray misses "
+                     f"sphere {hit['sphere']}: this hit is the method's error")
+    elif "reference_roots" in hit:
+        r0, r1 = hit["reference_roots"]
+        lines.append(f"{pad2}float64 robust: t0 = {num(r0)}, t1 = {num(r1)}, discriminant "
+                     f"{num(hit['reference_discriminant'])}; t here is off by {hit['root_error_radii']:.3g} radii")
     lines.append(f"{pad2}hits sphere {hit['sphere']} at t = {num(hit['t'])}: Q = O + t·d = {vec(hit['Q'])}")
     lines.append(f"{pad2}N0 = (Q - C) / r = ({vec(hit['Q'])} - {vec(hit['C'])}) / {num(hit['r'])} = {vec(hit['N0'])} "
                  f"({side}), V = -d = {vec(hit['V'])}")

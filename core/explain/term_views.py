@@ -1,6 +1,8 @@
 """The teaching views: the image split into the lighting model's terms, from one render of all
 terms together (core.kernels.render.render_terms), so switching views costs no rendering.
 No Qt: each view is a uint8 image made from the float32 terms array (density x density x k x 3)."""
+import re
+
 import numpy as np
 
 from rayscope.core.errors import RayscopeError
@@ -13,15 +15,34 @@ NORMAL, INFO, SHADE, LIGHTS = A_NORMAL, A_INFO, A_SHADE, A_LIGHTS
 FULL = "full image"
 
 
+DIFFERENCE = "difference"    # to float64 robust's image (core.explain.difference), not from the terms
+ALIASES = {"shadows": "shadow mask", "shadow": "shadow mask", "full": FULL, "image": FULL}
+
+
 def view_names(n_lights):
     return [FULL] + [f"{t} term" for t in TERMS] + [f"light {i} alone" for i in range(n_lights)] \
-        + ["normals N", "shadow mask", "depth reached"]
+        + ["normals N", "shadow mask", "depth reached", DIFFERENCE]
+
+
+def terms_of(scene, method="robust", precision="float64"):
+    """Every term of every pixel of `scene` (float32, density x density x k x 3), one sample each."""
+    from rayscope.core.render.kernels.render import render_terms
+    from rayscope.core.render.pack import pack
+    from rayscope.core.render.renderer import options
+    m, p = options(method, precision)
+    packed = pack(scene)
+    d = packed.density
+    terms = np.zeros((d, d, LIGHTS + packed.lights.shape[0], 3), np.float32)
+    render_terms(*packed, m, p, 0, d, terms)
+    return terms
 
 
 def resolve_view(name, n_lights):
-    """A view named as a user types it: 'diffuse', 'light 0', 'shadow', 'full', or a whole name."""
+    """A view named as a user types it: 'diffuse', 'light0', 'shadows', 'depth', 'difference',
+    'full', or a whole name."""
     names = view_names(n_lights)
     wanted = " ".join(name.lower().split())
+    wanted = ALIASES.get(wanted, re.sub(r"^light\s*(\d+)$", r"light \1", wanted))     # light0 = light 0
     found = [v for v in names if v == wanted] or [v for v in names if v.startswith(wanted)] \
         or [v for v in names if wanted in v]
     if len(found) != 1:

@@ -21,12 +21,12 @@ GROUPS = {
         "mirror": "kr·M, Whitted's mirror term: spheres reflecting each other",
     },
     "Where methods fail": {
-        "stress_far": "a small sphere 4100 radii away: the textbook quadratic in float32 loses it",
-        "stress_far2000": "the same at 2000 radii: textbook float32 bands it into rings",
-        "stress_ground": "a ground sphere of radius 1e4: shadow acne and contact shadows",
-        "stress_grazing": "lights at grazing angles: N·L near 0, a light 1e-6 above a surface",
-        "stress_inside": "the eye inside a sphere: flipped normals, refraction from inside",
-        "stress_nested": "glass holding diamond holding a core: nested refraction and TIR",
+        "stress_far": "a small sphere 4100 radii away: textbook float32 loses it (57 % of pixels off), robust float32 holds",
+        "stress_far2000": "the same at 2000 radii: textbook float32 bands it into rings (41 % off); robust float32 is within 1/255",
+        "stress_ground": "a ground sphere of radius 1e4: in float32 (either form) contact shadows break up; float64 holds",
+        "stress_grazing": "lights at grazing angles, a light 1e-6 above a surface: every method holds (N·L near 0)",
+        "stress_inside": "the eye inside a sphere: t0 < 0, the far root, N = -N0; every method holds",
+        "stress_nested": "glass holding diamond holding a core: nested refraction and TIR; float32 misroutes a few rays",
     },
     "Large scenes": {
         "bench_20": "20 spheres, one light, shadows, at 1000 x 1000",
