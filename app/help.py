@@ -21,6 +21,10 @@ specular, each light, the shadow mask (lit, blocked, facing away), depth, normal
 transmitted and mirror terms, each with a legend. <i>Normalize</i> brightens a dim term (its
 factor is shown); <i>Antialiasing</i> chooses the passes; <i>Pixel grid</i> (Ctrl+G) draws the
 canvas of slide 25 with Δw and the clicked pixel's P(i, j).</td></tr>
+<tr><td><b>Method</b> (menu and toolbar)</td><td>The intersection (robust, or the textbook quadratic
+of slide 22) and the precision (float64, float32). <i>Show: difference</i> maps how far the image
+is from float64 robust's; the inspector gives both roots of the quadratic. The <i>Speed and
+accuracy</i> tab charts every method's time and error for this scene.</td></tr>
 <tr><td><b>Pin Q</b> (toolbar)</td><td>Keeps the inspector on the clicked surface point while the
 eye moves: watch R·V and the specular term change at one point (slides 11-14). Without it the
 inspector stays on the pixel (on the same canvas point when the density changes).</td></tr>

@@ -151,7 +151,8 @@ class RenderWorker(QThread):
         m, p = R.options(*method)
         d = packed.density
         terms = np.zeros((d, d, A_LIGHTS + packed.lights.shape[0], 3), np.float32)
-        render_terms(*packed, m, p, 0, d, terms)
+        with R.KERNEL_LOCK:
+            render_terms(*packed, m, p, 0, d, terms)
         self.termsDone.emit(generation, terms)
 
 

@@ -187,6 +187,8 @@ class MainWindow(QMainWindow):
     def _method_changed(self, method, precision):
         self.render.set_method(method, precision)
         self.teaching.reinspect()
+        if self.teaching.tradeoff.rows is not None:
+            self.teaching.tradeoff.draw()             # the ring moves to the new method
 
     def _title(self, *_):
         star = " *" if self.document.is_modified() else ""

@@ -353,3 +353,20 @@ def test_the_method_menu_rerenders_and_the_difference_view_maps_its_error(qtbot,
     w.inspect_pixel(12, 12)
     assert w.teaching.tree["method"] == "naive" and w.teaching.tree["precision"] == "float32"
     w.close()
+
+
+def test_the_speed_and_accuracy_dock_measures_this_scene_only_while_shown(qtbot, window):
+    from rayscope.app.widgets import tradeoff as T
+    chart = window.teaching.tradeoff
+    assert chart.rows is None and chart.job is None                     # hidden behind the inspector tab
+    window.teaching.tradeoff_dock.show()
+    window.teaching.tradeoff_dock.raise_()
+    qtbot.waitUntil(lambda: chart.rows is not None, timeout=WAIT_MS)
+    assert {r["group"] for r in chart.rows} == set(T.COLORS)
+    assert chart.current() == "float64 robust" and any(r["method"] == "float64 robust" for r in chart.rows)
+    assert all(r["ms"] > 0 and r["rmse"] >= 0 for r in chart.rows)
+    assert len(chart.figure.axes) == 2
+    window.document.set_value("sphere[0].radius", 12.0)
+    assert chart.note.text().startswith("Stale")
+    qtbot.waitUntil(lambda: not chart._stale(), timeout=WAIT_MS)
+    assert "measured" in chart.note.text()

@@ -12,6 +12,7 @@ from rayscope.app.widgets.methods import label
 from rayscope.app.widgets.overlay import Overlay
 from rayscope.core.explain.projection import pixel_now, pixel_of_canvas
 from rayscope.app.widgets.side_view import SideView
+from rayscope.app.widgets.tradeoff import Tradeoff
 from rayscope.core.explain import difference as D
 from rayscope.core.explain.term_views import DIFFERENCE, FULL, legend, normalizing_factor, scalable, view, view_names
 
@@ -34,6 +35,10 @@ class Teaching(QObject):
         self.side_dock = window._dock("Side view: the plane of the clicked ray", self.side,
                                       Qt.RightDockWidgetArea, "side")
         window.tabifyDockWidget(self.dock, self.side_dock)
+        self.tradeoff = Tradeoff(window)
+        self.tradeoff_dock = window._dock("Speed and accuracy of this scene", self.tradeoff,
+                                          Qt.RightDockWidgetArea, "tradeoff")
+        window.tabifyDockWidget(self.side_dock, self.tradeoff_dock)
         self.dock.raise_()
         self.views = QComboBox()
         self.views.setMinimumWidth(200)
@@ -80,6 +85,7 @@ class Teaching(QObject):
         window.view_menu.addAction(self.grid)
         window.view_menu.addAction(self.dock.toggleViewAction())
         window.view_menu.addAction(self.side_dock.toggleViewAction())
+        window.view_menu.addAction(self.tradeoff_dock.toggleViewAction())
         self._normal_font = None
         self._fill_views(window.document.scene)
         self.views.currentTextChanged.connect(self._view_changed)
@@ -233,7 +239,8 @@ class Teaching(QObject):
             w.splitDockWidget(w.properties_dock, self.dock, Qt.Vertical)
             w.tabifyDockWidget(self.dock, self.side_dock)
             self.dock.raise_()
-            hide = [w.editor_dock, w.objects_dock] + ([self.dock, self.side_dock] if self.tree is None else [])
+            hide = [w.editor_dock, w.objects_dock, self.tradeoff_dock] + \
+                ([self.dock, self.side_dock] if self.tree is None else [])
             for d in hide:                        # isHidden, not isVisible: also before the first show
                 d.hide()
             w.statusBar().hide()

@@ -28,12 +28,13 @@ def terms_of(scene, method="robust", precision="float64"):
     """Every term of every pixel of `scene` (float32, density x density x k x 3), one sample each."""
     from rayscope.core.render.kernels.render import render_terms
     from rayscope.core.render.pack import pack
-    from rayscope.core.render.renderer import options
+    from rayscope.core.render.renderer import KERNEL_LOCK, options
     m, p = options(method, precision)
     packed = pack(scene)
     d = packed.density
     terms = np.zeros((d, d, LIGHTS + packed.lights.shape[0], 3), np.float32)
-    render_terms(*packed, m, p, 0, d, terms)
+    with KERNEL_LOCK:
+        render_terms(*packed, m, p, 0, d, terms)
     return terms
 
 

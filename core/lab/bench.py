@@ -81,6 +81,30 @@ def errors(image, reference):
     return rmse, float(np.mean(np.abs(diff).max(axis=2) > 1))
 
 
+SCENE_GROUPS = ("precision", "antialiasing", "progressive", "max_trace_level")
+
+
+def scene_sweep(scene, density=64, cancelled=lambda: False):
+    """The window's speed-against-accuracy chart for the scene being edited: each method of
+    SCENE_GROUPS timed once at a small density, and its error against the float64 robust
+    reference (8x8 samples, depth 8). Rows as sweep()'s; [] when cancelled."""
+    scene = scene.with_density(density)
+    _, reference, _ = timed(scene, REFERENCE, 1)
+    rows, default = [], None
+    for group, label, st in methods():
+        if group not in SCENE_GROUPS:
+            continue
+        if cancelled():
+            return []
+        seconds, image, _ = timed(scene, st, 1)
+        default = image if default is None else default       # the first method is the default
+        rmse, off = errors(image, reference)
+        own, own_off = errors(image, default)
+        rows.append(dict(group=group, method=label, ms=seconds * 1e3, rmse=rmse, share_off=off,
+                         rmse_vs_default=own, share_off_vs_default=own_off, settings=st))
+    return rows
+
+
 def sweep(log, scenes=SWEEP, repeats=REPEATS):
     rows = []
     for name, file, density in scenes:

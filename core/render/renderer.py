@@ -1,5 +1,6 @@
 """Render a scene (or a part of it) with the numba kernels: the Python side validates and
 prepares, the kernels only compute."""
+import threading
 import time
 from dataclasses import dataclass
 
@@ -35,13 +36,20 @@ def check_aa(aa):
         raise RayscopeError(f"antialiasing must be from 1 to 16 samples per axis, found {aa}")
 
 
+# One parallel kernel launch at a time: numba's workqueue threading layer (the one left when
+# neither TBB nor OpenMP is installed) aborts on launches from two threads at once, and the window
+# has two (the render thread and the speed chart's measurements).
+KERNEL_LOCK = threading.Lock()
+
+
 def render_part(packed, out, j0, j1, step=1, aa=1, method="robust", precision="float64", rays_per_row=None):
     """Render rows j0..j1 of `out` at one pixel per step x step block; return the rays cast."""
     m, p = options(method, precision)
     if rays_per_row is None:
         rays_per_row = np.zeros(packed.density, dtype=np.int64)
     rays_per_row[j0:j1] = 0
-    render_rows(*packed, m, p, aa, j0, j1, step, out, rays_per_row)
+    with KERNEL_LOCK:
+        render_rows(*packed, m, p, aa, j0, j1, step, out, rays_per_row)
     return int(rays_per_row[j0:j1].sum())
 
 

@@ -1,0 +1,125 @@
+"""Speed against accuracy for the scene being edited: the time and the error of each method
+(precision and intersection, antialiasing, progressive passes, max_trace_level), as `rayscope
+bench` charts its fixed scenes, with the window's current method marked.
+
+The numbers come from core.lab.bench.scene_sweep at 64 x 64, measured in a background thread once
+the scene has been still for SETTLE_MS (never while a slider is held), and only while the dock is
+shown: no work for a chart nobody looks at. Until a new measurement is in, the chart says it is
+stale. The chart is matplotlib's own Qt canvas.
+"""
+import threading
+import time
+
+from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
+from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
+from PySide6.QtCore import QObject, QThread, QTimer, Signal
+from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
+
+from rayscope.core.lab.bench import scene_sweep
+from rayscope.core.lab.bench_report import ERROR_FLOOR
+
+SETTLE_MS = 1500
+DENSITY = 64
+COLORS = {"precision": "tab:blue", "antialiasing": "tab:orange", "progressive": "tab:green",
+          "max_trace_level": "tab:red"}
+
+
+class Measure(QThread):
+    measured = Signal(int, object)       # generation, rows
+
+    def __init__(self, generation, scene, parent=None):
+        super().__init__(parent)
+        self.generation, self.scene = generation, scene
+        self.stop = threading.Event()
+
+    def run(self):
+        rows = scene_sweep(self.scene, DENSITY, self.stop.is_set)
+        if rows and not self.stop.is_set():
+            self.measured.emit(self.generation, rows)
+
+
+class Tradeoff(QWidget):
+    def __init__(self, window, parent=None):
+        super().__init__(parent)
+        self.window = window
+        self.figure = Figure(figsize=(4, 5), layout="constrained")
+        self.canvas = FigureCanvasQTAgg(self.figure)
+        self.note = QLabel("Measured when the scene has been still for a moment")
+        self.note.setWordWrap(True)
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.note)
+        layout.addWidget(self.canvas, 1)
+        self.rows, self.generation, self.measured_generation = None, 0, -1
+        self.job = None
+        self.timer = QTimer(self)
+        self.timer.setSingleShot(True)
+        self.timer.setInterval(SETTLE_MS)
+        self.timer.timeout.connect(self.measure)
+        window.document.sceneChanged.connect(self._scene_changed)
+        window.render.readyChanged.connect(lambda ready: self._stale() and self.timer.start())
+
+    def _scene_changed(self, scene):
+        self.generation += 1
+        if self.rows is not None:
+            self.note.setText("Stale: the scene changed; measuring again once it is still")
+        if self.job is not None:
+            self.job.stop.set()
+        self.timer.start()
+
+    def _stale(self):
+        return self.measured_generation != self.generation
+
+    def showEvent(self, event):
+        super().showEvent(event)
+        if self._stale():
+            self.timer.start(200)
+
+    def measure(self):
+        scene = self.window.document.scene
+        if scene is None or not self.isVisible() or not self.window.render.is_ready:
+            return                                  # shown again, or the kernels ready: showEvent/edits restart it
+        if self.window.properties.dragging() or (self.job is not None and self.job.isRunning()):
+            self.timer.start()
+            return
+        self.note.setText(f"Measuring {DENSITY} x {DENSITY}…")
+        self.job = Measure(self.generation, scene, self)
+        self.job.measured.connect(self._measured)
+        self.job.start(QThread.LowPriority)
+
+    def _measured(self, generation, rows):
+        if generation != self.generation:
+            return
+        self.rows, self.measured_generation = rows, generation
+        self.note.setText(f"This scene at {DENSITY} x {DENSITY}, measured {time.strftime('%H:%M:%S')}; "
+                          f"the ring is the window's method")
+        self.draw()
+
+    def current(self):
+        """The label of the window's method among the rows' ('float64 robust', ...)."""
+        method, precision = self.window.render.method
+        return f"{precision} {method}"
+
+    def draw(self):
+        self.figure.clear()
+        top, bottom = self.figure.subplots(2, 1)
+        panels = ((top, "rmse", "RMSE against float64 robust\n8x8 samples, depth 8", self.rows),
+                  (bottom, "rmse_vs_default", "RMSE against the default\n(float64 robust, 1 sample)",
+                   [r for r in self.rows if r["group"] != "antialiasing"]))
+        for ax, key, title, rows in panels:
+            for group in dict.fromkeys(r["group"] for r in rows):
+                pts = [r for r in rows if r["group"] == group]
+                ax.scatter([r["ms"] for r in pts], [max(r[key], ERROR_FLOOR) for r in pts], s=18,
+                           color=COLORS[group], label=group, zorder=3)
+            now = [r for r in rows if r["method"] == self.current()]
+            ax.scatter([r["ms"] for r in now], [max(r[key], ERROR_FLOOR) for r in now], s=140,
+                       facecolors="none", edgecolors="black", linewidths=1.5, zorder=4)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())   # a span under a decade would label its minor ticks
+            ax.set_title(title, fontsize=8)
+            ax.set_xlabel("kernel time, ms", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.grid(True, which="both", alpha=0.25)
+        top.legend(fontsize=7, loc="lower left")
+        self.canvas.draw_idle()
