@@ -284,4 +284,5 @@ class MainWindow(QMainWindow):
         self.settings.setValue("geometry", self.saveGeometry())
         self.settings.setValue("state", self.saveState())
         self.render.stop()
+        self.teaching.tradeoff.stop()
         event.accept()

@@ -358,7 +358,8 @@ def test_the_method_menu_rerenders_and_the_difference_view_maps_its_error(qtbot,
 def test_the_speed_and_accuracy_dock_measures_this_scene_only_while_shown(qtbot, window):
     from rayscope.app.widgets import tradeoff as T
     chart = window.teaching.tradeoff
-    assert chart.rows is None and chart.job is None                     # hidden behind the inspector tab
+    qtbot.wait(2 * T.SETTLE_MS)
+    assert chart.rows is None and chart.job is None and not chart.shown()   # hidden behind the inspector tab
     window.teaching.tradeoff_dock.show()
     window.teaching.tradeoff_dock.raise_()
     qtbot.waitUntil(lambda: chart.rows is not None, timeout=WAIT_MS)

@@ -39,6 +39,7 @@ class Teaching(QObject):
         self.tradeoff_dock = window._dock("Speed and accuracy of this scene", self.tradeoff,
                                           Qt.RightDockWidgetArea, "tradeoff")
         window.tabifyDockWidget(self.side_dock, self.tradeoff_dock)
+        self.tradeoff_dock.visibilityChanged.connect(self.tradeoff.visibility_changed)
         self.dock.raise_()
         self.views = QComboBox()
         self.views.setMinimumWidth(200)

@@ -67,18 +67,29 @@ class Tradeoff(QWidget):
             self.job.stop.set()
         self.timer.start()
 
+    def stop(self):
+        """At the window's close: no measurement outlives the window (a running QThread would abort)."""
+        self.timer.stop()
+        if self.job is not None:
+            self.job.stop.set()
+            self.job.wait()
+
     def _stale(self):
         return self.measured_generation != self.generation
 
-    def showEvent(self, event):
-        super().showEvent(event)
-        if self._stale():
+    def shown(self):
+        """On screen: a dock in a tab that is not selected still says isVisible()."""
+        return self.isVisible() and not self.visibleRegion().isEmpty()
+
+    def visibility_changed(self, visible):
+        """The dock's tab was selected (or the dock shown): measure if the chart is stale."""
+        if visible and self._stale():
             self.timer.start(200)
 
     def measure(self):
         scene = self.window.document.scene
-        if scene is None or not self.isVisible() or not self.window.render.is_ready:
-            return                                  # shown again, or the kernels ready: showEvent/edits restart it
+        if scene is None or not self.shown() or not self.window.render.is_ready:
+            return                                  # the tab selected or the kernels ready start it again
         if self.window.properties.dragging() or (self.job is not None and self.job.isRunning()):
             self.timer.start()
             return
