@@ -210,7 +210,7 @@ class Teaching(QObject):
         if self.current_view() != DIFFERENCE:
             return
         diff = D.difference(image, reference)
-        self.w.view.legend = D.legend()
+        self.w.view.legend = legend(DIFFERENCE)
         self.w.view.set_array(D.heat(diff))
         self.w.statusBar().showMessage(D.summary(diff, label(*self.w.render.method)))
 

@@ -6,6 +6,7 @@ import re
 import numpy as np
 
 from rayscope.core.errors import RayscopeError
+from rayscope.core.explain import difference
 
 from rayscope.core.render.kernels.layout import (A_INFO, A_LIGHTS, A_NORMAL, A_SHADE, INFO_DEPTH, INFO_HIT, INFO_LIT,
                                                  SHADE_AWAY, SHADE_BLOCKED)
@@ -114,6 +115,8 @@ def legend(name, max_trace_level=5, factor=1.0):
     if name == "shadow mask":
         return [(LIT, "the light reaches Q"), (BLOCKED, "blocked by a sphere"),
                 (FACES_AWAY, "faces away: N·L <= 0"), ((0.0, 0.0, 0.0), "no hit")]
+    if name == DIFFERENCE:
+        return difference.legend()
     if name == "depth reached":
         m = max(1, max_trace_level)
         depths = range(1, m + 1) if m <= 6 else sorted({1, (m + 1) // 2, m})
