@@ -241,7 +241,7 @@ class MainWindow(QMainWindow):
             self.objects.select_key(f"sphere[{hit['sphere']}]")
 
     def set_presentation(self, on):
-        self.teaching.presentation.setChecked(on)
+        self.teaching.presentation.action.setChecked(on)
 
     def _show_image(self, image, info):
         if not self.teaching.showing_terms():

@@ -1,7 +1,8 @@
-"""The teaching tools of the window: the clicked pixel (inspector panel and vectors over the image,
-following every edit), the term views, and presentation mode."""
-from PySide6.QtCore import QObject, Qt, QTimer
-from PySide6.QtGui import QAction, QFont, QKeySequence
+"""The teaching tools of the window: the clicked pixel (inspector panel, vectors over the image,
+side view, following every edit, Pin Q), the term views and the difference view, the pixel grid
+and the antialiasing choice; presentation mode lives in presentation.py."""
+from PySide6.QtCore import QObject, Qt
+from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QComboBox, QLabel
 
 from rayscope.core.explain.ray_tree import inspect_pixel
@@ -10,13 +11,13 @@ from rayscope.app.widgets.canvas_grid import CanvasGrid
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.methods import label
 from rayscope.app.widgets.overlay import Overlay
+from rayscope.app.widgets.presentation import Presentation
 from rayscope.core.explain.projection import pixel_now, pixel_of_canvas
 from rayscope.app.widgets.side_view import SideView
 from rayscope.app.widgets.tradeoff import Tradeoff
 from rayscope.core.explain import difference as D
 from rayscope.core.explain.term_views import DIFFERENCE, FULL, legend, normalizing_factor, scalable, view, view_names
 
-PRESENTATION_POINTS = 18
 AA_CHOICES = ["auto", "off", "2×2", "3×3", "4×4"]
 
 
@@ -76,18 +77,14 @@ class Teaching(QObject):
         self.grid.setToolTip("Slide 25: the canvas window, its pixels, P(i, j) and Δw (Ctrl+G)")
         self.grid.toggled.connect(lambda on: self._show_grid())
         bar.addAction(self.grid)
-        self.presentation = QAction("Presentation mode", window)
-        self.presentation.setCheckable(True)
-        self.presentation.setShortcut(QKeySequence("F11"))
-        self.presentation.toggled.connect(self.set_presentation)
-        bar.addAction(self.presentation)
+        self.presentation = Presentation(window, self)
+        bar.addAction(self.presentation.action)
         window.view_menu.addSeparator()
-        window.view_menu.addAction(self.presentation)
+        window.view_menu.addAction(self.presentation.action)
         window.view_menu.addAction(self.grid)
         window.view_menu.addAction(self.dock.toggleViewAction())
         window.view_menu.addAction(self.side_dock.toggleViewAction())
         window.view_menu.addAction(self.tradeoff_dock.toggleViewAction())
-        self._normal_font = None
         self._fill_views(window.document.scene)
         self.views.currentTextChanged.connect(self._view_changed)
         window.document.sceneChanged.connect(self._scene_changed)
@@ -126,8 +123,8 @@ class Teaching(QObject):
             shown = not self.dock.isHidden()
             self.dock.show()
             self.dock.raise_()
-            if not shown and self.presentation.isChecked():
-                self._fit_properties()
+            if not shown and self.presentation.on():
+                self.presentation.fit_column()
         return self.tree
 
     def aa_level(self):
@@ -220,51 +217,3 @@ class Teaching(QObject):
         factor = normalizing_factor(self.terms, name) if self.normalize.isChecked() and scalable(name) else 1.0
         self.w.view.legend = legend(name, level, factor)
         self.w.view.set_array(view(self.terms, name, level, factor))
-
-    # -- presentation mode ------------------------------------------------------------------
-    def set_presentation(self, on):
-        """Full screen, large type, and the room to the image: the editor, the object list and the
-        status bar go; the properties and, once a pixel is clicked, the inspector share one narrow
-        column. Off again restores the layout as it was."""
-        w = self.w
-        if on:
-            self._state = w.saveState()
-            self._normal_font = QFont(w.font())
-            big = QFont(w.font())
-            big.setPointSize(max(PRESENTATION_POINTS, big.pointSize()))
-            w.setFont(big)
-            self._text_points = self.inspector.text.font().pointSize()
-            self._set_text_points(PRESENTATION_POINTS - 2)
-            # one column beside the image: the sliders above, the ray tree (or side view) below,
-            # so the image keeps the rest of the width and its full height
-            w.splitDockWidget(w.properties_dock, self.dock, Qt.Vertical)
-            w.tabifyDockWidget(self.dock, self.side_dock)
-            self.dock.raise_()
-            hide = [w.editor_dock, w.objects_dock, self.tradeoff_dock] + \
-                ([self.dock, self.side_dock] if self.tree is None else [])
-            for d in hide:                        # isHidden, not isVisible: also before the first show
-                d.hide()
-            w.statusBar().hide()
-            w.showFullScreen()
-            QTimer.singleShot(0, self._fit_properties)        # once the large type is laid out
-        elif self._normal_font is not None:
-            w.setFont(self._normal_font)
-            self._set_text_points(self._text_points)
-            self._normal_font = None
-            w.statusBar().show()
-            w.showNormal()
-            w.restoreState(self._state)
-
-    def _fit_properties(self):
-        """The column as narrow as the sliders allow; its height shared with the ray tree."""
-        panel = self.w.properties
-        width = panel.widget().sizeHint().width() + panel.verticalScrollBar().sizeHint().width() + 2 * panel.frameWidth()
-        self.w.resizeDocks([self.w.properties_dock], [width], Qt.Horizontal)
-        if not self.dock.isHidden():
-            half = self.w.height() // 2
-            self.w.resizeDocks([self.w.properties_dock, self.dock], [half, half], Qt.Vertical)
-
-    def _set_text_points(self, points):
-        font = QFont(self.inspector.text.font())
-        font.setPointSize(points)
-        self.inspector.text.setFont(font)
