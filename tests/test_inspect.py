@@ -60,7 +60,8 @@ def test_vectors_are_unit_and_R_is_the_mirror_of_L(name):
                 assert abs(np.linalg.norm(N) - 1) < 1e-12
                 assert np.dot(N, ray["direction"]) <= 0          # N faces the ray
                 for light in ray["lights"]:
-                    if light["status"] != "reaches":
+                    if light["status"] == "light at Q":
+                        assert light["L"] is light["R"] is light["RdotV"] is None
                         continue
                     seen += 1
                     L, R, V = (np.array(light[k]) for k in ("L", "R", "V"))
@@ -107,6 +108,29 @@ def test_the_board_writes_the_normal_from_c_and_r_and_explains_a_shadow_under_gl
     opaque = read_file("scenes/shadows.pov").scene
     lines = [format_tree(inspect_pixel(opaque, i, opaque.camera.density // 2)) for i in range(0, opaque.camera.density, 10)]
     assert any("is blocked by sphere" in t for t in lines) and not any("is transparent" in t for t in lines)
+
+
+def test_r_is_given_for_lights_that_do_not_reach_and_the_board_says_why():
+    scene = read_file("scenes/shadows.pov").scene
+    d = scene.camera.density
+    statuses = {}
+    for j in range(0, d, 7):
+        for i in range(0, d, 7):
+            tree = inspect_pixel(scene, i, j)
+            hit = tree["ray"]["hit"]
+            if hit is None:
+                continue
+            light = tree["ray"]["lights"][0]
+            N, L, R = (np.array(v) for v in (hit["N"], light["L"], light["R"]))
+            np.testing.assert_allclose(R, 2 * N * np.dot(N, L) - L, atol=1e-14)
+            assert light["RdotV"] == pytest.approx(np.dot(R, hit["V"]), abs=1e-15)
+            if light["status"] != "reaches":
+                assert not any(light["diffuse"]) and not any(light["specular"])
+                statuses.setdefault(light["status"], format_tree(tree))
+    assert set(statuses) == {"blocked", "faces away"}
+    assert "diffuse = specular = 0: it faces away (N·L <= 0)" in statuses["faces away"]
+    assert "diffuse = specular = 0: the shadow ray from Q toward light 0 is blocked by sphere 1" in statuses["blocked"]
+    assert "R = 2N(N·L) - L = (" in statuses["blocked"]
 
 
 def stops(scene):

@@ -96,10 +96,13 @@ def _build(scene, rec, rec_lights):
         ray = rays[int(lrow[K.L_RAY])]
         status = int(lrow[K.L_STATUS])
         blocker = int(lrow[K.L_BLOCKER])
+        direction = status != K.LIGHT_AT_Q        # a light sitting on Q has no L, hence no R: null
         ray["lights"].append({
             "light": int(lrow[K.L_LIGHT]), "P": list(scene.lights[int(lrow[K.L_LIGHT])].P),
-            "Ip": list(scene.lights[int(lrow[K.L_LIGHT])].Ip), "L": _vec(lrow, K.L_L), "NdotL": float(lrow[K.L_NDOTL]),
-            "R": _vec(lrow, K.L_R), "RdotV": float(lrow[K.L_RDOTV]), "V": ray["hit"]["V"],
+            "Ip": list(scene.lights[int(lrow[K.L_LIGHT])].Ip),
+            "L": _vec(lrow, K.L_L) if direction else None, "NdotL": float(lrow[K.L_NDOTL]) if direction else None,
+            "R": _vec(lrow, K.L_R) if direction else None, "RdotV": float(lrow[K.L_RDOTV]) if direction else None,
+            "V": ray["hit"]["V"],
             "reaches": status == K.REACHES, "status": STATUS[status],
             "blocked_by": blocker if blocker >= 0 else None,
             "blocker_kt": scene.spheres[blocker].finish.kt if blocker >= 0 else None,
@@ -280,27 +283,25 @@ def _format_ray(ray, lines, pad):
     for light in ray["lights"]:
         k = light["light"]
         head = f"{pad2}light {k}: "
-        if light["status"].startswith("not needed"):
-            lines.append(head + "no shadow ray (kd = ks = 0)")
-            continue
         if light["status"] == "light at Q":
-            lines.append(head + "sits on Q itself: no direction, no light")
+            lines.append(head + "sits on Q itself: no direction, no L and no R, no light")
             continue
         lines.append(f"{head}L = {vec(light['L'])}, N·L = {num(light['NdotL'])}")
         pad3 = pad2 + "  "
-        if light["status"] == "faces away":
-            lines.append(f"{pad3}faces away (N·L <= 0): no light from it")
-            continue
-        if light["status"] == "blocked":
-            lines.append(f"{pad3}shadow ray from Q toward light {k} is blocked by sphere {light['blocked_by']}")
-            if light["blocker_kt"]:
+        r_line = f"{pad3}R = 2N(N·L) - L = {vec(light['R'])}, R·V = {num(light['RdotV'])}"
+        if light["status"] != "reaches":
+            lines.append(r_line)
+            why = {"faces away": "it faces away (N·L <= 0)",
+                   "blocked": f"the shadow ray from Q toward light {k} is blocked by sphere {light['blocked_by']}"}
+            lines.append(f"{pad3}diffuse = specular = 0: " + why.get(light["status"], "kd = ks = 0, so no shadow ray is cast"))
+            if light["status"] == "blocked" and light["blocker_kt"]:
                 lines.append(f"{pad3}(sphere {light['blocked_by']} is transparent, kt = {num(light['blocker_kt'])}, but in "
                              f"this model every sphere blocks light: a black shadow under glass is expected)")
             continue
         lines.append(f"{pad3}shadow ray from Q toward light {k} reaches it (distance {num(light['distance'])})")
         lines.append(f"{pad3}diffuse = kd·Ip·O·(N·L) = {num(f['kd'])} × {vec(light['Ip'])} × {vec(hit['O'])} × "
                      f"{num(light['NdotL'])} = {vec(light['diffuse'])}")
-        lines.append(f"{pad3}R = 2N(N·L) - L = {vec(light['R'])}, R·V = {num(light['RdotV'])}")
+        lines.append(r_line)
         lines.append(f"{pad3}specular = ks·Ip·O·max(R·V, 0)^n = {num(f['ks'])} × {vec(light['Ip'])} × {vec(hit['O'])} × "
                      f"{num(max(0.0, min(1.0, light['RdotV'])))}^{num(f['n'])} = {vec(light['specular'])}")
     t = ray.get("transmission")

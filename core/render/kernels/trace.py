@@ -184,6 +184,9 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             light_outside = dot(sub(P, C), sub(P, C)) > r * r
             if kd == 0 and ks == 0:                          # no shadow ray where it cannot matter
                 status = NOT_NEEDED_LIGHT
+                if me >= 0:                                  # the inspector still shows L, N·L and R
+                    L, dist = normalize(sub(P, Q))
+                    NdotL = dot(Nn, L)
             elif inside and light_outside and not record:    # hidden by Q's own sphere (below): adds 0
                 rays += 1
                 if want_aux and branch < 0:
@@ -234,6 +237,9 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                                     aux[branch, c] += w * (diffuse[c] + specular[c])
                             for c in range(3):
                                 aux[A_LIGHTS + i, c] += w * (diffuse[c] + specular[c])
+            if me >= 0 and status != REACHES and dist > 0:   # R is defined wherever L is: the inspector shows it
+                R = sub(scale(Nn, 2.0 * NdotL), L)
+                RdotV = dot(R, V)
             if want_aux and branch < 0:                      # the shadow mask tells the two causes apart
                 if status == BLOCKED:
                     aux[A_SHADE, SHADE_BLOCKED] += 1.0
