@@ -371,3 +371,21 @@ def test_the_speed_and_accuracy_dock_measures_this_scene_only_while_shown(qtbot,
     assert chart.note.text().startswith("Stale")
     qtbot.waitUntil(lambda: not chart._stale(), timeout=WAIT_MS)
     assert "measured" in chart.note.text()
+
+
+def test_the_side_view_marks_both_roots_or_how_far_a_miss_passes(window):
+    from rayscope.app.widgets.side_view import side_geometry
+    scene = window.document.scene
+    tree = inspect_pixel(scene, 20, 20)
+    q = side_geometry(scene, tree)["quadratic"]
+    hit = tree["ray"]["hit"]
+    (n0, p0, t0), (n1, p1, t1) = q["roots"]
+    assert (n0, n1) == ("t0", "t1") and [t0, t1] == hit["roots"]
+    E = np.array(scene.camera.location)
+    d = np.array(tree["ray"]["direction"])
+    for point, t in ((p0, t0), (p1, t1)):                 # on the drawn ray, at distance t from the eye
+        X = E + t * d
+        assert point == pytest.approx((E[2] - X[2], np.hypot(X[0] - E[0], X[1] - E[1])), abs=1e-9)
+    assert "takes t0" in q["text"]
+    miss = side_geometry(scene, inspect_pixel(scene, 0, 39))["quadratic"]
+    assert miss["roots"] == [] and miss["text"].startswith("misses: passes") and "< 0" in miss["text"]

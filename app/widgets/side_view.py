@@ -14,7 +14,7 @@ from PySide6.QtWidgets import QWidget
 
 from rayscope.app.widgets.overlay import COLORS
 
-FAR_LIGHT = 1.0          # a light more than this many frame spans outside is drawn as an arrow
+FAR_LIGHT = 0.3          # a light more than this many frame spans outside is drawn as an arrow
 VECTOR_FRACTION = 0.12   # N, L, R are this fraction of the view's smaller side long
 
 
@@ -74,7 +74,37 @@ def side_geometry(scene, tree):
             elif light["blocked_at"] is not None:
                 shadows.append((i, to2(Q), to2(light["blocked_at"]), True))
     return {"eye": (0.0, 0.0), "circles": circles, "lights": lights, "canvas": canvas,
-            "segments": segments, "vectors": vectors, "shadows": shadows}
+            "segments": segments, "vectors": vectors, "shadows": shadows,
+            "quadratic": _quadratic(scene, tree["ray"], to2)}
+
+
+def _quadratic(scene, ray, to2):
+    """Slide 22 on the primary ray: its two roots as points with their t, the discriminant and
+    the root taken; for a miss, the sphere it passes nearest and how far from its centre."""
+    O, d = ray["origin"], ray["direction"]
+    at = lambda t: to2([O[k] + t * d[k] for k in range(3)])
+    hit = ray["hit"]
+    if hit is not None:
+        t0, t1 = hit["roots"]
+        why = "the nearer root, in front" if hit["root_taken"] == "t0" else "t0 <= 0: the ray starts inside"
+        return {"roots": [("t0", at(t0), t0), ("t1", at(t1), t1)],
+                "text": f"discriminant {hit['discriminant']:.4g}: takes {hit['root_taken']}, {why}"}
+    best = None
+    for k, sp in enumerate(scene.spheres):                 # where the ray passes each centre nearest
+        f = [O[i] - sp.center[i] for i in range(3)]
+        b = _dot(f, d)
+        if b > 0:
+            continue                                        # the sphere is behind the ray's start
+        foot = [O[i] - b * d[i] for i in range(3)]
+        gap = math.dist(foot, sp.center)
+        if best is None or gap - sp.radius < best[0]:
+            best = (gap - sp.radius, k, sp, foot, gap)
+    if best is None:
+        return {"roots": [], "text": "no sphere in front of the ray: the discriminant is never reached"}
+    _, k, sp, foot, gap = best
+    return {"roots": [], "miss": (to2(sp.center), to2(foot)),
+            "text": f"misses: passes {gap:.4g} from sphere {k}'s centre, more than r = {sp.radius:.4g} "
+                    f"(discriminant r² - distance² = {sp.radius ** 2 - gap ** 2:.4g} < 0)"}
 
 
 def _canvas(E, s, w):
@@ -171,6 +201,20 @@ class SideView(QWidget):
             else:
                 p.setPen(QPen(QColor(200, 160, 0), 1.5, Qt.DotLine))
                 p.drawLine(P(*a), P(*b))
+        q = g["quadratic"]
+        p.setPen(QPen(QColor(90, 0, 140), 1))
+        p.setBrush(QColor(90, 0, 140))
+        for name, (a, b), t in q["roots"]:
+            p.drawEllipse(P(a, b), 4, 4)
+            p.drawText(P(a, b) + QPointF(6, 14), f"{name} = {t:.4g}")
+        if "miss" in q:
+            (ca, cb), (fa, fb) = q["miss"]
+            p.setPen(QPen(QColor(90, 0, 140), 1.5, Qt.DashLine))
+            p.drawLine(P(ca, cb), P(fa, fb))
+        p.setBrush(Qt.NoBrush)
+        p.setPen(QColor(60, 0, 110))
+        p.drawText(QRectF(8, 4, self.width() - 16, 3 * p.fontMetrics().height()),
+                   Qt.AlignLeft | Qt.TextWordWrap, "slide 22: " + q["text"])
         length = VECTOR_FRACTION * min(self.width(), self.height())
         for name, a, d in g["vectors"]:
             start = P(*a)
