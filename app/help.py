@@ -40,7 +40,11 @@ is underlined with its line, column and a suggestion, and the last good image st
 board: Q, N0 = (Q − C)/r, each light's N·L, R·V and terms, refraction (with total internal
 reflection), the sum and the 8-bit color. <i>Copy as text</i> copies it.</td></tr>
 <tr><td><b>Side view</b> (right, tab)</td><td>The plane of the clicked ray as slide 5 draws it: the
-eye, the canvas upright, the spheres cut as circles, the rays, the lights.</td></tr>
+eye, the canvas upright, the spheres cut as circles, the rays, the lights, and slide 22's two
+roots on the ray.</td></tr>
+<tr><td><b>Scanline profile</b>, <b>Phong lobe</b> (tabs)</td><td>The clicked row's terms stacked
+along x (diffuse falls off as cos θ, the highlight is narrow for a large n); (R·V)^n against the
+angle α between R and V, with the clicked pixel's α marked.</td></tr>
 </table>
 <h3>Keys</h3>
 <table cellpadding="4">

@@ -11,6 +11,8 @@ import tempfile
 from rayscope.core.errors import RayscopeError, SceneError
 
 SCREENSHOT_TIMEOUT_MS = 180_000
+VIEWS = {"inspector": "dock", "side": "side_dock", "profile": "profile_dock", "lobe": "lobe_dock",
+         "speed": "tradeoff_dock"}        # --view: the Teaching dock to raise
 
 
 class _Parser(argparse.ArgumentParser):
@@ -27,6 +29,8 @@ def parse_args(argv):
     p.add_argument("--method", choices=["robust", "naive"], default="robust",
                    help="ray-sphere intersection: robust (default) or naive (the textbook quadratic)")
     p.add_argument("--precision", choices=["float64", "float32"], default="float64", help="geometry precision")
+    p.add_argument("--view", choices=sorted(VIEWS), help="raise one panel before the screenshot: "
+                   "inspector, side, profile, lobe or speed (with --inspect for the pixel's ones)")
     p.add_argument("--show", metavar="VIEW", help="start on one view: diffuse, specular, 'light 0', shadow, normals, depth, ...")
     return p.parse_args(argv)
 
@@ -90,6 +94,15 @@ def _check_pixel(scene, i, j):
                             f"(columns and rows run from 0 to {d - 1})")
 
 
+def _view_drawn(window, view):
+    t = window.teaching
+    if view == "profile":
+        return t.profile.curves is not None
+    if view == "speed":
+        return t.tradeoff.rows is not None
+    return True
+
+
 def make_app():
     from PySide6.QtGui import QFont
     from PySide6.QtWidgets import QApplication
@@ -129,9 +142,15 @@ def _run(args, text, name, path):
     result = {"code": 1}
 
     def shoot():
-        if args.inspect:
+        if args.inspect and not result.get("inspected"):
             window.inspect_pixel(*args.inspect)
+            result["inspected"] = True
+        if args.view:
+            getattr(window.teaching, VIEWS[args.view]).raise_()
         app.processEvents()
+        if not _view_drawn(window, args.view):
+            QTimer.singleShot(200, shoot)               # a plot waits for its data (the terms, a measurement)
+            return
         if window.grab().save(args.screenshot, "PNG"):
             result["code"] = 0
         else:

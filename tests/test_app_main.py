@@ -58,3 +58,21 @@ def test_no_display_is_one_line_and_a_nonzero_exit(tmp_path):
     result = subprocess.run([sys.executable, "-m", "rayscope"], env=env, capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
     assert result.stderr.strip().count("\n") == 0 and "no display" in result.stderr
+
+
+def test_view_raises_each_panel_before_the_screenshot(tmp_path):
+    import numpy as np
+    scene = tmp_path / "s.pov"
+    scene.write_text(SCENE)
+    shots = {}
+    for view in ("inspector", "side", "profile", "lobe"):
+        out = tmp_path / f"{view}.png"
+        result = rayscope("--screenshot", str(out), "--inspect", "20", "20", "--view", view, str(scene))
+        assert result.returncode == 0, result.stderr
+        shots[view] = np.asarray(Image.open(out).convert("RGB"))
+    names = list(shots)
+    for a in names:                                   # each view gives its own picture
+        for b in names[names.index(a) + 1:]:
+            assert (shots[a] != shots[b]).any(axis=2).mean() > 0.01, (a, b)
+    bad = rayscope("--screenshot", str(tmp_path / "x.png"), "--view", "derivations", str(scene))
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1

@@ -389,3 +389,23 @@ def test_the_side_view_marks_both_roots_or_how_far_a_miss_passes(window):
     assert "takes t0" in q["text"]
     miss = side_geometry(scene, inspect_pixel(scene, 0, 39))["quadratic"]
     assert miss["roots"] == [] and miss["text"].startswith("misses: passes") and "< 0" in miss["text"]
+
+
+def test_the_scanline_profile_and_the_phong_lobe_plot_the_clicked_pixel(qtbot, window):
+    from rayscope.app.widgets.plots import LUMA, lobe, profile
+    window.inspect_pixel(20, 20)
+    assert window.teaching.profile.curves is None               # not on screen: nothing drawn
+    window.teaching.profile_dock.raise_()
+    qtbot.waitUntil(lambda: window.teaching.profile.curves is not None, timeout=WAIT_MS)
+    assert window.render.want_terms                             # the profile asked for the terms
+    curves, terms = window.teaching.profile.curves, window.teaching.terms
+    stacked = sum(curves.values())
+    assert np.allclose(stacked, unclamped(terms)[20] @ LUMA, atol=1e-5)    # the terms add up to the pixel
+    window.teaching.lobe_dock.raise_()
+    qtbot.waitUntil(lambda: window.teaching.lobe.marks is not None, timeout=5000)
+    tree = window.teaching.tree
+    n = tree["ray"]["hit"]["finish"]["n"]
+    (k, alpha), = [m for m in window.teaching.lobe.marks if m[0] == 0]
+    RdotV = tree["ray"]["lights"][0]["RdotV"]
+    assert lobe(n, alpha) == pytest.approx(max(RdotV, 0) ** n, rel=1e-9)
+    assert profile(terms, 3)["ambient"].shape == (40,)

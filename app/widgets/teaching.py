@@ -11,6 +11,7 @@ from rayscope.app.widgets.canvas_grid import CanvasGrid
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.methods import label
 from rayscope.app.widgets.overlay import Overlay
+from rayscope.app.widgets.plots import Lobe, Profile
 from rayscope.app.widgets.presentation import Presentation
 from rayscope.core.explain.projection import pixel_now, pixel_of_canvas
 from rayscope.app.widgets.side_view import SideView
@@ -41,6 +42,13 @@ class Teaching(QObject):
                                           Qt.RightDockWidgetArea, "tradeoff")
         window.tabifyDockWidget(self.side_dock, self.tradeoff_dock)
         self.tradeoff_dock.visibilityChanged.connect(self.tradeoff.visibility_changed)
+        self.profile, self.lobe = Profile(), Lobe()
+        self.profile_dock = window._dock("Scanline profile", self.profile, Qt.RightDockWidgetArea, "profile")
+        self.lobe_dock = window._dock("Phong lobe", self.lobe, Qt.RightDockWidgetArea, "lobe")
+        window.tabifyDockWidget(self.tradeoff_dock, self.profile_dock)
+        window.tabifyDockWidget(self.profile_dock, self.lobe_dock)
+        self.profile_dock.visibilityChanged.connect(lambda visible: self._want_terms())
+        self.lobe_dock.visibilityChanged.connect(lambda visible: self._plots())
         self.dock.raise_()
         self.views = QComboBox()
         self.views.setMinimumWidth(200)
@@ -85,6 +93,8 @@ class Teaching(QObject):
         window.view_menu.addAction(self.dock.toggleViewAction())
         window.view_menu.addAction(self.side_dock.toggleViewAction())
         window.view_menu.addAction(self.tradeoff_dock.toggleViewAction())
+        window.view_menu.addAction(self.profile_dock.toggleViewAction())
+        window.view_menu.addAction(self.lobe_dock.toggleViewAction())
         self._fill_views(window.document.scene)
         self.views.currentTextChanged.connect(self._view_changed)
         window.document.sceneChanged.connect(self._scene_changed)
@@ -117,6 +127,7 @@ class Teaching(QObject):
         self._show_grid()
         self.inspector.show_tree(self.tree)
         self.side.show_tree(scene, self.tree)
+        self._plots()
         self.w.view.overlay = Overlay(scene, self.tree)
         self.w.view.update()
         if show_panel:
@@ -186,8 +197,23 @@ class Teaching(QObject):
     def showing_terms(self):
         return self.current_view() != FULL
 
+    def _want_terms(self):
+        """The terms are rendered for a term view, and for the scanline profile when it is on screen."""
+        self.w.render.set_want_terms(self.current_view() not in (FULL, DIFFERENCE) or self.profile.shown())
+        self._plots()
+
+    def _plots(self):
+        """The plots of the clicked pixel, drawn only when on screen (matplotlib is not free)."""
+        if self.tree is None:
+            return
+        if self.lobe.shown():
+            self.lobe.show_tree(self.tree)
+        if self.profile.shown() and self.terms is not None and self.pixel[1] < self.terms.shape[0] \
+                and self.terms.shape[1] == self.w.document.scene.camera.density:
+            self.profile.show_row(self.terms, self.pixel)
+
     def _view_changed(self, name):
-        self.w.render.set_want_terms(name not in (FULL, DIFFERENCE))
+        self._want_terms()
         self.w.render.set_want_difference(name == DIFFERENCE)
         self.normalize.setEnabled(scalable(name))
         if name == FULL:
@@ -199,6 +225,7 @@ class Teaching(QObject):
 
     def _terms_ready(self, terms):
         self.terms = terms
+        self._plots()
         if self.showing_terms() and self.current_view() != DIFFERENCE:
             self._show_terms()
 

@@ -1,0 +1,108 @@
+"""Two plots of the clicked pixel, with matplotlib's Qt canvas.
+
+The scanline profile: the clicked pixel's row, the unclamped intensity along x (luminance) split
+into the terms, stacked, the clicked column marked and the clamp at 1 drawn: diffuse falls off as
+cos θ across a sphere, the highlight is narrow for a large n. It reads the render's own terms
+(core.kernels render_terms, the Show views' array).
+
+The Phong lobe: max(cos α, 0)^n against α for the clicked hit's n (a few other n faded), with the
+clicked pixel's α, the angle between R and V, marked for each light.
+"""
+import math
+
+import numpy as np
+from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
+from matplotlib.figure import Figure
+from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
+
+from rayscope.core.explain.term_views import TERMS
+
+LUMA = np.array([0.2126, 0.7152, 0.0722])          # Rec. 709: one curve per term instead of three
+STACKED = ["ambient", "diffuse", "specular", "transmitted", "mirror", "background"]
+COLORS = {"ambient": "tab:gray", "diffuse": "tab:green", "specular": "gold", "transmitted": "tab:cyan",
+          "mirror": "tab:orange", "background": "tab:blue"}
+
+
+def profile(terms, j):
+    """{term: luminance along row j} of the unclamped terms."""
+    return {name: terms[j, :, TERMS.index(name), :].astype(np.float64) @ LUMA for name in STACKED}
+
+
+def lobe(n, alphas):
+    """max(cos α, 0)^n for α in degrees."""
+    return np.maximum(np.cos(np.radians(alphas)), 0.0) ** n
+
+
+class _Plot(QWidget):
+    def __init__(self, hint, parent=None):
+        super().__init__(parent)
+        self.figure = Figure(figsize=(4, 3), layout="constrained")
+        self.canvas = FigureCanvasQTAgg(self.figure)
+        self.note = QLabel(hint)
+        self.note.setWordWrap(True)
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.note)
+        layout.addWidget(self.canvas, 1)
+
+    def shown(self):
+        return self.isVisible() and not self.visibleRegion().isEmpty()
+
+
+class Profile(_Plot):
+    def __init__(self, parent=None):
+        super().__init__("Click a pixel: its row's terms along x", parent)
+        self.curves = None
+
+    def show_row(self, terms, pixel):
+        i, j = pixel
+        self.curves = profile(terms, j)
+        self.figure.clear()
+        ax = self.figure.subplots()
+        xs = np.arange(terms.shape[1])
+        ax.stackplot(xs, *[self.curves[t] for t in STACKED], labels=STACKED,
+                     colors=[COLORS[t] for t in STACKED], alpha=0.85)
+        ax.axhline(1.0, color="black", lw=1, ls="--", label="clamp at 1")
+        ax.axvline(i, color="red", lw=1.2, label=f"column {i}")
+        ax.set_xlim(0, len(xs) - 1)
+        ax.set_xlabel("x (pixel column)", fontsize=8)
+        ax.set_ylabel("unclamped luminance", fontsize=8)
+        ax.set_title(f"row {j}: the terms stacked", fontsize=9)
+        ax.tick_params(labelsize=7)
+        ax.legend(fontsize=6, loc="upper right")
+        self.note.setText(f"Row {j} of the image, the terms stacked (luminance); the clicked column in red")
+        self.canvas.draw_idle()
+
+
+class Lobe(_Plot):
+    def __init__(self, parent=None):
+        super().__init__("Click a pixel on a sphere: (R·V)^n against the angle α between R and V", parent)
+        self.marks = None
+
+    def show_tree(self, tree):
+        hit = tree["ray"]["hit"]
+        if hit is None:
+            return
+        n = hit["finish"]["n"]
+        self.marks = [(light["light"], math.degrees(math.acos(max(-1.0, min(1.0, light["RdotV"])))))
+                      for light in tree["ray"]["lights"] if light["RdotV"] is not None]
+        self.figure.clear()
+        ax = self.figure.subplots()
+        alphas = np.linspace(0, 90, 361)
+        for other, height in ((1, 0.8), (10, 0.6), (100, 0.4), (1000, 0.2)):
+            if other != n:                       # labelled where the faded curve crosses `height`
+                ax.plot(alphas, lobe(other, alphas), color="gray", alpha=0.35, lw=1)
+                ax.annotate(f"n = {other}", (math.degrees(math.acos(height ** (1 / other))), height),
+                            fontsize=6, color="gray", xytext=(3, 0), textcoords="offset points")
+        ax.plot(alphas, lobe(n, alphas), color="tab:orange", lw=2, label=f"n = {n:g}")
+        for k, alpha in self.marks:
+            ax.axvline(alpha, color="tab:red", lw=1, ls="--")
+            ax.annotate(f"light {k}: α = {alpha:.1f}°\n(R·V)^n = {lobe(n, alpha):.3g}", (alpha, lobe(n, alpha)),
+                        fontsize=7, xytext=(4, 8), textcoords="offset points")
+        ax.set_xlim(0, 90)
+        ax.set_ylim(0, 1.05)
+        ax.set_xlabel("α, the angle between R and V (degrees)", fontsize=8)
+        ax.set_ylabel("max(cos α, 0)^n", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.legend(fontsize=7)
+        self.note.setText(f"The Phong lobe of sphere {hit['sphere']} (n = {n:g}); the clicked pixel's α per light")
+        self.canvas.draw_idle()
