@@ -409,3 +409,25 @@ def test_the_scanline_profile_and_the_phong_lobe_plot_the_clicked_pixel(qtbot, w
     RdotV = tree["ray"]["lights"][0]["RdotV"]
     assert lobe(n, alpha) == pytest.approx(max(RdotV, 0) ** n, rel=1e-9)
     assert profile(terms, 3)["ambient"].shape == (40,)
+
+
+def test_whole_tree_draws_the_vectors_at_every_hit_labelled_by_depth(qtbot, window):
+    from rayscope.app.widgets.overlay import hit_rays
+    scene = window.document.scene
+    window.inspect_pixel(20, 20)                   # the glass sphere: refracted and mirror hits follow
+    tree = window.teaching.tree
+    first = arrows(scene, tree)
+    assert {name for name, _, _ in first} >= {"N", "V"}
+    window.teaching.whole.setChecked(True)
+    assert window.view.overlay.whole
+    every = arrows(scene, tree, whole=True)
+    depths = {int(name.split("·")[1]) for name, _, _ in every}
+    assert len(hit_rays(tree["ray"], True)) > 1 and depths >= {1, 2}
+    assert sum(1 for name, _, _ in every if name.startswith("N·")) == \
+        sum(1 for ray in hit_rays(tree["ray"], True) if to_pixel_ok(scene, ray["hit"]["Q"]))
+    window.teaching.whole.setChecked(False)
+
+
+def to_pixel_ok(scene, Q):
+    from rayscope.core.explain.projection import to_pixel
+    return to_pixel(scene.camera, Q) is not None

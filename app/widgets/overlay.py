@@ -17,31 +17,41 @@ MARGIN = 4                 # arrows and labels stay this far inside the view
 ARROW_FRACTION = 0.18      # an arrow is this fraction of the canvas side long in the scene
 
 
-def arrows(scene, tree):
-    """The arrows at the primary hit: [(name, start, end)] in pixel coordinates (floats)."""
-    hit = tree["ray"]["hit"]
-    if hit is None:
-        return []
+def hit_rays(ray, whole):
+    """The rays whose hits get vectors: the primary ray, or with `whole` every ray of the tree."""
+    out = [ray] if ray["hit"] is not None else []
+    if whole:
+        for child in ray["children"]:
+            out += hit_rays(child, True)
+    return out
+
+
+def arrows(scene, tree, whole=False):
+    """The arrows at the primary hit (with `whole`, at every hit of the tree, each name followed by
+    its ray's depth: 'N·2'): [(name, start, end)] in pixel coordinates (floats)."""
     cam = scene.camera
     length = ARROW_FRACTION * cam.screen_size
-    Q = hit["Q"]
-    start = to_pixel(cam, Q)
-    if start is None:
-        return []
     out = []
-
-    def add(name, v):
-        end = to_pixel(cam, [Q[k] + length * v[k] for k in range(3)])
-        if end is not None:
-            out.append((name, start, end))
-    add("N", hit["N"])
-    add("V", hit["V"])
-    for light in tree["ray"]["lights"]:
-        if light["status"] in ("light at Q",) or light["status"].startswith("not needed"):
+    for ray in hit_rays(tree["ray"], whole):
+        hit = ray["hit"]
+        Q = hit["Q"]
+        start = to_pixel(cam, Q)
+        if start is None:
             continue
-        add(f"L{light['light']}", light["L"])
-        if light["NdotL"] > 0:
-            add(f"R{light['light']}", light["R"])
+        depth = f"·{ray['depth']}" if whole else ""
+
+        def add(name, v):
+            end = to_pixel(cam, [Q[k] + length * v[k] for k in range(3)])
+            if end is not None:
+                out.append((name + depth, start, end))
+        add("N", hit["N"])
+        add("V", hit["V"])
+        for light in ray["lights"]:
+            if light["L"] is None or light["status"].startswith("not needed"):
+                continue
+            add(f"L{light['light']}", light["L"])
+            if light["NdotL"] > 0:
+                add(f"R{light['light']}", light["R"])
     return out
 
 
@@ -69,8 +79,8 @@ def _inside(a, b, rect):
 
 
 class Overlay:
-    def __init__(self, scene, tree):
-        self.scene, self.tree = scene, tree
+    def __init__(self, scene, tree, whole=False):
+        self.scene, self.tree, self.whole = scene, tree, whole
 
     def paint(self, p, view):
         ray = self.tree["ray"]
@@ -98,14 +108,14 @@ class Overlay:
         for light in ray["lights"]:
             if light["reaches"]:
                 self._shadow(p, view, Q, light)
-        for name, a, b in arrows(self.scene, self.tree):
+        for name, a, b in arrows(self.scene, self.tree, self.whole):
             color = COLORS[name[0]]
-            if name == "V" and abs(a[0] - b[0]) + abs(a[1] - b[1]) < 2:
+            if name.startswith("V") and abs(a[0] - b[0]) + abs(a[1] - b[1]) < 2:
                 c = view.to_widget(*a)          # V points at the eye: seen end-on
                 p.setPen(QPen(color, 2))
                 p.drawEllipse(c, 7, 7)
                 p.drawPoint(c)
-                self._label(p, c + QPointF(9, -9), "V", color, view)
+                self._label(p, c + QPointF(9, -9), name, color, view)
                 continue
             self._arrow(p, view.to_widget(*a), view.to_widget(*b), color, name, view)
         for light in ray["lights"]:              # over the L arrow it shares a direction with

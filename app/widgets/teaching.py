@@ -79,6 +79,12 @@ class Teaching(QObject):
         self.pin.setEnabled(False)                # until a pixel that sees a sphere is clicked
         self.pinned = None                 # the surface point Q held by Pin Q
         self.camera = None                 # the camera the clicked pixel was seen with
+        self.whole = QAction("Whole tree", window)
+        self.whole.setCheckable(True)
+        self.whole.setToolTip("Draw N, L, R and V at every hit of the clicked pixel's ray tree (refracted, "
+                              "totally reflected and mirror hits too), each labelled with its ray's depth")
+        self.whole.toggled.connect(lambda on: self.tree is not None and self._show_overlay())
+        bar.addAction(self.whole)
         self.grid = QAction("Pixel grid", window)
         self.grid.setCheckable(True)
         self.grid.setShortcut(QKeySequence("Ctrl+G"))
@@ -128,8 +134,7 @@ class Teaching(QObject):
         self.inspector.show_tree(self.tree)
         self.side.show_tree(scene, self.tree)
         self._plots()
-        self.w.view.overlay = Overlay(scene, self.tree)
-        self.w.view.update()
+        self._show_overlay()
         if show_panel:
             shown = not self.dock.isHidden()
             self.dock.show()
@@ -137,6 +142,10 @@ class Teaching(QObject):
             if not shown and self.presentation.on():
                 self.presentation.fit_column()
         return self.tree
+
+    def _show_overlay(self):
+        self.w.view.overlay = Overlay(self.w.document.scene, self.tree, self.whole.isChecked())
+        self.w.view.update()
 
     def aa_level(self):
         """The chosen antialiasing, None for auto."""
