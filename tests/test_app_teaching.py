@@ -431,3 +431,19 @@ def test_whole_tree_draws_the_vectors_at_every_hit_labelled_by_depth(qtbot, wind
 def to_pixel_ok(scene, Q):
     from rayscope.core.explain.projection import to_pixel
     return to_pixel(scene.camera, Q) is not None
+
+
+def test_the_derivation_of_r_is_drawn_from_the_trees_numbers(window):
+    from rayscope.app.widgets.derivation import construction
+    tree = inspect_pixel(window.document.scene, 22, 15)
+    c = construction(tree)
+    light = tree["ray"]["lights"][0]
+    N, L = np.array(tree["ray"]["hit"]["N"]), np.array(light["L"])
+    assert c["N'"] == pytest.approx((0.0, np.dot(N, L)))                      # N' = N (N·L)
+    S = np.array(c["N'"]) - np.array(c["L"])                                   # S = N' - L
+    assert np.array(c["R"]) == pytest.approx(np.array(c["N'"]) + S, abs=1e-12)   # R = N' + S
+    assert c["R3"] == light["R"] and c["theta"] == pytest.approx(np.degrees(np.arccos(np.dot(N, L))))
+    assert np.cos(np.radians(c["alpha"])) == pytest.approx(light["RdotV"])
+    window.inspect_pixel(22, 15)
+    assert window.teaching.derivation.c is not None
+    assert construction(inspect_pixel(window.document.scene, 0, 0)) is None    # a miss: nothing to derive

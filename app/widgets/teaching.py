@@ -8,6 +8,7 @@ from PySide6.QtWidgets import QComboBox, QLabel
 from rayscope.core.explain.ray_tree import inspect_pixel
 
 from rayscope.app.widgets.canvas_grid import CanvasGrid
+from rayscope.app.widgets.derivation import Derivation
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.methods import label
 from rayscope.app.widgets.overlay import Overlay
@@ -42,6 +43,9 @@ class Teaching(QObject):
                                           Qt.RightDockWidgetArea, "tradeoff")
         window.tabifyDockWidget(self.side_dock, self.tradeoff_dock)
         self.tradeoff_dock.visibilityChanged.connect(self.tradeoff.visibility_changed)
+        self.derivation = Derivation()
+        self.derivation_dock = window._dock("Derivation of R", self.derivation, Qt.RightDockWidgetArea, "derivation")
+        window.tabifyDockWidget(self.side_dock, self.derivation_dock)
         self.profile, self.lobe = Profile(), Lobe()
         self.profile_dock = window._dock("Scanline profile", self.profile, Qt.RightDockWidgetArea, "profile")
         self.lobe_dock = window._dock("Phong lobe", self.lobe, Qt.RightDockWidgetArea, "lobe")
@@ -98,6 +102,7 @@ class Teaching(QObject):
         window.view_menu.addAction(self.grid)
         window.view_menu.addAction(self.dock.toggleViewAction())
         window.view_menu.addAction(self.side_dock.toggleViewAction())
+        window.view_menu.addAction(self.derivation_dock.toggleViewAction())
         window.view_menu.addAction(self.tradeoff_dock.toggleViewAction())
         window.view_menu.addAction(self.profile_dock.toggleViewAction())
         window.view_menu.addAction(self.lobe_dock.toggleViewAction())
@@ -133,6 +138,7 @@ class Teaching(QObject):
         self._show_grid()
         self.inspector.show_tree(self.tree)
         self.side.show_tree(scene, self.tree)
+        self.derivation.show_tree(self.tree)
         self._plots()
         self._show_overlay()
         if show_panel:
