@@ -56,7 +56,7 @@ def test_clicking_a_pixel_shows_what_rayscope_inspect_prints(qtbot, window, tmp_
                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
     assert json.loads(json.dumps(tree)) == json.loads(out.stdout)
-    assert window.teaching.inspector.text.toPlainText() == format_tree(tree)
+    assert window.teaching.inspector.board_text() == format_tree(tree)
     assert "8-bit" in window.teaching.inspector.heading.text()
     assert window.view.overlay is not None
 
@@ -94,15 +94,15 @@ def test_each_arrow_starts_at_q_and_points_along_its_projected_vector(window):
 
 def test_a_slider_move_updates_the_inspector(qtbot, window):
     window.inspect_pixel(18, 17)
-    before = window.teaching.inspector.text.toPlainText()
+    before = window.teaching.inspector.board_text()
     n_before = window.teaching.tree["ray"]["hit"]["finish"]["n"]
     window.properties.select("sphere[0]")
     window.properties.rows["sphere[0].finish.phong_size"].spin.setValue(5)
     after = window.teaching.tree
     assert n_before == 60 and after["ray"]["hit"]["finish"]["n"] == 5
     assert after == inspect_pixel(window.document.scene, 18, 17)
-    assert window.teaching.inspector.text.toPlainText() != before
-    assert "^5.000" in window.teaching.inspector.text.toPlainText()
+    assert window.teaching.inspector.board_text() != before
+    assert "^5.000" in window.teaching.inspector.board_text()
 
 
 def test_term_views_sum_to_the_full_image(qtbot, window):
@@ -447,3 +447,31 @@ def test_the_derivation_of_r_is_drawn_from_the_trees_numbers(window):
     window.inspect_pixel(22, 15)
     assert window.teaching.derivation.c is not None
     assert construction(inspect_pixel(window.document.scene, 0, 0)) is None    # a miss: nothing to derive
+
+
+def test_the_inspector_is_a_tree_of_rays_and_terms_that_wraps(qtbot, window):
+    from PySide6.QtCore import Qt
+    window.inspect_pixel(20, 20)
+    inspector = window.teaching.inspector
+    assert inspector.board_text() == format_tree(window.teaching.tree)         # the board, line for line
+    rays, terms = [], []
+
+    def walk(item):
+        raw = item.data(0, Qt.UserRole)
+        if " ray, depth " in raw:
+            rays.append(item)
+        if raw.startswith(("ambient =", "diffuse = kd", "specular = ks")):
+            terms.append(item)
+        for k in range(item.childCount()):
+            walk(item.child(k))
+    for k in range(inspector.text.topLevelItemCount()):
+        walk(inspector.text.topLevelItem(k))
+    assert len(rays) >= 2 and all(r.childCount() > 0 for r in rays)          # each ray collapsible
+    assert terms and all(not t.icon(0).isNull() for t in terms)               # each term with its swatch
+    width = inspector.text.viewport().width()
+    longest = max(inspector.text.fontMetrics().horizontalAdvance(line)
+                  for r in rays for line in r.text(0).splitlines())
+    assert longest < width                                                    # wrapped: no line wider than the panel
+    rays[0].setExpanded(False)
+    window.inspect_pixel(20, 20)                                              # a slider's follow-up keeps it
+    assert not inspector.text.topLevelItem(1).isExpanded()

@@ -1,9 +1,30 @@
-"""The ray tree of the clicked pixel as the board shows it (core.inspect.format_tree), with the
-unclamped and the displayed color and a copy-as-text button."""
-from PySide6.QtGui import QColor, QFontDatabase, QGuiApplication
-from PySide6.QtWidgets import QHBoxLayout, QLabel, QPlainTextEdit, QPushButton, QVBoxLayout, QWidget
+"""The ray tree of the clicked pixel as a tree a class can read: the board's lines (core's
+format_tree, the one text of the numbers) nested as the board indents them, one row per ray and per
+term, each ray collapsible, a term's row with a swatch of its color; lines wrap at the panel's
+width, so nothing needs a horizontal scroll bar. The unclamped and displayed color above; Copy as
+text copies the board."""
+import re
+import textwrap
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QColor, QGuiApplication, QPixmap
+from PySide6.QtWidgets import (QHBoxLayout, QHeaderView, QLabel, QPushButton, QTreeWidget, QTreeWidgetItem,
+                               QVBoxLayout, QWidget)
 
 from rayscope.core.explain.ray_tree import format_tree, vec
+
+# a term's line ends in "= (r, g, b)": its row gets a swatch of that color
+TERM = re.compile(r"^(?:ambient|diffuse|specular|I)\b.* = (\([^()]*\))$")
+
+
+def board_rows(text):
+    """(depth, line, color text or None) per board line: depth from the board's two-space indent."""
+    rows = []
+    for line in text.splitlines():
+        depth = (len(line) - len(line.lstrip(" "))) // 2
+        m = TERM.match(line.strip())
+        rows.append((depth, line.strip(), m.group(1) if m else None))
+    return rows
 
 
 class Inspector(QWidget):
@@ -17,12 +38,14 @@ class Inspector(QWidget):
         self.copy = QPushButton("Copy as text")
         self.copy.setEnabled(False)
         self.copy.clicked.connect(self.copy_text)
-        self.text = QPlainTextEdit()
-        self.text.setReadOnly(True)
-        self.text.setLineWrapMode(QPlainTextEdit.NoWrap)
-        font = QFontDatabase.systemFont(QFontDatabase.FixedFont)
-        font.setPointSize(11)
-        self.text.setFont(font)
+        self.text = QTreeWidget()
+        self.text.setHeaderHidden(True)
+        self.text.setUniformRowHeights(False)
+        self.text.setTextElideMode(Qt.ElideNone)
+        self.text.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
+        self.text.header().setSectionResizeMode(0, QHeaderView.Stretch)
+        # lines are wrapped here at the column's width (a QTreeView does not grow its rows to wrap)
+        self.text.header().sectionResized.connect(lambda index, old, new: self._wrap_all())
         top = QHBoxLayout()
         top.addWidget(self.swatch)
         top.addWidget(self.heading, 1)
@@ -43,9 +66,60 @@ class Inspector(QWidget):
         c = QColor(*tree["rgb8"])
         self.swatch.setStyleSheet(f"background: {c.name()}; border: 1px solid #888;")
         scroll = self.text.verticalScrollBar().value()
-        self.text.setPlainText(format_tree(tree))
+        collapsed = {self.text.topLevelItem(k).data(0, Qt.UserRole) for k in range(self.text.topLevelItemCount())
+                     if not self.text.topLevelItem(k).isExpanded()}
+        self._fill(format_tree(tree))
+        for k in range(self.text.topLevelItemCount()):
+            item = self.text.topLevelItem(k)
+            item.setExpanded(item.data(0, Qt.UserRole) not in collapsed)
         self.text.verticalScrollBar().setValue(scroll)
         self.copy.setEnabled(True)
+
+    def _fill(self, board):
+        self.text.clear()
+        parents = []
+        for depth, what, color in board_rows(board):
+            parents = parents[:depth]
+            item = QTreeWidgetItem([""])
+            item.setData(0, Qt.UserRole, what)
+            if color is not None:
+                item.setIcon(0, _swatch(color))
+            (parents[-1].addChild(item) if parents else self.text.addTopLevelItem(item))
+            parents.append(item)
+        self.text.expandAll()
+        self._wrap_all()
+
+    def _wrap_all(self):
+        """Each row's text wrapped to its column, so that no line needs a horizontal scroll bar."""
+        average = max(1, self.text.fontMetrics().averageCharWidth())
+        indent = self.text.indentation()
+
+        def walk(item, depth):
+            icon = 20 if not item.icon(0).isNull() else 0
+            chars = max(16, (self.text.columnWidth(0) - indent * (depth + 1) - icon - 8) // average)
+            item.setText(0, textwrap.fill(item.data(0, Qt.UserRole), chars, subsequent_indent="  "))
+            for k in range(item.childCount()):
+                walk(item.child(k), depth + 1)
+        for k in range(self.text.topLevelItemCount()):
+            walk(self.text.topLevelItem(k), 0)
+
+    def set_points(self, points):
+        font = self.text.font()
+        font.setPointSize(points)
+        self.text.setFont(font)
+        self._wrap_all()
+
+    def board_text(self):
+        """The lines the tree shows, indented as the board indents them (Copy as text's text)."""
+        lines = []
+
+        def walk(item, depth):
+            lines.append("  " * depth + item.data(0, Qt.UserRole))
+            for k in range(item.childCount()):
+                walk(item.child(k), depth + 1)
+        for k in range(self.text.topLevelItemCount()):
+            walk(self.text.topLevelItem(k), 0)
+        return "\n".join(lines)
 
     def clear(self, message="Click a pixel of the image to see the ray tree behind its color."):
         self.tree = None
@@ -57,3 +131,14 @@ class Inspector(QWidget):
     def copy_text(self):
         if self.tree is not None:
             QGuiApplication.clipboard().setText(format_tree(self.tree))
+
+
+def _swatch(color_text):
+    """A small square of a term's color, clamped to [0, 1] as the screen shows it."""
+    try:
+        rgb = [min(1.0, max(0.0, float(c))) for c in color_text.strip("()").split(",")]
+    except ValueError:
+        return QPixmap()
+    pixmap = QPixmap(14, 14)
+    pixmap.fill(QColor.fromRgbF(*rgb) if len(rgb) == 3 else QColor(0, 0, 0, 0))
+    return pixmap

@@ -61,6 +61,4 @@ class Presentation(QObject):
             w.resizeDocks([w.properties_dock, self.t.dock], [half, half], Qt.Vertical)
 
     def _board_points(self, points):
-        font = QFont(self.t.inspector.text.font())
-        font.setPointSize(points)
-        self.t.inspector.text.setFont(font)
+        self.t.inspector.set_points(points)
