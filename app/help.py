@@ -42,6 +42,9 @@ reflection), the sum and the 8-bit color. <i>Copy as text</i> copies it.</td></t
 <tr><td><b>Side view</b> (right, tab)</td><td>The plane of the clicked ray as slide 5 draws it: the
 eye, the canvas upright, the spheres cut as circles, the rays, the lights, and slide 22's two
 roots on the ray.</td></tr>
+<tr><td><b>Algorithm</b> (tab)</td><td>The lecture's pseudo-code; Next / Previous (or Right / Left)
+step through the clicked pixel's computation, each step with its numbers and only its vectors
+drawn over the image.</td></tr>
 <tr><td><b>Derivation of R</b> (tab)</td><td>Slides 15-19 at the clicked hit: N' = N(N·L), S = N' − L,
 R = N' + S = 2N(N·L) − L, θ and α, with the numbers. <i>Whole tree</i> (toolbar) draws the vectors
 at every hit of the ray tree.</td></tr>

@@ -11,8 +11,8 @@ import tempfile
 from rayscope.core.errors import RayscopeError, SceneError
 
 SCREENSHOT_TIMEOUT_MS = 180_000
-VIEWS = {"inspector": "dock", "side": "side_dock", "derivation": "derivation_dock", "profile": "profile_dock",
-         "lobe": "lobe_dock", "speed": "tradeoff_dock"}        # --view: the Teaching dock to raise
+VIEWS = {"inspector": "dock", "side": "side_dock", "algorithm": "algorithm_dock", "derivation": "derivation_dock",
+         "profile": "profile_dock", "lobe": "lobe_dock", "speed": "tradeoff_dock"}        # --view: the Teaching dock to raise
 
 
 class _Parser(argparse.ArgumentParser):
@@ -30,7 +30,8 @@ def parse_args(argv):
                    help="ray-sphere intersection: robust (default) or naive (the textbook quadratic)")
     p.add_argument("--precision", choices=["float64", "float32"], default="float64", help="geometry precision")
     p.add_argument("--view", choices=sorted(VIEWS), help="raise one panel before the screenshot: "
-                   "inspector, side, derivation, profile, lobe or speed (with --inspect for the pixel's ones)")
+                   "inspector, side, algorithm, derivation, profile, lobe or speed (with --inspect for the pixel's ones)")
+    p.add_argument("--step", type=int, metavar="K", help="with --view algorithm: show step K (from 1)")
     p.add_argument("--show", metavar="VIEW", help="start on one view: diffuse, specular, 'light 0', shadow, normals, depth, ...")
     return p.parse_args(argv)
 
@@ -147,6 +148,8 @@ def _run(args, text, name, path):
             result["inspected"] = True
         if args.view:
             getattr(window.teaching, VIEWS[args.view]).raise_()
+        if args.step:
+            window.teaching.algorithm.go(args.step - 1)
         app.processEvents()
         if not _view_drawn(window, args.view):
             QTimer.singleShot(200, shoot)               # a plot waits for its data (the terms, a measurement)

@@ -65,7 +65,7 @@ def test_view_raises_each_panel_before_the_screenshot(tmp_path):
     scene = tmp_path / "s.pov"
     scene.write_text(SCENE)
     shots = {}
-    for view in ("inspector", "side", "derivation", "profile", "lobe"):
+    for view in ("inspector", "side", "algorithm", "derivation", "profile", "lobe"):
         out = tmp_path / f"{view}.png"
         result = rayscope("--screenshot", str(out), "--inspect", "20", "20", "--view", view, str(scene))
         assert result.returncode == 0, result.stderr

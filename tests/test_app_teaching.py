@@ -475,3 +475,29 @@ def test_the_inspector_is_a_tree_of_rays_and_terms_that_wraps(qtbot, window):
     rays[0].setExpanded(False)
     window.inspect_pixel(20, 20)                                              # a slider's follow-up keeps it
     assert not inspector.text.topLevelItem(1).isExpanded()
+
+
+def test_the_algorithm_steps_through_the_clicked_pixels_computation(qtbot, window):
+    from rayscope.app.widgets.algorithm import CODE, StepOverlay, steps
+    from rayscope.core.explain.projection import canvas_point
+    scene = window.document.scene
+    tree = inspect_pixel(scene, 20, 20)
+    walk = steps(scene, tree)
+    assert [line for line, _, _ in walk][:4] == [0, 1, 2, 3]             # P, the ray, Q, N in the slides' order
+    assert walk[-1][0] == len(CODE) - 1 and str(tuple(tree["rgb8"])) in walk[-1][1]
+    assert f"{canvas_point(scene.camera, 20, 20)[0]:.3f}" in walk[0][1]
+    assert sum(1 for line, _, _ in walk if line == 4) == len(scene.lights)   # one visibility step per light
+    window.teaching.algorithm_dock.raise_()
+    qtbot.waitUntil(window.teaching.stepping, timeout=2000)            # the tab on screen, as a user clicks it
+    window.inspect_pixel(20, 20)
+    algorithm = window.teaching.algorithm
+    qtbot.waitUntil(lambda: isinstance(window.view.overlay, StepOverlay), timeout=2000)
+    assert algorithm.step == 0 and not algorithm.previous.isEnabled()
+    for _ in range(3):
+        algorithm.next.click()
+    assert algorithm.step == 3 and window.view.overlay.names == {"N"}       # only N is drawn at that step
+    assert algorithm.code.item(3).background().color().name() == "#ffe678"  # its line highlighted
+    window.document.set_value("sphere[0].finish.diffuse", 0.5)            # an edit keeps the step
+    assert algorithm.step == 3
+    window.teaching.dock.raise_()
+    qtbot.waitUntil(lambda: not isinstance(window.view.overlay, StepOverlay), timeout=2000)

@@ -35,7 +35,8 @@ class Presentation(QObject):
             w.splitDockWidget(w.properties_dock, t.dock, Qt.Vertical)
             w.tabifyDockWidget(t.dock, t.side_dock)
             t.dock.raise_()
-            hide = [w.editor_dock, w.objects_dock, t.tradeoff_dock, t.profile_dock, t.lobe_dock, t.derivation_dock] + \
+            hide = [w.editor_dock, w.objects_dock, t.tradeoff_dock, t.profile_dock, t.lobe_dock, t.derivation_dock,
+                    t.algorithm_dock] + \
                 ([t.dock, t.side_dock] if t.tree is None else [])
             for d in hide:                        # isHidden, not isVisible: also before the first show
                 d.hide()

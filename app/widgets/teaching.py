@@ -1,12 +1,13 @@
 """The teaching tools of the window: the clicked pixel (inspector panel, vectors over the image,
 side view, following every edit, Pin Q), the term views and the difference view, the pixel grid
 and the antialiasing choice; presentation mode lives in presentation.py."""
-from PySide6.QtCore import QObject, Qt
+from PySide6.QtCore import QObject, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QComboBox, QLabel
 
 from rayscope.core.explain.ray_tree import inspect_pixel
 
+from rayscope.app.widgets.algorithm import Algorithm
 from rayscope.app.widgets.canvas_grid import CanvasGrid
 from rayscope.app.widgets.derivation import Derivation
 from rayscope.app.widgets.inspector import Inspector
@@ -43,6 +44,12 @@ class Teaching(QObject):
                                           Qt.RightDockWidgetArea, "tradeoff")
         window.tabifyDockWidget(self.side_dock, self.tradeoff_dock)
         self.tradeoff_dock.visibilityChanged.connect(self.tradeoff.visibility_changed)
+        self.algorithm = Algorithm()
+        self.algorithm_dock = window._dock("Algorithm, step by step", self.algorithm, Qt.RightDockWidgetArea, "algorithm")
+        window.tabifyDockWidget(self.side_dock, self.algorithm_dock)
+        self.algorithm.stepChanged.connect(lambda: self.tree is not None and self._show_overlay())
+        # the tab's visibility settles after the signal: look again once the event loop has laid it out
+        self.algorithm_dock.visibilityChanged.connect(lambda visible: QTimer.singleShot(0, self._algorithm_shown))
         self.derivation = Derivation()
         self.derivation_dock = window._dock("Derivation of R", self.derivation, Qt.RightDockWidgetArea, "derivation")
         window.tabifyDockWidget(self.side_dock, self.derivation_dock)
@@ -102,6 +109,7 @@ class Teaching(QObject):
         window.view_menu.addAction(self.grid)
         window.view_menu.addAction(self.dock.toggleViewAction())
         window.view_menu.addAction(self.side_dock.toggleViewAction())
+        window.view_menu.addAction(self.algorithm_dock.toggleViewAction())
         window.view_menu.addAction(self.derivation_dock.toggleViewAction())
         window.view_menu.addAction(self.tradeoff_dock.toggleViewAction())
         window.view_menu.addAction(self.profile_dock.toggleViewAction())
@@ -139,9 +147,10 @@ class Teaching(QObject):
         self.inspector.show_tree(self.tree)
         self.side.show_tree(scene, self.tree)
         self.derivation.show_tree(self.tree)
+        self.algorithm.show_tree(scene, self.tree)
         self._plots()
         self._show_overlay()
-        if show_panel:
+        if show_panel and not self._a_pixel_view_on_screen():      # else the view the user chose stays
             shown = not self.dock.isHidden()
             self.dock.show()
             self.dock.raise_()
@@ -149,8 +158,22 @@ class Teaching(QObject):
                 self.presentation.fit_column()
         return self.tree
 
+    def _a_pixel_view_on_screen(self):
+        """One of the clicked pixel's views (side view, algorithm, derivation, plots) is on screen."""
+        return any(map(_on_screen, (self.inspector, self.side, self.algorithm, self.derivation, self.profile, self.lobe)))
+
+    def _algorithm_shown(self):
+        if self.tree is not None:
+            self._show_overlay()
+
+    def stepping(self):
+        """The algorithm's tab is on screen (a tab behind another still says isVisible)."""
+        return _on_screen(self.algorithm)
+
     def _show_overlay(self):
-        self.w.view.overlay = Overlay(self.w.document.scene, self.tree, self.whole.isChecked())
+        """The vectors of the clicked pixel; while the algorithm is on screen, only its step's."""
+        self.w.view.overlay = self.algorithm.overlay() if self.stepping() else \
+            Overlay(self.w.document.scene, self.tree, self.whole.isChecked())
         self.w.view.update()
 
     def aa_level(self):
@@ -259,3 +282,8 @@ class Teaching(QObject):
         factor = normalizing_factor(self.terms, name) if self.normalize.isChecked() and scalable(name) else 1.0
         self.w.view.legend = legend(name, level, factor)
         self.w.view.set_array(view(self.terms, name, level, factor))
+
+
+def _on_screen(widget):
+    """Shown and not behind another tab (a tabbed dock's widget that is not selected says isVisible)."""
+    return widget.isVisible() and not widget.visibleRegion().isEmpty()
