@@ -496,6 +496,7 @@ def test_the_algorithm_steps_through_the_clicked_pixels_computation(qtbot, windo
     for _ in range(3):
         algorithm.next.click()
     assert algorithm.step == 3 and window.view.overlay.names == {"N"}       # only N is drawn at that step
+    assert window.teaching.side.highlight == {"N"}                           # and stands out in the side view
     assert algorithm.code.item(3).background().color().name() == "#ffe678"  # its line highlighted
     window.document.set_value("sphere[0].finish.diffuse", 0.5)            # an edit keeps the step
     assert algorithm.step == 3

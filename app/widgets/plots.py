@@ -47,6 +47,10 @@ class _Plot(QWidget):
     def shown(self):
         return self.isVisible() and not self.visibleRegion().isEmpty()
 
+    def scale(self):
+        """Type sizes follow the window's (presentation mode is larger)."""
+        return max(1.0, self.window().font().pointSize() / 11)
+
 
 class Profile(_Plot):
     def __init__(self, parent=None):
@@ -56,6 +60,7 @@ class Profile(_Plot):
     def show_row(self, terms, pixel):
         i, j = pixel
         self.curves = profile(terms, j)
+        size = self.scale()
         self.figure.clear()
         ax = self.figure.subplots()
         xs = np.arange(terms.shape[1])
@@ -64,11 +69,11 @@ class Profile(_Plot):
         ax.axhline(1.0, color="black", lw=1, ls="--", label="clamp at 1")
         ax.axvline(i, color="red", lw=1.2, label=f"column {i}")
         ax.set_xlim(0, len(xs) - 1)
-        ax.set_xlabel("x (pixel column)", fontsize=8)
-        ax.set_ylabel("unclamped luminance", fontsize=8)
-        ax.set_title(f"row {j}: the terms stacked", fontsize=9)
-        ax.tick_params(labelsize=7)
-        ax.legend(fontsize=6, loc="upper right")
+        ax.set_xlabel("x (pixel column)", fontsize=8 * size)
+        ax.set_ylabel("unclamped luminance", fontsize=8 * size)
+        ax.set_title(f"row {j}: the terms stacked", fontsize=9 * size)
+        ax.tick_params(labelsize=7 * size)
+        ax.legend(fontsize=6 * size, loc="upper right")
         self.note.setText(f"Row {j} of the image, the terms stacked (luminance); the clicked column in red")
         self.canvas.draw_idle()
 
@@ -83,6 +88,7 @@ class Lobe(_Plot):
         if hit is None:
             return
         n = hit["finish"]["n"]
+        size = self.scale()
         self.marks = [(light["light"], math.degrees(math.acos(max(-1.0, min(1.0, light["RdotV"])))))
                       for light in tree["ray"]["lights"] if light["RdotV"] is not None]
         self.figure.clear()
@@ -92,17 +98,17 @@ class Lobe(_Plot):
             if other != n:                       # labelled where the faded curve crosses `height`
                 ax.plot(alphas, lobe(other, alphas), color="gray", alpha=0.35, lw=1)
                 ax.annotate(f"n = {other}", (math.degrees(math.acos(height ** (1 / other))), height),
-                            fontsize=6, color="gray", xytext=(3, 0), textcoords="offset points")
+                            fontsize=6 * size, color="gray", xytext=(3, 0), textcoords="offset points")
         ax.plot(alphas, lobe(n, alphas), color="tab:orange", lw=2, label=f"n = {n:g}")
         for k, alpha in self.marks:
             ax.axvline(alpha, color="tab:red", lw=1, ls="--")
             ax.annotate(f"light {k}: α = {alpha:.1f}°\n(R·V)^n = {lobe(n, alpha):.3g}", (alpha, lobe(n, alpha)),
-                        fontsize=7, xytext=(4, 8), textcoords="offset points")
+                        fontsize=7 * size, xytext=(4, 8), textcoords="offset points")
         ax.set_xlim(0, 90)
         ax.set_ylim(0, 1.05)
-        ax.set_xlabel("α, the angle between R and V (degrees)", fontsize=8)
-        ax.set_ylabel("max(cos α, 0)^n", fontsize=8)
-        ax.tick_params(labelsize=7)
-        ax.legend(fontsize=7)
+        ax.set_xlabel("α, the angle between R and V (degrees)", fontsize=8 * size)
+        ax.set_ylabel("max(cos α, 0)^n", fontsize=8 * size)
+        ax.tick_params(labelsize=7 * size)
+        ax.legend(fontsize=7 * size)
         self.note.setText(f"The Phong lobe of sphere {hit['sphere']} (n = {n:g}); the clicked pixel's α per light")
         self.canvas.draw_idle()

@@ -43,6 +43,7 @@ class Presentation(QObject):
             w.statusBar().hide()
             w.showFullScreen()
             QTimer.singleShot(0, self.fit_column)        # once the large type is laid out
+            QTimer.singleShot(0, t.draw_plots)
         elif self.normal_font is not None:
             w.setFont(self.normal_font)
             self._board_points(self.text_points)
@@ -50,6 +51,7 @@ class Presentation(QObject):
             w.statusBar().show()
             w.showNormal()
             w.restoreState(self.state)
+            QTimer.singleShot(0, t.draw_plots)
 
     def fit_column(self):
         """The column as narrow as the sliders allow; its height shared with the ray tree."""

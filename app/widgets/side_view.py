@@ -142,6 +142,7 @@ class SideView(QWidget):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.geometry = None
+        self.highlight = None            # the algorithm's step: only its vectors stand out, or None
         self.setMinimumSize(240, 180)
 
     def show_tree(self, scene, tree):
@@ -219,7 +220,9 @@ class SideView(QWidget):
         for name, a, d in g["vectors"]:
             start = P(*a)
             end = start + QPointF(d[0], -d[1]) * length
-            p.setPen(QPen(COLORS[name[0]].darker(130), 3))
+            faint = self.highlight is not None and name not in self.highlight
+            color = QColor(200, 200, 200) if faint else COLORS[name[0]].darker(130)
+            p.setPen(QPen(color, 2 if faint else (5 if self.highlight else 3)))
             p.drawLine(start, end)
             p.drawText(end + QPointF(3, -3), name)
 

@@ -59,7 +59,7 @@ class Teaching(QObject):
         window.tabifyDockWidget(self.tradeoff_dock, self.profile_dock)
         window.tabifyDockWidget(self.profile_dock, self.lobe_dock)
         self.profile_dock.visibilityChanged.connect(lambda visible: self._want_terms())
-        self.lobe_dock.visibilityChanged.connect(lambda visible: self._plots())
+        self.lobe_dock.visibilityChanged.connect(lambda visible: self.draw_plots())
         self.dock.raise_()
         self.views = QComboBox()
         self.views.setMinimumWidth(200)
@@ -148,7 +148,7 @@ class Teaching(QObject):
         self.side.show_tree(scene, self.tree)
         self.derivation.show_tree(self.tree)
         self.algorithm.show_tree(scene, self.tree)
-        self._plots()
+        self.draw_plots()
         self._show_overlay()
         if show_panel and not self._a_pixel_view_on_screen():      # else the view the user chose stays
             shown = not self.dock.isHidden()
@@ -171,10 +171,13 @@ class Teaching(QObject):
         return _on_screen(self.algorithm)
 
     def _show_overlay(self):
-        """The vectors of the clicked pixel; while the algorithm is on screen, only its step's."""
-        self.w.view.overlay = self.algorithm.overlay() if self.stepping() else \
-            Overlay(self.w.document.scene, self.tree, self.whole.isChecked())
+        """The vectors of the clicked pixel; while the algorithm is on screen, only its step's (in
+        the side view too)."""
+        step = self.algorithm.overlay() if self.stepping() else None
+        self.w.view.overlay = step or Overlay(self.w.document.scene, self.tree, self.whole.isChecked())
+        self.side.highlight = step.names if step else None
         self.w.view.update()
+        self.side.update()
 
     def aa_level(self):
         """The chosen antialiasing, None for auto."""
@@ -238,9 +241,9 @@ class Teaching(QObject):
     def _want_terms(self):
         """The terms are rendered for a term view, and for the scanline profile when it is on screen."""
         self.w.render.set_want_terms(self.current_view() not in (FULL, DIFFERENCE) or self.profile.shown())
-        self._plots()
+        self.draw_plots()
 
-    def _plots(self):
+    def draw_plots(self):
         """The plots of the clicked pixel, drawn only when on screen (matplotlib is not free)."""
         if self.tree is None:
             return
@@ -263,7 +266,7 @@ class Teaching(QObject):
 
     def _terms_ready(self, terms):
         self.terms = terms
-        self._plots()
+        self.draw_plots()
         if self.showing_terms() and self.current_view() != DIFFERENCE:
             self._show_terms()
 
