@@ -5,7 +5,7 @@ import time
 
 from PySide6.QtCore import QSettings, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QProgressBar
+from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QProgressBar, QTabBar
 
 from rayscope.app.document import Document
 from rayscope.core.scene.examples import examples
@@ -268,6 +268,17 @@ class MainWindow(QMainWindow):
             if url.isLocalFile() and os.path.isfile(url.toLocalFile()):
                 self.files.open_path(url.toLocalFile())
                 break
+
+    def showEvent(self, event):
+        super().showEvent(event)
+        self.whole_tab_titles()
+
+    def whole_tab_titles(self):
+        """Tabbed docks show their whole titles, with scroll buttons when they do not all fit
+        (Qt's default cuts every title to a few letters)."""
+        for bar in self.findChildren(QTabBar):
+            bar.setElideMode(Qt.ElideNone)
+            bar.setUsesScrollButtons(True)
 
     def restore_layout(self):
         geometry, state = self.settings.value("geometry"), self.settings.value("state")

@@ -31,33 +31,22 @@ class Teaching(QObject):
         self.pixel = None            # (i, j) clicked
         self.tree = None
         self.terms = None
-        self.inspector = Inspector()
-        self.dock = window._dock("Inspector: the ray tree of the clicked pixel", self.inspector,
-                                 Qt.RightDockWidgetArea, "inspector")
+        # the clicked pixel's panels, tabbed under the scene text in this order; then the scene's speed chart
+        self.inspector, self.side, self.algorithm = Inspector(), SideView(), Algorithm()
+        self.derivation, self.profile, self.lobe, self.tradeoff = Derivation(), Profile(), Lobe(), Tradeoff(window)
+        panels = [("Inspector", self.inspector, "inspector"), ("Side view", self.side, "side"),
+                  ("Algorithm", self.algorithm, "algorithm"), ("R", self.derivation, "derivation"),
+                  ("Profile", self.profile, "profile"), ("Lobe", self.lobe, "lobe"), ("Speed", self.tradeoff, "tradeoff")]
+        docks = [window._dock(title, widget, Qt.RightDockWidgetArea, name) for title, widget, name in panels]
+        (self.dock, self.side_dock, self.algorithm_dock, self.derivation_dock, self.profile_dock, self.lobe_dock,
+         self.tradeoff_dock) = docks
         window.splitDockWidget(window.editor_dock, self.dock, Qt.Vertical)
-        self.side = SideView()
-        self.side_dock = window._dock("Side view: the plane of the clicked ray", self.side,
-                                      Qt.RightDockWidgetArea, "side")
-        window.tabifyDockWidget(self.dock, self.side_dock)
-        self.tradeoff = Tradeoff(window)
-        self.tradeoff_dock = window._dock("Speed and accuracy of this scene", self.tradeoff,
-                                          Qt.RightDockWidgetArea, "tradeoff")
-        window.tabifyDockWidget(self.side_dock, self.tradeoff_dock)
+        for before, after in zip(docks, docks[1:]):
+            window.tabifyDockWidget(before, after)
         self.tradeoff_dock.visibilityChanged.connect(self.tradeoff.visibility_changed)
-        self.algorithm = Algorithm()
-        self.algorithm_dock = window._dock("Algorithm, step by step", self.algorithm, Qt.RightDockWidgetArea, "algorithm")
-        window.tabifyDockWidget(self.side_dock, self.algorithm_dock)
         self.algorithm.stepChanged.connect(lambda: self.tree is not None and self._show_overlay())
         # the tab's visibility settles after the signal: look again once the event loop has laid it out
         self.algorithm_dock.visibilityChanged.connect(lambda visible: QTimer.singleShot(0, self._algorithm_shown))
-        self.derivation = Derivation()
-        self.derivation_dock = window._dock("Derivation of R", self.derivation, Qt.RightDockWidgetArea, "derivation")
-        window.tabifyDockWidget(self.side_dock, self.derivation_dock)
-        self.profile, self.lobe = Profile(), Lobe()
-        self.profile_dock = window._dock("Scanline profile", self.profile, Qt.RightDockWidgetArea, "profile")
-        self.lobe_dock = window._dock("Phong lobe", self.lobe, Qt.RightDockWidgetArea, "lobe")
-        window.tabifyDockWidget(self.tradeoff_dock, self.profile_dock)
-        window.tabifyDockWidget(self.profile_dock, self.lobe_dock)
         self.profile_dock.visibilityChanged.connect(lambda visible: self._want_terms())
         self.lobe_dock.visibilityChanged.connect(lambda visible: self.draw_plots())
         self.dock.raise_()
