@@ -121,6 +121,7 @@ def _run(args, text, name, path):
     from PySide6.QtCore import QSettings, QTimer
     from rayscope.app.document import Document
     from rayscope.app.window import MainWindow
+    from rayscope.core.render.renderer import REFERENCE
     app = make_app()
     settings = None
     if args.screenshot:             # a fresh layout, so handouts look the same everywhere
@@ -131,7 +132,7 @@ def _run(args, text, name, path):
         window.resize(*DEFAULT_SIZE)          # whatever the screen, a handout has the same size
     if args.presentation:
         window.set_presentation(True)
-    if (args.method, args.precision) != ("robust", "float64"):
+    if (args.method, args.precision) != REFERENCE:
         window.methods.set(args.method, args.precision)
     if args.show:
         window.teaching.views.setCurrentText(args.show)

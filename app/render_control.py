@@ -7,6 +7,7 @@ from PySide6.QtCore import QObject, Signal
 from rayscope.core.errors import RayscopeError
 from rayscope.core.render.limits import check_image_fits
 from rayscope.core.render.pack import pack
+from rayscope.core.render.renderer import REFERENCE
 
 from rayscope.app.render_worker import RenderWorker
 
@@ -35,7 +36,7 @@ class RenderControl(QObject):
         self.is_ready = False
         self.want_terms = False
         self.want_difference = False
-        self.method = ("robust", "float64")
+        self.method = REFERENCE
         self.done = False
         self.requested_at = None       # perf_counter of the latest request (for the benchmark)
         self.last_info = None

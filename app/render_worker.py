@@ -41,7 +41,7 @@ class RenderWorker(QThread):
         self.schedule = Schedule()
         self.preview_schedule = Schedule(preview=True)
         self.interrupted = False             # the last render was cancelled by a newer request
-        self.method = REFERENCE              # (intersection, precision), set from the GUI thread
+        self.method = R.REFERENCE            # (intersection, precision), set from the GUI thread
         self._reference = None               # (packed, image): float64 robust's image of that scene
 
     # -- GUI thread -----------------------------------------------------------------
@@ -113,7 +113,7 @@ class RenderWorker(QThread):
         return self._pending is not None or self._stop
 
     def _render(self, generation, packed, want_terms, want_difference=False, preview=False):
-        method = REFERENCE if preview else self.method        # the same for every pass of a render
+        method = R.REFERENCE if preview else self.method      # the same for every pass of a render
 
         def kernel_band(packed, out, j0, j1, step, aa, rays_per_row):
             return R.render_part(packed, out, j0, j1, step, aa, *method, rays_per_row=rays_per_row)
@@ -139,7 +139,7 @@ class RenderWorker(QThread):
     def _reference_image(self, packed, method, image):
         """float64 robust's full image of this scene: the one just rendered when that is the
         method, else rendered once and kept while the user switches methods."""
-        if method == REFERENCE:
+        if method == R.REFERENCE:
             return image
         if self._reference is None or not _same(self._reference[0], packed):
             reference = np.zeros_like(image)
@@ -156,7 +156,6 @@ class RenderWorker(QThread):
         self.termsDone.emit(generation, terms)
 
 
-REFERENCE = ("robust", "float64")
 RENDER_NICE = 5
 
 

@@ -5,9 +5,10 @@ inspector with it, and Show > difference maps how far it is from float64 robust.
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QAction, QActionGroup
 
+from rayscope.core.render.renderer import REFERENCE
+
 CHOICES = ([("robust", "Robust intersection", "Robust"), ("naive", "Textbook quadratic (slide 22)", "Textbook")],
            [("float64", "float64 geometry", "float64"), ("float32", "float32 geometry", "float32")])
-REFERENCE = ("robust", "float64")
 
 
 def label(method, precision):

@@ -14,6 +14,7 @@ from rayscope.core.render.pack import pack
 
 METHODS = {"robust": layout.ROBUST, "naive": layout.NAIVE}
 PRECISIONS = {"float64": layout.FLOAT64, "float32": layout.FLOAT32}
+REFERENCE = ("robust", "float64")      # the default method, and the one every other is measured against
 
 
 @dataclass
