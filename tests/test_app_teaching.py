@@ -392,7 +392,7 @@ def test_the_side_view_marks_both_roots_or_how_far_a_miss_passes(window):
 
 
 def test_the_scanline_profile_and_the_phong_lobe_plot_the_clicked_pixel(qtbot, window):
-    from rayscope.app.widgets.plots import LUMA, lobe, profile
+    from rayscope.core.explain.constructions import LUMA, lobe, profile
     window.inspect_pixel(20, 20)
     assert window.teaching.profile.curves is None               # not on screen: nothing drawn
     window.teaching.profile_dock.raise_()
@@ -434,7 +434,7 @@ def to_pixel_ok(scene, Q):
 
 
 def test_the_derivation_of_r_is_drawn_from_the_trees_numbers(window):
-    from rayscope.app.widgets.derivation import construction
+    from rayscope.core.explain.constructions import construction
     tree = inspect_pixel(window.document.scene, 22, 15)
     c = construction(tree)
     light = tree["ray"]["lights"][0]
@@ -478,7 +478,8 @@ def test_the_inspector_is_a_tree_of_rays_and_terms_that_wraps(qtbot, window):
 
 
 def test_the_algorithm_steps_through_the_clicked_pixels_computation(qtbot, window):
-    from rayscope.app.widgets.algorithm import CODE, StepOverlay, steps
+    from rayscope.app.widgets.algorithm import StepOverlay
+    from rayscope.core.explain.constructions import CODE, steps
     from rayscope.core.explain.projection import canvas_point
     scene = window.document.scene
     tree = inspect_pixel(scene, 20, 20)

@@ -7,53 +7,8 @@ from PySide6.QtGui import QColor, QFont, QKeySequence, QPen, QShortcut
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QListWidget, QPushButton, QVBoxLayout, QWidget
 
 from rayscope.app.widgets.overlay import COLORS, arrows
-from rayscope.core.explain.projection import canvas_point, to_pixel
-from rayscope.core.explain.ray_tree import num, vec
-
-CODE = ["For each pixel P in the canvas:",
-        "    shoot a ray V from the eye E to P",
-        "    find intersection point Q with the closest object",
-        "    find surface normal N at intersection point Q",
-        "    for each light source S visible from Q:",
-        "        find the directions L (Q to S), R (reflected L), V (Q to eye)",
-        "        compute intensity for S: IS = Diffuse + Specular",
-        "    Itotal = Ambient + Sum IS (+ kt·T + kr·M: the secondary rays)",
-        "    set pixel P to Itotal"]
-
-
-def steps(scene, tree):
-    """[(line of CODE, what the step says, arrow names to draw)] for the clicked pixel."""
-    i, j = tree["pixel"]
-    ray = tree["ray"]
-    P = canvas_point(scene.camera, i, j)
-    out = [(0, f"P({i}, {j}) = {vec(P)}: the centre of the pixel on the canvas", set()),
-           (1, f"from E = {vec(ray['origin'])} along d = normalize(P - E) = {vec(ray['direction'])}", {"ray"})]
-    hit = ray["hit"]
-    if hit is None:
-        out.append((2, "it meets no sphere: the background's color", set()))
-    else:
-        t0, t1 = hit["roots"]
-        out.append((2, f"sphere {hit['sphere']}: roots t0 = {num(t0)}, t1 = {num(t1)}, takes {hit['root_taken']}; "
-                       f"Q = E + t·d = {vec(hit['Q'])}", {"Q"}))
-        out.append((3, f"N = (Q - C) / r = {vec(hit['N'])}", {"N"}))
-        for light in ray["lights"]:
-            k = light["light"]
-            if light["L"] is None:
-                out.append((4, f"light {k} sits on Q: no direction", set()))
-                continue
-            seen = "is visible from Q" if light["reaches"] else f"is not counted: {light['status']}" + \
-                (f" (sphere {light['blocked_by']})" if light["blocked_by"] is not None else "")
-            out.append((4, f"light {k} {seen}", {f"shadow{k}"}))
-            out.append((5, f"L = {vec(light['L'])}, R = 2N(N·L) - L = {vec(light['R'])}, V = -d = {vec(hit['V'])}",
-                        {f"L{k}", f"R{k}", "V"}))
-            out.append((6, f"I{k} = diffuse {vec(light['diffuse'])} + specular {vec(light['specular'])}",
-                        {f"L{k}", f"R{k}", "V", "N"}))
-        secondary = ", ".join(f"{c['kind']} ray (weight {num(c['weight'])})" for c in ray["children"]) or "none"
-        out.append((7, f"Itotal = ambient {vec(ray['ambient'])} + Σ IS + secondary rays [{secondary}] "
-                       f"= {vec(ray['total'])}", {"children"}))
-    out.append((8, f"clamped {vec(tree['clamped'])} = 8-bit {tuple(tree['rgb8'])}", set()))
-    return out
-
+from rayscope.core.explain.constructions import CODE, steps
+from rayscope.core.explain.projection import to_pixel
 
 class StepOverlay:
     """Over the image: only what the current step names (the pixel box always)."""

@@ -12,39 +12,7 @@ from PySide6.QtGui import QColor, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import QWidget
 
 from rayscope.app.widgets.overlay import COLORS
-
-
-def _dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def construction(tree):
-    """The drawing in plane coordinates (x across N, y along N), from the first hit and the first
-    light with a direction, or None: {'N', 'L', "N'", 'S', 'R', 'V', 'theta', 'alpha', 'n', ...}."""
-    hit = tree["ray"]["hit"]
-    lights = [lt for lt in tree["ray"]["lights"] if lt["L"] is not None] if hit else []
-    if not lights:
-        return None
-    light = lights[0]
-    N, L, V, R = hit["N"], light["L"], hit["V"], light["R"]
-    NdotL = light["NdotL"]
-    across = [L[k] - NdotL * N[k] for k in range(3)]          # L's part perpendicular to N
-    size = math.sqrt(_dot(across, across))
-    if size < 1e-12:                                          # L along N: any direction across will do
-        across = [1.0, 0.0, 0.0] if abs(N[0]) < 0.9 else [0.0, 1.0, 0.0]
-        across = [across[k] - _dot(across, N) * N[k] for k in range(3)]
-        size = math.sqrt(_dot(across, across))
-    e = [c / size for c in across]
-
-    def flat(v):
-        return (_dot(v, e), _dot(v, N))
-    n = hit["finish"]["n"]
-    RdotV = light["RdotV"]
-    return {"light": light["light"], "N": (0.0, 1.0), "L": flat(L), "N'": (0.0, NdotL),
-            "S": (-flat(L)[0], 0.0), "R": flat(R), "V": flat(V), "NdotL": NdotL, "RdotV": RdotV,
-            "theta": math.degrees(math.acos(max(-1.0, min(1.0, NdotL)))),
-            "alpha": math.degrees(math.acos(max(-1.0, min(1.0, RdotV)))), "n": n,
-            "phong": max(RdotV, 0.0) ** n, "R3": R, "N3": N, "L3": L}
+from rayscope.core.explain.constructions import construction
 
 
 class Derivation(QWidget):

@@ -15,22 +15,10 @@ from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
 from matplotlib.figure import Figure
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from rayscope.core.explain.term_views import TERMS
+from rayscope.core.explain.constructions import STACKED, lobe, profile
 
-LUMA = np.array([0.2126, 0.7152, 0.0722])          # Rec. 709: one curve per term instead of three
-STACKED = ["ambient", "diffuse", "specular", "transmitted", "mirror", "background"]
 COLORS = {"ambient": "tab:gray", "diffuse": "tab:green", "specular": "gold", "transmitted": "tab:cyan",
           "mirror": "tab:orange", "background": "tab:blue"}
-
-
-def profile(terms, j):
-    """{term: luminance along row j} of the unclamped terms."""
-    return {name: terms[j, :, TERMS.index(name), :].astype(np.float64) @ LUMA for name in STACKED}
-
-
-def lobe(n, alphas):
-    """max(cos α, 0)^n for α in degrees."""
-    return np.maximum(np.cos(np.radians(alphas)), 0.0) ** n
 
 
 class _Plot(QWidget):
