@@ -16,8 +16,7 @@ from PySide6.QtCore import QThread, Signal
 
 from rayscope.core.render import numpy_renderer, prepare
 from rayscope.core.render import renderer as R
-from rayscope.core.render.kernels.layout import A_LIGHTS
-from rayscope.core.render.kernels.render import render_terms
+from rayscope.core.explain.term_views import packed_terms
 from rayscope.core.render.passes import Schedule, progressive
 
 KERNELS = (prepare.RENDER, prepare.TERMS, prepare.INSPECT)
@@ -148,12 +147,7 @@ class RenderWorker(QThread):
         return self._reference[1]
 
     def _terms(self, generation, packed, method):
-        m, p = R.options(*method)
-        d = packed.density
-        terms = np.zeros((d, d, A_LIGHTS + packed.lights.shape[0], 3), np.float32)
-        with R.KERNEL_LOCK:
-            render_terms(*packed, m, p, 0, d, terms)
-        self.termsDone.emit(generation, terms)
+        self.termsDone.emit(generation, packed_terms(packed, *method))
 
 
 RENDER_NICE = 5

@@ -21,6 +21,11 @@ COLORS = {"ambient": "tab:gray", "diffuse": "tab:green", "specular": "gold", "tr
           "mirror": "tab:orange", "background": "tab:blue"}
 
 
+def on_screen(widget):
+    """Shown and not behind another tab (a tabbed dock's widget that is not selected says isVisible)."""
+    return widget.isVisible() and not widget.visibleRegion().isEmpty()
+
+
 class _Plot(QWidget):
     def __init__(self, hint, parent=None):
         super().__init__(parent)
@@ -33,7 +38,7 @@ class _Plot(QWidget):
         layout.addWidget(self.canvas, 1)
 
     def shown(self):
-        return self.isVisible() and not self.visibleRegion().isEmpty()
+        return on_screen(self)
 
     def scale(self):
         """Type sizes follow the window's (presentation mode is larger)."""

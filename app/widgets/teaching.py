@@ -13,7 +13,7 @@ from rayscope.app.widgets.derivation import Derivation
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.methods import label
 from rayscope.app.widgets.overlay import Overlay
-from rayscope.app.widgets.plots import Lobe, Profile
+from rayscope.app.widgets.plots import Lobe, Profile, on_screen
 from rayscope.app.widgets.presentation import Presentation
 from rayscope.core.explain.projection import pixel_now, pixel_of_canvas
 from rayscope.app.widgets.side_view import SideView
@@ -149,7 +149,7 @@ class Teaching(QObject):
 
     def _a_pixel_view_on_screen(self):
         """One of the clicked pixel's views (side view, algorithm, derivation, plots) is on screen."""
-        return any(map(_on_screen, (self.inspector, self.side, self.algorithm, self.derivation, self.profile, self.lobe)))
+        return any(map(on_screen, (self.inspector, self.side, self.algorithm, self.derivation, self.profile, self.lobe)))
 
     def _algorithm_shown(self):
         if self.tree is not None:
@@ -157,7 +157,7 @@ class Teaching(QObject):
 
     def stepping(self):
         """The algorithm's tab is on screen (a tab behind another still says isVisible)."""
-        return _on_screen(self.algorithm)
+        return on_screen(self.algorithm)
 
     def _show_overlay(self):
         """The vectors of the clicked pixel; while the algorithm is on screen, only its step's (in
@@ -274,8 +274,3 @@ class Teaching(QObject):
         factor = normalizing_factor(self.terms, name) if self.normalize.isChecked() and scalable(name) else 1.0
         self.w.view.legend = legend(name, level, factor)
         self.w.view.set_array(view(self.terms, name, level, factor))
-
-
-def _on_screen(widget):
-    """Shown and not behind another tab (a tabbed dock's widget that is not selected says isVisible)."""
-    return widget.isVisible() and not widget.visibleRegion().isEmpty()

@@ -16,6 +16,7 @@ from matplotlib.ticker import NullFormatter
 from PySide6.QtCore import QThread, QTimer, Signal
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
+from rayscope.app.widgets.plots import on_screen
 from rayscope.core.lab.bench import scene_sweep
 from rayscope.core.lab.bench_report import ERROR_FLOOR
 
@@ -79,7 +80,7 @@ class Tradeoff(QWidget):
 
     def shown(self):
         """On screen: a dock in a tab that is not selected still says isVisible()."""
-        return self.isVisible() and not self.visibleRegion().isEmpty()
+        return on_screen(self)
 
     def visibility_changed(self, visible):
         """The dock's tab was selected (or the dock shown): measure if the chart is stale."""

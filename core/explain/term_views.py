@@ -27,11 +27,15 @@ def view_names(n_lights):
 
 def terms_of(scene, method="robust", precision="float64"):
     """Every term of every pixel of `scene` (float32, density x density x k x 3), one sample each."""
-    from rayscope.core.render.kernels.render import render_terms
     from rayscope.core.render.pack import pack
+    return packed_terms(pack(scene), method, precision)
+
+
+def packed_terms(packed, method="robust", precision="float64"):
+    """terms_of for a scene already packed (the render thread's)."""
+    from rayscope.core.render.kernels.render import render_terms
     from rayscope.core.render.renderer import KERNEL_LOCK, options
     m, p = options(method, precision)
-    packed = pack(scene)
     d = packed.density
     terms = np.zeros((d, d, LIGHTS + packed.lights.shape[0], 3), np.float32)
     with KERNEL_LOCK:
