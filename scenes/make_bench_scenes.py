@@ -60,6 +60,24 @@ def cover(n_small=496):
                  spheres=(ground, *big, *small), background=(0.5, 0.7, 1.0))
 
 
+def cover_wide():
+    """Another cover, its own seed: 500 spheres, two lights, and a wide view from low down that
+    takes in the horizon and the sky (the ground sphere's far side and the misses above it)."""
+    rng = random.Random(2026)
+    spheres = []
+    while len(spheres) < 499:
+        x, z = rng.uniform(-30.0, 30.0), rng.uniform(-45.0, 22.0)
+        r = rng.choice((0.4, 0.5, 0.6)) if rng.random() < 0.97 else 2.5
+        if any(math.dist((x, z), (s.center[0], s.center[2])) < r + s.radius + 0.15 for s in spheres):
+            continue
+        O, f = material(rng)
+        spheres.append(Sphere((round(x, 4), on_ground(x, z, r), round(z, 4)), r, O, f))
+    ground = Sphere(GROUND_C, GROUND_R, (0.45, 0.5, 0.4), Finish(ka=0.1, kd=0.8, ks=0.1, n=10.0))
+    return Scene(camera=Camera((0.0, 3.0, 36.0), 40.0, 1000), Ia=(0.25, 0.25, 0.25),
+                 lights=(Light((-60.0, 120.0, 80.0), (0.8, 0.8, 0.8)), Light((70.0, 40.0, 30.0), (0.5, 0.45, 0.4))),
+                 spheres=(ground, *spheres), background=(0.5, 0.7, 1.0))
+
+
 def random_spheres(n, seed, density, mirrors):
     """n spheres in the view volume, 1 light: diffuse and Phong, a share of them mirrors."""
     rng = random.Random(seed)
@@ -79,6 +97,8 @@ def random_spheres(n, seed, density, mirrors):
 SCENES = {
     "cover_500.pov": ("500 spheres on a ground sphere of radius 1e3, after Ray Tracing in One Weekend's cover",
                       cover),
+    "cover_wide.pov": ("500 spheres on a ground sphere, two lights, a wide view with horizon and sky",
+                       cover_wide),
     "bench_20.pov": ("20 spheres, 1 light, shadows (diffuse and Phong only)",
                      lambda: random_spheres(20, 20, 1000, 0.0)),
     "bench_100.pov": ("100 spheres, 1 light, shadows, one in five a mirror",

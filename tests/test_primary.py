@@ -7,11 +7,13 @@ import numpy as np
 import pytest
 from numba import njit
 
-from rayscope.core.render.kernels.hit import interaction, nearest_hit
-from rayscope.core.render.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR, PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
+from rayscope.core.render.kernels.hit import interaction, nearest_hit, occluder, offset_origin
+from rayscope.core.render.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR, PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
+from rayscope.core.render.bvh import build
 from rayscope.core.render.kernels.primary import row_pass
+from rayscope.core.render.kernels.shadow import PACKET, SHADOW_W
 from rayscope.core.render.kernels.trace import trace_sample
-from rayscope.core.render.kernels.vec import dot, normalize
+from rayscope.core.render.kernels.vec import dot, normalize, sub
 
 NO_BVH = np.zeros((0, 12))
 
@@ -42,27 +44,31 @@ def lights_array(points):
 
 
 @njit
-def both_paths(E, xs, y, spheres, lights, max_level, bailout, colors):
-    """Each sample of the row traced from the row pass (colors[0]) and by the one-ray path (colors[1])."""
+def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors):
+    """Each sample of the row traced from the row pass (colors[0]) and by the one-ray path (colors[1]),
+    both through `nodes` (a BVH, or none)."""
     n = xs.shape[0]
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
     hits, lits = np.empty((2, HIT_W, n)), np.empty((2, lights.shape[0], LIGHT0_W, n))
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
-    row_pass(E, xs, y, spheres, lights, max_level, bailout, True, org, dirs, hits, lits, child, best_k, best_t)
+    shadow_rays, blocked = np.empty(((n + PACKET - 1) // PACKET, SHADOW_W, PACKET)), np.empty(PACKET, np.int64)
+    # generation 1 in the row pass only without a tree, as render_row() does
+    row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, nodes.shape[0] == 0, org, dirs, hits, lits,
+             child, best_k, best_t, shadow_rays, blocked)
     stack, rec, rec_lights, aux = np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)), np.empty((1, LREC_W)), np.empty((1, 3))
     Ia, bg = np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3])
     for m in range(n):
         for path in range(2):
             m0, j1 = (m, child[m]) if path == 0 else (-1, -1)
             d = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m])
-            r, g, b, rays, _, _ = trace_sample(E, d, spheres, NO_BVH, lights, Ia, bg, max_level, bailout, 0, 0,
+            r, g, b, rays, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, 0, 0,
                                                stack, rec, rec_lights, False, aux, False, hits, lits, m0, j1)
             colors[path, m, 0], colors[path, m, 1], colors[path, m, 2], colors[path, m, 3] = r, g, b, rays
     return child
 
 
 
-def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0),), max_level=5):
+def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0),), max_level=5, nodes=NO_BVH):
     E = np.asarray(E, dtype=float)
     lights = lights_array(light_points)
     xs = row_xs(s, density, aa)
@@ -70,8 +76,9 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
     hits, lits = np.empty((2, HIT_W, n)), np.empty((2, len(lights), LIGHT0_W, n))
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
-    row_pass(E, xs, y, spheres, lights, max_level, 1 / 255, False, org, dirs, hits, lits, child, best_k, best_t)
-    hit_count = 0
+    row_pass(E, xs, y, spheres, nodes, lights, max_level, 1 / 255, False, org, dirs, hits, lits, child, best_k, best_t,
+             np.empty(((n + PACKET - 1) // PACKET, SHADOW_W, PACKET)), np.empty(PACKET, np.int64))
+    hit_count, shadows = 0, [0, 0]           # shadow rays unblocked, blocked
     for m in range(n):
         o = (E[0], E[1], E[2])
         d, _ = normalize((xs[m] - E[0], y - E[1], -E[2]))
@@ -82,6 +89,7 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
             continue
         hit_count += 1
         Q, N0, Nn, inside = interaction(spheres, k, o, d, t)
+        C, r = tuple(spheres[k, CX:CZ + 1]), spheres[k, RADIUS]
         assert hits[0, H_INSIDE, m] == inside
         for row, v in ((H_Q, Q), (H_N0, N0), (H_N, Nn)):
             assert tuple(hits[0, row:row + 3, m]) == v
@@ -89,14 +97,23 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
             L, dist = normalize((P[0] - Q[0], P[1] - Q[1], P[2] - Q[2]))
             assert tuple(lits[0, i, G_L:G_L + 3, m]) == L
             assert (lits[0, i, G_DIST, m], lits[0, i, G_NDOTL, m]) == (dist, dot(Nn, L))
+            # the shadow pass (with a BVH): blocked exactly where occluder() finds a blocker
+            if len(nodes) and dist > 0 and dot(Nn, L) > 0 and not (inside and dot(sub(P, C), sub(P, C)) > r * r):
+                origin = offset_origin(Q, Nn, r, 1.0, FLOAT64)
+                Ls, dist_s = normalize(sub(P, origin))
+                if dot(Nn, Ls) > 0:
+                    blocker = occluder(spheres, nodes, origin, Ls, dist_s, ROBUST, FLOAT64)
+                    assert (lits[0, i, G_BLOCKER, m] >= 0) == (blocker >= 0), f"sample {m}, light {i}"
+                    shadows[blocker >= 0] += 1
     colors = np.empty((2, n, 4))
-    child = both_paths(E, xs, y, spheres, lights, max_level, 1 / 255, colors)
+    child = both_paths(E, xs, y, spheres, nodes, lights, max_level, 1 / 255, colors)
     np.testing.assert_array_equal(colors[0], colors[1])       # bit for bit, and the same rays cast
-    return hit_count, int((child >= 0).sum())
+    return hit_count, int((child >= 0).sum()), shadows
 
 
 @pytest.mark.parametrize("seed", range(8))
-def test_random_rows_match_the_one_ray_path(seed):
+@pytest.mark.parametrize("tree", [False, True])
+def test_random_rows_match_the_one_ray_path(seed, tree):
     rng = np.random.default_rng(seed)
     E = (rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(20, 120))
     rows = [((rng.uniform(-40, 40), rng.uniform(-40, 40), rng.uniform(-80, 10)), rng.uniform(0.5, 15))
@@ -112,8 +129,11 @@ def test_random_rows_match_the_one_ray_path(seed):
     spheres = spheres_array(rows, rng)
     lights = [tuple(rng.uniform(-150, 150, 3)) for _ in range(2)] + [rows[0][0], (1e150, 0.0, 0.0)]
     # (one at a centre; one so far that normalize() takes its guarded form)
-    counts = [check_row(E, 60.0, 40, 2, y, spheres, lights) for y in np.linspace(-29, 29, 15)]
-    assert sum(h for h, _ in counts) > 0 and sum(c for _, c in counts) > 0
+    nodes = build(spheres[:, CX:CZ + 1], spheres[:, RADIUS]) if tree else NO_BVH
+    counts = [check_row(E, 60.0, 40, 2, y, spheres, lights, nodes=nodes) for y in np.linspace(-29, 29, 15)]
+    assert sum(h for h, _, _ in counts) > 0 and (tree or sum(c for _, c, _ in counts) > 0)
+    if tree:                                                      # rays blocked and rays not
+        assert min(sum(s[b] for _, _, s in counts) for b in (0, 1)) > 0
 
 
 @pytest.mark.parametrize("side", [1 - 1e-9, 1.0, 1 + 1e-9])
@@ -125,7 +145,7 @@ def test_sphere_touching_the_rows_plane(side):
     d, _ = normalize((row_xs(s, density, 1)[120] - E[0], y - E[1], -E[2]))
     r = 4.0
     C = E + 90.0 * np.array(d) + normal * r * side
-    hits, _ = check_row(E, s, density, 1, y, spheres_array([(tuple(C), r)]))
+    hits, _, _ = check_row(E, s, density, 1, y, spheres_array([(tuple(C), r)]))
     assert (hits > 0) == (side < 1)
 
 

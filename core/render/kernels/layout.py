@@ -62,5 +62,6 @@ A_LIGHTS = 9        # row A_LIGHTS + i: light i's diffuse + specular over the wh
 # hit0[:, m] : the primary hit of sample m of a row, found by the row pass (primary.py)
 H_K, H_T, H_Q, H_N0, H_N, H_INSIDE, HIT_W = columns(1, 1, 3, 3, 3, 1)
 
-# light0[i, :, m] : light i at that hit
-G_L, G_DIST, G_NDOTL, LIGHT0_W = columns(3, 1, 1)
+# light0[i, :, m] : light i at that hit: L, |P - Q|, N·L, and a sphere that blocks it or -1 (shadow.py)
+G_L, G_DIST, G_NDOTL, G_BLOCKER, LIGHT0_W = columns(3, 1, 1, 1)
+NOT_SEARCHED = -2   # G_BLOCKER where no shadow pass ran: trace_sample() asks occluder()

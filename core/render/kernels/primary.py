@@ -24,8 +24,9 @@ import numpy as np
 from numba import njit
 
 from .hit import interaction, offset_origin
-from .layout import (CX, CY, CZ, ETA, FLOAT64, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q,
-                     H_T, KR, KT, PX, PY, PZ, RADIUS, TRACED)
+from .layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q,
+                     H_T, KR, KT, NOT_SEARCHED, PX, PY, PZ, RADIUS, TRACED)
+from .shadow import row_shadows
 from .trace import child_verdict, refract
 from .vec import dot, normalize, scale, sub
 
@@ -35,15 +36,19 @@ PLANE_PAD = 1e-6
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs, hits, lits, child, best_k, best_t):
+def row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits, child,
+             best_k, best_t, shadow_rays, blocked):
     """Generation 0 (the primary rays through canvas x = xs[m], height y) into org[0], dirs[0],
-    hits[0], lits[0]; with `children`, generation 1 (each primary hit's next ray, see
-    row_children) into org[1], ..., lits[1] at column child[m] (-1: none)."""
+    hits[0], lits[0], with its shadow rays' verdicts where there is a BVH (shadow.py); with `children`, generation 1
+    (each primary hit's next ray, see row_children) into org[1], ..., lits[1] at column child[m]
+    (-1: none). shadow_rays and blocked are the shadow pass's scratch (row_shadows)."""
     n = xs.shape[0]
     row_directions(E, xs, y, org[0], dirs[0])
     row_hits(E, xs, y, spheres, dirs[0], best_k, best_t)
     row_interactions(spheres, org[0], dirs[0], n, best_k, best_t, hits[0])
     row_lights(lights, hits[0], n, lits[0])
+    if nodes.shape[0] > 0:
+        row_shadows(spheres, nodes, lights, hits[0], n, lits[0], shadow_rays, blocked)
     if not children:
         for m in range(n):
             child[m] = -1
@@ -214,7 +219,7 @@ def row_lights(lights, hit, count, lit):
             inv = 1.0 / la
             lx, ly, lz = ax * inv, ay * inv, az * inv
             lit[i, G_L, j], lit[i, G_L + 1, j], lit[i, G_L + 2, j] = lx, ly, lz
-            lit[i, G_DIST, j] = la
+            lit[i, G_DIST, j], lit[i, G_BLOCKER, j] = la, NOT_SEARCHED
             lit[i, G_NDOTL, j] = hit[H_N, j] * lx + hit[H_N + 1, j] * ly + hit[H_N + 2, j] * lz
         for j in range(count):
             if hit[H_K, j] >= 0:

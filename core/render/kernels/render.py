@@ -8,6 +8,7 @@ from numba import njit, prange
 from .borrow import borrowed, keep_alive
 from .layout import A_LIGHTS, FLOAT64, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
 from .primary import row_pass
+from .shadow import PACKET, SHADOW_W
 from .trace import trace_sample
 from .vec import normalize
 
@@ -69,9 +70,12 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     xs_, best_k_, best_t_, child_ = np.empty(w), np.empty(w, np.int64), np.empty(w), np.empty(w, np.int64)
     org_, dirs_ = np.empty((2, 3, w)), np.empty((2, 3, w))
     hits_, lits_ = np.empty((2, HIT_W, w)), np.empty((2, lights.shape[0], LIGHT0_W, w))
+    shadow_rays_, blocked_ = np.empty(((w + PACKET - 1) // PACKET, SHADOW_W, PACKET)), np.empty(PACKET, np.int64)
     xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
     org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
-    # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk)
+    shadow_rays, blocked = borrowed(shadow_rays_), borrowed(blocked_)
+    # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk, one
+    # ray at a time: gathering them through the tree in the row pass measured no faster)
     children = rowwise and nodes.shape[0] == 0
     acc_ = np.zeros((count, 3))
     acc = borrowed(acc_)
@@ -85,8 +89,8 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                 c, p = (start + i) // aa, (start + i) % aa
                 xs[i] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
             if rowwise:
-                row_pass(E, xs, y, spheres, lights, max_level, bailout, children, org, dirs, hits, lits,
-                         child, best_k, best_t)
+                row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits,
+                         child, best_k, best_t, shadow_rays, blocked)
             for i in range(min(w, n - start)):
                 if rowwise:
                     d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
@@ -107,7 +111,8 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
         for y in range(j, min(j + step, density)):
             for x in range(i, min(i + step, density)):
                 out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
-    keep_alive((stack_, rec_, rec_lights_, aux_, xs_, best_k_, best_t_, child_, org_, dirs_, hits_, lits_, acc_))
+    keep_alive((stack_, rec_, rec_lights_, aux_, xs_, best_k_, best_t_, child_, org_, dirs_, hits_, lits_,
+                shadow_rays_, blocked_, acc_))
     return rays
 
 

@@ -15,11 +15,11 @@ from numba import njit
 from .hit import interaction, nearest_hit, occluder, offset_origin
 from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL, A_SHADE,
                      SHADE_AWAY, SHADE_BLOCKED,
-                     A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, G_DIST, G_L,
+                     A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, G_BLOCKER, G_DIST, G_L,
                      G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, IR,
                      KA, KD, KR, KS, KT, L_BLOCKER, L_DIFFUSE, L_DIST, L_L, L_LIGHT, L_NDOTL,
                      L_ORIGIN, L_R, L_RAY, L_RDOTV, L_SPECULAR, L_STATUS, LIGHT_AT_Q,
-                     MAX_TRACE_LEVEL, MIRROR, N, NOT_NEEDED, NOT_NEEDED_LIGHT, OR, PRIMARY,
+                     MAX_TRACE_LEVEL, MIRROR, N, NOT_NEEDED, NOT_NEEDED_LIGHT, NOT_SEARCHED, OR, PRIMARY,
                      PX, R_AMBIENT, R_COS_I, R_D, R_DEPTH, R_ETA, R_INSIDE, R_K, R_KIND,
                      R_LOCAL, R_M_STOP, R_MU, R_N, R_N0, R_O, R_PARENT, R_Q, R_SPHERE, R_T,
                      R_T_STOP, R_W, RADIUS, REACHES, REFRACTED, S_BRANCH, S_D, S_DEPTH, S_KIND,
@@ -212,6 +212,9 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                     elif spheres.shape[0] > 1:
                         # (alone, Q's own sphere could block nothing: convex, it meets neither a ray
                         # leaving it outward nor a chord to a light inside it)
+                        blocker = int(lits[g, i, G_BLOCKER, pre]) if pre >= 0 else NOT_SEARCHED
+                    if blocker == NOT_SEARCHED:                  # not found by the row's shadow pass (shadow.py)
+                        blocker = -1
                         Ls, dist_s = normalize(sub(P, origin))
                         if dot(Nn, Ls) > 0:                  # else the light lies within the offset of Q
                             blocker = occluder(spheres, nodes, origin, Ls, dist_s, method, precision)

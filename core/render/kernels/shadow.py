@@ -1,0 +1,197 @@
+"""A row's shadow rays, found in packets: for every hit of a generation that the row pass has
+found (primary.py), and every light, whether a sphere blocks the shadow ray, as occluder()
+would find it one ray at a time.
+
+A packet is PACKET shadow rays to the same light from neighbouring samples, nearly parallel and
+starting close together. They walk the BVH together: a node is entered when its box is met by
+any of them, and a leaf's spheres are tested against all of the packet's rays at once, in
+branch-free loops that LLVM turns into SIMD code (the box test and the roots of many rays in
+flight instead of one after another). A ray of the packet that a box does not meet is tested
+against that box's spheres anyway: its answer cannot change, since the box holds all of their
+hits, and skipping it would cost a branch per ray.
+
+Only for scenes with a BVH: without one, a packet would meet every sphere in full, where the
+one-ray loop drops most of them after a dot product (a sphere behind the ray); bench_20's
+shadow rays took 120 ns each in packets against 65 ns one by one (docs/performance.md).
+
+The answer is exact: a ray is blocked when some sphere has a root 0 < t < dist, computed with
+roots_robust()'s arithmetic, operation for operation, and every sphere that could block a ray is
+tested against it. Which blocker is named can differ from occluder()'s (the inspector, which
+shows the blocker, runs the one-ray path); whether there is one cannot.
+"""
+import math
+
+from numba import njit
+
+from .bvh import BX0, BX1, COUNT, HUGE, ITEMS, SKIP
+from .hit import OFFSET_ULPS, U64
+from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, KD, KS, PX,
+                     PY, PZ, RADIUS)
+from .vec import dot, normalize, sub
+
+PACKET = 16
+# rays[p, :, m]: the shadow ray of one light from hit p·PACKET + m: origin (3), direction (3), its
+# inverse (3, as bvh.inverse() gives it), dist (-1: not cast). A packet's rows are C-contiguous, so
+# that a loop over its rays loads them as vectors (a strided view made LLVM gather them one by one).
+SO, SD, SINV, SDIST, SHADOW_W = 0, 3, 6, 9, 10
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_shadows(spheres, nodes, lights, hit, count, lit, rays, blocked):
+    """lit[i, G_BLOCKER, j], j < count: a sphere that blocks light i's shadow ray from hit j, or
+    -1 (also where trace_sample() casts no shadow ray through occluder(): see casts()).
+    rays (count / PACKET rounded up, SHADOW_W, PACKET) and blocked (PACKET) are scratch."""
+    for i in range(lights.shape[0]):
+        every_shadow_ray(spheres, lights, i, hit, lit, count, rays)
+        for p in range((count + PACKET - 1) // PACKET):
+            size = min(PACKET, count - p * PACKET)
+            packet_walk(spheres, nodes, rays[p], size, blocked)
+            for m in range(size):
+                lit[i, G_BLOCKER, p * PACKET + m] = blocked[m]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def casts(spheres, k, P, hit, lit, i, j, Ls):
+    """Whether trace_sample() asks occluder() about light i at hit j (its ray's direction Ls): a hit,
+    a light that matters, not hidden by Q's own sphere, not at Q, not behind the surface, another
+    sphere in the scene, and the offset origin still in front of the surface. No branches."""
+    kk = max(k, 0)
+    r = spheres[kk, RADIUS]
+    fx, fy, fz = P[0] - spheres[kk, CX], P[1] - spheres[kk, CY], P[2] - spheres[kk, CZ]
+    # & and | rather than `and` and `or`, which branch
+    hidden = (hit[H_INSIDE, j] > 0) & (fx * fx + fy * fy + fz * fz > r * r)
+    matters = (spheres[kk, KD] != 0) | (spheres[kk, KS] != 0)
+    front = hit[H_N, j] * Ls[0] + hit[H_N + 1, j] * Ls[1] + hit[H_N + 2, j] * Ls[2] > 0
+    return ((k >= 0) & (spheres.shape[0] > 1) & matters & (not hidden) & (lit[i, G_DIST, j] != 0)
+            & (not lit[i, G_NDOTL, j] <= 0) & front)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
+    """Into rays[p, :, m], hit j = p·PACKET + m < count: the shadow ray from hit j to light i, as
+    trace_sample() computes it (offset_origin(), normalize()), with dist -1 where trace_sample()
+    casts none. No branches (SIMD code), but for the rare ray that needs normalize()'s guarded form."""
+    P = (lights[i, PX], lights[i, PY], lights[i, PZ])
+    guarded = 0
+    for p in range((count + PACKET - 1) // PACKET):
+        for m in range(min(PACKET, count - p * PACKET)):
+            j = p * PACKET + m
+            r = spheres[max(int(hit[H_K, j]), 0), RADIUS]
+            qx, qy, qz = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j]
+            nx, ny, nz = hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j]
+            delta = OFFSET_ULPS * U64 * (max(abs(qx), abs(qy), abs(qz)) + r)
+            ox, oy, oz = qx + nx * delta, qy + ny * delta, qz + nz * delta
+            ax, ay, az = P[0] - ox, P[1] - oy, P[2] - oz
+            a2 = ax * ax + ay * ay + az * az
+            la = math.sqrt(a2)
+            inv = 1.0 / la
+            Ls = (ax * inv, ay * inv, az * inv)
+            guarded += not 1e-290 < a2 < 1e290
+            put_ray(rays, p, m, (ox, oy, oz), Ls, la)
+    for p in range((count + PACKET - 1) // PACKET):
+        for m in range(min(PACKET, count - p * PACKET)):
+            j = p * PACKET + m
+            Ls = (rays[p, SD, m], rays[p, SD + 1, m], rays[p, SD + 2, m])
+            rays[p, SDIST, m] = rays[p, SDIST, m] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
+    if guarded == 0:
+        return
+    for j in range(count):
+        p, m = j // PACKET, j % PACKET
+        o = (rays[p, SO, m], rays[p, SO + 1, m], rays[p, SO + 2, m])
+        a = sub(P, o)
+        if not 1e-290 < dot(a, a) < 1e290:
+            Ls, dist = normalize(a)
+            put_ray(rays, p, m, o, Ls, dist if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def put_ray(rays, p, m, o, d, dist):
+    inv = (1.0 / d[0] if abs(d[0]) > 1e-300 else math.copysign(HUGE, d[0]),     # bvh.inverse()
+           1.0 / d[1] if abs(d[1]) > 1e-300 else math.copysign(HUGE, d[1]),
+           1.0 / d[2] if abs(d[2]) > 1e-300 else math.copysign(HUGE, d[2]))
+    for c in range(3):
+        rays[p, SO + c, m], rays[p, SD + c, m], rays[p, SINV + c, m] = o[c], d[c], inv[c]
+    rays[p, SDIST, m] = dist
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def discriminant(fx, fy, fz, r, dx, dy, dz):
+    """roots_robust()'s b, c and discriminant for f = o - C and unit d."""
+    b = fx * dx + fy * dy + fz * dz
+    c = (fx * fx + fy * fy + fz * fz) - r * r
+    lx, ly, lz = fx - b * dx, fy - b * dy, fz - b * dz
+    return b, c, r * r - (lx * lx + ly * ly + lz * lz)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def blocks(b, c, disc, dist):
+    """roots_robust() without branches: whether a root lies in (0, dist)."""
+    root = math.sqrt(disc)                            # nan on a miss; the lane is masked below
+    q = -(b + root) if b >= 0 else -(b - root)
+    t0 = c / q
+    return ((not (c > 0 and b > 0)) and disc >= 0 and q != 0 and t0 == t0
+            and ((0 < t0 < dist) or (0 < q < dist)))
+
+
+# Functions of their own, not inlined (as in primary.py): LLVM vectorizes their loops only so.
+@njit(cache=True, error_model="numpy", nogil=True)
+def test_sphere(spheres, k, packet, size, blocked):
+    """Sphere k against the packet's rays; returns how many it newly blocks. The square root and
+    the division are taken only when some unblocked ray's line meets the sphere ahead."""
+    cx, cy, cz, r = spheres[k, CX], spheres[k, CY], spheres[k, CZ], spheres[k, RADIUS]
+    ahead = 0
+    for m in range(size):
+        b, c, disc = discriminant(packet[SO, m] - cx, packet[SO + 1, m] - cy, packet[SO + 2, m] - cz, r,
+                                  packet[SD, m], packet[SD + 1, m], packet[SD + 2, m])
+        ahead += (not (c > 0 and b > 0)) and disc >= 0 and blocked[m] < 0
+    if ahead == 0:
+        return 0
+    newly = 0
+    for m in range(size):
+        b, c, disc = discriminant(packet[SO, m] - cx, packet[SO + 1, m] - cy, packet[SO + 2, m] - cz, r,
+                                  packet[SD, m], packet[SD + 1, m], packet[SD + 2, m])
+        hit = blocks(b, c, disc, packet[SDIST, m]) and blocked[m] < 0
+        blocked[m] = k if hit else blocked[m]
+        newly += hit
+    return newly
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def packet_walk(spheres, nodes, packet, size, blocked):
+    """blocked[m]: a sphere that blocks the packet's ray m, or -1. A node's spheres are tested when
+    its box meets the segment of some ray of the packet that nothing has blocked yet."""
+    left = 0
+    for m in range(size):
+        blocked[m] = -1
+        left += packet[SDIST, m] > 0                  # the rays cast (the others have dist -1)
+    i = 0 if left > 0 else nodes.shape[0]
+    while i < nodes.shape[0]:
+        if box_meets_packet(nodes, i, packet, size, blocked):
+            count = int(nodes[i, COUNT])
+            if count == 0:
+                i += 1
+                continue
+            for c in range(count):
+                left -= test_sphere(spheres, int(nodes[i, ITEMS + c]), packet, size, blocked)
+                if left == 0:
+                    return
+        i = int(nodes[i, SKIP])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def slab(lo, hi, o, inv, t_lo, t_hi):
+    t1, t2 = (lo - o) * inv, (hi - o) * inv
+    return max(t_lo, min(t1, t2)), min(t_hi, max(t1, t2))
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def box_meets_packet(nodes, i, packet, size, blocked):
+    """The slab test of node i's box against each unblocked ray's segment 0 <= t <= dist."""
+    met = 0
+    for m in range(size):
+        t_lo, t_hi = 0.0, packet[SDIST, m] if blocked[m] < 0 else -1.0
+        t_lo, t_hi = slab(nodes[i, BX0], nodes[i, BX1], packet[SO, m], packet[SINV, m], t_lo, t_hi)
+        t_lo, t_hi = slab(nodes[i, BX0 + 1], nodes[i, BX1 + 1], packet[SO + 1, m], packet[SINV + 1, m], t_lo, t_hi)
+        t_lo, t_hi = slab(nodes[i, BX0 + 2], nodes[i, BX1 + 2], packet[SO + 2, m], packet[SINV + 2, m], t_lo, t_hi)
+        met += t_lo <= t_hi
+    return met > 0
