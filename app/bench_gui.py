@@ -3,7 +3,9 @@
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
 60 events per second, (4) the longest the event loop was blocked meanwhile; and where the
-time goes: kernel, conversion to QImage, painting. Prints a Markdown table.
+time goes: the window's full-resolution pass against the same kernel call made alone in the
+same run (what `rayscope render --stats` measures), conversion to QImage, painting, and the
+CPU time of each thread during the drag. Prints a Markdown table.
 """
 import os
 import statistics
@@ -51,9 +53,11 @@ def main(argv=None):
     timer.timeout.connect(move)
     timer.start()
     probe.watch_loop(True)
+    before = thread_seconds()
     probe.wait(lambda: time.perf_counter() - start > 3.0, timeout=10)
     timer.stop()
     probe.watch_loop(False)
+    cpu = {name: seconds - before.get(tid, (name, 0.0))[1] for tid, (name, seconds) in thread_seconds().items()}
     row.slider.setSliderDown(False)
     seconds = time.perf_counter() - start
     full_frames = {g for g, step, aa in probe.paints if step == 1}
@@ -66,11 +70,50 @@ def main(argv=None):
           {k: (round(statistics.median(v), 1), len(v)) for k, v in sorted(passes.items())})
     print(f"slider event handled in the GUI thread: {statistics.median(handled) * 1000:.1f} ms; "
           f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
+    alone = kernel_alone(w.render.worker, w.document.scene)
     report(coarse, full, len(full_frames) / seconds, len(events) / seconds, shown, probe.max_gap,
-           kernel, probe.convert, probe.paint_ms)
+           kernel, probe.convert, probe.paint_ms, alone)
+    print(f"CPU seconds of each thread during the {seconds:.1f} s drag:",
+          ", ".join(f"{name} {s:.2f}" for name, s in sorted(cpu.items(), key=lambda x: -x[1]) if s > 0.005))
     w.document.undo_stack.setClean()
     w.close()
     return 0
+
+
+def kernel_alone(worker, scene):
+    """The full-resolution kernel call for the window's scene, made alone (the window idle):
+    the median of 15 after one untimed call, as `rayscope render --stats` times it."""
+    import numpy as np
+    from rayscope.core.render.pack import pack
+    from rayscope.core.render.renderer import render_part
+    packed = pack(scene)
+    image = np.zeros((packed.density, packed.density, 3), np.uint8)
+    times = []
+    for n in range(16):
+        t = time.perf_counter()
+        render_part(packed, image, 0, packed.density, 1, 1, *worker.method)
+        if n:
+            times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def thread_seconds():
+    """{thread id: (name, CPU seconds)} of this process's threads (Linux; else empty)."""
+    out, tick = {}, os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+    try:
+        tids = os.listdir("/proc/self/task")
+    except OSError:
+        return out
+    for tid in tids:
+        try:
+            with open(f"/proc/self/task/{tid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            with open(f"/proc/self/task/{tid}/comm") as f:
+                name = f.read().strip()
+        except OSError:
+            continue
+        out[tid] = (name, (int(fields[11]) + int(fields[12])) / tick)
+    return out
 
 
 class Probe:
@@ -146,17 +189,20 @@ class Probe:
             self._last_tick = now
 
 
-def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint):
+def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint, alone):
     ms = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median), {max(xs) * 1000:.1f} ms (max)"
     print("| measure | result | target |")
     print("|---|---|---|")
     print(f"| slider move -> first coarse image painted | {ms(coarse)} | 16 ms |")
     print(f"| slider move -> full 300 x 300 image painted | {ms(full)} | 50 ms |")
-    print(f"| full-resolution images painted per second while dragging | {fps:.1f} (slider events {event_rate:.1f}/s) | 30, goal 60 |")
-    print(f"| slider events shown at full resolution | {100 * shown:.0f} % | 100 % |")
-    print(f"| longest event-loop block while rendering | {gap * 1000:.1f} ms | 20 ms |")
+    print(f"| full-resolution images painted per second while dragging | {fps:.1f} (slider events {event_rate:.1f}/s) | 58 |")
+    print(f"| slider events shown at full resolution | {100 * shown:.0f} % | 95 % |")
+    print(f"| longest event-loop block while rendering | {gap * 1000:.1f} ms | 12 ms |")
+    print(f"| the same kernel call alone (render --stats) | {alone * 1000:.1f} ms (median) | |")
     if kernel:
-        print(f"| kernel, full-resolution pass | {statistics.median(kernel) * 1000:.1f} ms (median) | |")
+        window = statistics.median(kernel)
+        print(f"| the window's full-resolution pass while dragging | {window * 1000:.1f} ms (median), "
+              f"{window / alone:.2f} x the kernel alone | 1.3 x |")
     print(f"| numpy -> QImage | {statistics.median(convert):.3f} ms (median) | |")
     print(f"| painting the image view | {statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max) | |")
 

@@ -36,6 +36,7 @@ class RenderWorker(QThread):
         self._cv = threading.Condition()
         self._pending = None                 # (generation, packed, want_terms)
         self._stop = False
+        self._stop_pass = np.zeros(1, np.int64)   # set with each request: the kernel drops the rest of its pass
         self._children = []
         self.schedule = Schedule()
         self.preview_schedule = Schedule(preview=True)
@@ -47,11 +48,13 @@ class RenderWorker(QThread):
     def request(self, generation, packed, want_terms=False, want_difference=False):
         with self._cv:
             self._pending = (generation, packed, want_terms, want_difference)
+            self._stop_pass[0] = 1
             self._cv.notify()
 
     def stop(self):
         with self._cv:
             self._stop = True
+            self._stop_pass[0] = 1
             self._cv.notify()
         self.wait()          # compiling children go on: they write the cache for the next start
 
@@ -106,20 +109,29 @@ class RenderWorker(QThread):
             if self._stop:
                 return None
             job, self._pending = self._pending, None
+            self._stop_pass[0] = 0
             return job
 
     def _cancelled(self):
         return self._pending is not None or self._stop
 
+    def _settle(self, seconds):
+        """Wait up to `seconds` for a newer request; whether one is waiting."""
+        with self._cv:
+            if self._pending is None and not self._stop:
+                self._cv.wait(seconds)
+        return self._cancelled()
+
     def _render(self, generation, packed, want_terms, want_difference=False, preview=False):
         method = R.REFERENCE if preview else self.method      # the same for every pass of a render
 
-        def kernel_band(packed, out, j0, j1, step, aa, rays_per_row):
-            return R.render_part(packed, out, j0, j1, step, aa, *method, rays_per_row=rays_per_row)
+        def kernel_band(packed, out, j0, j1, step, aa, rays_per_row, stop):
+            return R.render_part(packed, out, j0, j1, step, aa, *method, rays_per_row=rays_per_row, stop=stop)
         schedule, band = (self.preview_schedule, numpy_renderer.render_part) if preview else \
             (self.schedule, kernel_band)
         try:
-            passes = progressive(packed, schedule, band, generation, self._cancelled, self.interrupted)
+            passes = progressive(packed, schedule, band, generation, self._cancelled, self.interrupted, self._stop_pass,
+                                 self._settle)
             while True:
                 try:
                     image, info = next(passes)

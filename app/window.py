@@ -38,6 +38,7 @@ class MainWindow(QMainWindow):
         self.setObjectName("rayscope")
         self.setAcceptDrops(True)
         self.view = ImageView()
+        self._outline_shape = None               # (camera, centre, radius) of the outline shown
         self.view.set_message("Preparing the renderer…")
         self.setCentralWidget(self.view)
         self.editor = Editor()
@@ -213,12 +214,15 @@ class MainWindow(QMainWindow):
 
     def _outline(self):
         key, scene = self.objects.current_key(), self.document.scene
-        points = []
+        sphere = None
         if key and key.startswith("sphere[") and scene is not None:
             k = int(key[7:-1])
             if k < len(scene.spheres):
-                points = sphere_outline(scene.camera, scene.spheres[k])
-        self.view.set_outline(points)
+                sphere = scene.spheres[k]
+        shape = None if sphere is None else (scene.camera, sphere.center, sphere.radius)
+        if shape != self._outline_shape:         # a finish slider moves nothing: no new outline
+            self._outline_shape = shape
+            self.view.set_outline([] if shape is None else sphere_outline(scene.camera, sphere))
 
     def pixel_clicked(self, x, y):
         """Inspect the clicked pixel and select the sphere it sees (the renderer's own answer)."""

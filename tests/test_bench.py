@@ -45,6 +45,8 @@ def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
         target = next(csv.DictReader(f))
     assert float(target["numpy_ratio"]) > 0 and target["povray_s"] == ""
     assert float(target["float64_min_ms"]) <= float(target["float64_ms"])
+    assert int(target["primary_rays"]) == int(target["density"]) ** 2 and int(target["shadow_rays"]) > 0
+    assert "by ray kind" in text
 
 
 def test_numpy_reference_renders_our_image():

@@ -12,7 +12,7 @@ from reference_tracer import Reference
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENES = sorted(glob.glob(os.path.join(HERE, "..", "scenes", "*.pov")))
-BIG = {"cover_500.pov": 12, "bench_100.pov": 16}        # the plain-Python tracer is slow
+BIG = {"cover_500.pov": 12, "cover_wide.pov": 12, "bench_100.pov": 16}        # the plain-Python tracer is slow
 
 
 def test_the_classroom_set_is_there():

@@ -4,7 +4,7 @@ It draws, over the image, the outline of the selected sphere and whatever the ov
 (the vectors at a clicked pixel); a click reports the pixel under the mouse.
 """
 from PySide6.QtCore import QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QColor, QFont, QImage, QPainter, QPainterPath, QPen
+from PySide6.QtGui import QColor, QFont, QImage, QPainter, QPainterPath, QPainterPathStroker
 from PySide6.QtWidgets import QSizePolicy, QWidget
 
 OUTLINE = QColor(255, 200, 0)
@@ -22,6 +22,7 @@ class ImageView(QWidget):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.setSizePolicy(QSizePolicy.Expanding, QSizePolicy.Expanding)
+        self._outline_cache = None       # (key, QPainterPath): see _outline_path
         self.setMinimumSize(200, 200)
         self.setCursor(Qt.CrossCursor)
         self._array = None            # keeps the QImage's memory alive
@@ -36,7 +37,8 @@ class ImageView(QWidget):
 
     def set_array(self, array):
         self._array = array
-        self._image = to_qimage(array)
+        # converted once here, not at every paint: the raster engine scales RGB32 fastest
+        self._image = to_qimage(array).convertToFormat(QImage.Format_RGB32)
         self.update()
 
     def array(self):
@@ -84,11 +86,7 @@ class ImageView(QWidget):
         p.setRenderHint(QPainter.Antialiasing, True)
         p.setClipRect(self.image_rect())
         if self.outline:
-            path = QPainterPath(self.to_widget(*self.outline[0]))
-            for x, y in self.outline[1:]:
-                path.lineTo(self.to_widget(x, y))
-            p.setPen(QPen(OUTLINE, 2, Qt.DashLine))
-            p.drawPath(path)
+            p.fillPath(self._outline_path(), OUTLINE)
         if self.grid is not None:
             self.grid.paint(p, self)
         if self.overlay is not None:            # the whole view: arrows at the image's border stay visible
@@ -96,6 +94,23 @@ class ImageView(QWidget):
             self.overlay.paint(p, self)
         if self.legend:
             self._paint_legend(p)
+
+    def _outline_path(self):
+        """The outline's dashed 2 px stroke in widget coordinates, as a path to fill: built again
+        only when the outline or the view's size changes (a slider drag repaints the view at
+        every frame, and filling the stroke is faster than stroking the dashes each time)."""
+        key = (id(self.outline), self.width(), self.height(), self._image.width(), self._image.height())
+        if self._outline_cache is None or self._outline_cache[0] != key:
+            r, w, h = self.image_rect(), self._image.width(), self._image.height()
+            points = [QPointF(r.left() + x * r.width() / w, r.top() + y * r.height() / h) for x, y in self.outline]
+            path = QPainterPath(points[0])
+            for point in points[1:]:
+                path.lineTo(point)
+            stroker = QPainterPathStroker()
+            stroker.setWidth(2)
+            stroker.setDashPattern(Qt.DashLine)
+            self._outline_cache = (key, stroker.createStroke(path))
+        return self._outline_cache[1]
 
     def _paint_legend(self, p):
         """The view's legend at the image's bottom right: a swatch and a line per entry."""

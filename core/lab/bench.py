@@ -24,10 +24,11 @@ from rayscope.core.render.renderer import options, render, render_part, warm_up
 from rayscope.core.scene.examples import SCENES as SCENES_DIR
 # (name, file, density of the method sweep): small, so that the default run takes minutes
 SWEEP = [("lecture", "lecture.pov", 200), ("bench_20", "bench_20.pov", 200), ("cover_500", "cover_500.pov", 160)]
-# (name, file, density, target ms): the issue's numbers, 1 sample per pixel
+# (name, file, density, target ms): the issues' numbers, 1 sample per pixel
 TARGETS = [("lecture", "lecture.pov", 300, 10), ("lecture", "lecture.pov", 1000, 80),
            ("bench_20", "bench_20.pov", 1000, 60), ("bench_100", "bench_100.pov", 2000, 500),
-           ("cover_500", "cover_500.pov", 1000, 400)]
+           ("cover_500", "cover_500.pov", 1000, 400), ("cover_wide", "cover_wide.pov", 1000, 400)]
+POVRAY_GOAL = 0.20       # at most this share of POV-Ray's trace time, on every target scene
 REPEATS = 5
 # --quick: the same steps on tiny images, one run each (the test that every command runs)
 QUICK = dict(sweep=[(n, f, 24) for n, f, _ in SWEEP], targets=[(n, f, 32, g) for n, f, _, g in TARGETS],
@@ -73,6 +74,33 @@ def timed(scene, st, repeats=REPEATS):
         if n:
             times.append(time.perf_counter() - start)
     return statistics.median(times), image, min(times)
+
+
+def ray_kinds(scene, repeats=REPEATS):
+    """Kernel ms and rays of each kind: primary (the scene without lights and at depth 1), secondary
+    (without lights, at its depth: what that adds) and shadow rays with the lighting they serve
+    (the whole scene: what the lights add). Secondary rays do not depend on the lights, so the
+    three differences add up to the whole render."""
+    base = dict(REFERENCE, aa=1, max_level=None, bailout=None)
+    dark = replace(scene, lights=())
+    whole, primary, unlit = (timed_rays(s, base, repeats) for s in (scene, replace(dark, max_trace_level=1), dark))
+    return dict(primary_ms=primary[0] * 1e3, primary_rays=primary[1],
+                secondary_ms=(unlit[0] - primary[0]) * 1e3, secondary_rays=unlit[1] - primary[1],
+                shadow_ms=(whole[0] - unlit[0]) * 1e3, shadow_rays=whole[1] - unlit[1])
+
+
+def timed_rays(scene, st, repeats):
+    """(median kernel seconds, rays cast) of `repeats` runs after one untimed run."""
+    packed = pack(with_settings(scene, st))
+    d = packed.density
+    image = np.zeros((d, d, 3), np.uint8)
+    times, rays = [], 0
+    for n in range(repeats + 1):
+        start = time.perf_counter()
+        rays = render_part(packed, image, 0, d)
+        if n:
+            times.append(time.perf_counter() - start)
+    return statistics.median(times), rays
 
 
 def errors(image, reference):
@@ -144,6 +172,7 @@ def targets(out_dir, log, goals=TARGETS, repeats=REPEATS):
             pov_s = run_povray(pov, pov[:-4] + "_povray.png", density)
             if pov_s:
                 row.update(povray_s=pov_s, povray_ratio=t64 / pov_s)
+        row.update(ray_kinds(scene, repeats))
         if name not in numpy_s:          # once per scene, at a small size: numpy is slow
             start = time.perf_counter()
             small = min(density, NUMPY_DENSITY)
@@ -152,10 +181,14 @@ def targets(out_dir, log, goals=TARGETS, repeats=REPEATS):
         scaled = numpy_s[name] * density ** 2     # numpy's time is per pixel
         row.update(numpy_s=scaled, numpy_ratio=t64 / scaled)
         rows.append(row)
-        pov = f"POV-Ray {row['povray_s']:.3f} s, ratio {row['povray_ratio']:.3f}" if row["povray_s"] else "no POV-Ray"
+        pov = f"POV-Ray {row['povray_s']:.3f} s, ratio {row['povray_ratio']:.3f} (goal {POVRAY_GOAL})" \
+            if row["povray_s"] else "no POV-Ray"
         npy = f"numpy ratio {row['numpy_ratio']:.4f}"
         log(f"  {name:10s} {density:5d}  float64 {t64 * 1e3:8.1f} ms (min {best64 * 1e3:.1f}; target {goal} ms)  float32 {t32 * 1e3:8.1f} ms"
             f"  (rmse {rmse32:.1e})  {pov}  {npy}")
+        log(f"  {'':10s} {'':5s}  primary {row['primary_ms']:.1f} ms ({row['primary_rays'] / 1e6:.2f} M rays), "
+            f"secondary {row['secondary_ms']:.1f} ms ({row['secondary_rays'] / 1e6:.2f} M), "
+            f"shadow and lighting {row['shadow_ms']:.1f} ms ({row['shadow_rays'] / 1e6:.2f} M)")
     return rows
 
 

@@ -138,11 +138,12 @@ def render_numpy(scene):
     return image
 
 
-def render_part(P, out, j0, j1, step=1, aa=1, rays_per_row=None):
+def render_part(P, out, j0, j1, step=1, aa=1, rays_per_row=None, stop=None):
     """What the kernels' render_part does, for a first start before they are compiled: rows
     j0, j0 + step, ... < j1 of `out`, one pixel in `step` along both axes, each filling its
     step x step block (centre samples only: aa is ignored). The canvas points are computed
-    with the kernels' arithmetic. Returns 0: the rays are not counted."""
+    with the kernels' arithmetic. Returns 0: the rays are not counted. `stop` is not looked at:
+    the preview's bands are short (passes.py)."""
     n, s = P.density, P.s
     rows, cols = np.arange(j0, j1, step), np.arange(0, n, step)
     j, i = np.meshgrid(rows, cols, indexing="ij")

@@ -1,5 +1,6 @@
 """The progressive passes of an interactive render: an 8 x 8 mosaic first, then finer passes,
-then antialiasing, each in bands of rows so that a newer request can cancel between two bands.
+then antialiasing. A newer request stops the pass in flight within a row (the kernel looks at
+a stop flag before each row); a long pass is cut into bands so that the rows done so far are shown.
 
 `progressive` is a generator: the window's worker thread runs it and shows what it yields.
 The band renderer is a parameter: the numba kernels (renderer.render_part), or the numpy
@@ -10,14 +11,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-BAND_SECONDS = 0.025        # a band takes about this long, so a new edit waits at most this
+BAND_SECONDS = 0.1          # a band takes about this long: the rows done are shown this often
+PREVIEW_BAND_SECONDS = 0.025   # the numpy preview has no stop flag: a newer edit waits for its band
 MIN_BAND_ROWS = 32          # fewer, larger kernel calls: each parallel launch costs a little
 FAST_FULL_SECONDS = 0.040   # a full pass this fast follows the mosaic at once (no 4, 2 steps)
-PARTIAL_EMIT_SECONDS = 0.1  # during a long pass, show the rows done so far this often
+PARTIAL_EMIT_SECONDS = 0.1  # during a long pass, show the rows done so far at most this often
 AA_BUDGET_SECONDS = 2.0     # antialiasing passes are added while they stay within this
 FINISH_FULL_SECONDS = 0.15  # a full-resolution pass this short is finished before a newer request
                             # is taken, so a drag shows full images instead of only mosaics
 PREVIEW_PASS_SECONDS = 4.0  # the numpy preview refines while its next pass is predicted this short
+SETTLE_SECONDS = 0.06       # while a slider is dragged, antialiasing waits this long for the next
+                            # edit: started at once, it would only be stopped, and take the cores
+                            # from the window's own work meanwhile
 
 
 @dataclass
@@ -93,7 +98,8 @@ class Schedule:
         if not self.sample_seconds:
             return density if step > 1 else 4 * MIN_BAND_ROWS
         per_row = self.sample_seconds * density * aa * aa / step
-        rows = int(BAND_SECONDS / per_row) if per_row > 0 else density
+        band = PREVIEW_BAND_SECONDS if self.preview else BAND_SECONDS
+        rows = int(band / per_row) if per_row > 0 else density
         rows = max(MIN_BAND_ROWS, rows)
         return max(step, rows - rows % step)
 
@@ -102,12 +108,17 @@ class Schedule:
             self.sample_seconds = seconds / ((density / step) ** 2 * aa * aa)
 
 
-def progressive(packed, schedule, render_band, generation, cancelled, interrupted=False):
+def progressive(packed, schedule, render_band, generation, cancelled, interrupted=False, stop=None,
+                settle=lambda seconds: False):
     """Yield (image copy, PassInfo) after each pass, and for a partial update during a long one.
-    render_band(packed, out, j0, j1, step, aa, rays_per_row) renders rows j0..j1 and returns
-    the rays cast. Returns True when every planned pass was rendered, False when `cancelled()`
-    said a newer request is waiting."""
+    render_band(packed, out, j0, j1, step, aa, rays_per_row, stop) renders rows j0..j1 and returns
+    the rays cast; it skips the rows left once stop[0] is set (by whoever sets `cancelled`).
+    settle(seconds): waits up to `seconds` for a newer request, and says whether one came.
+    Returns True when every planned pass was rendered, False when `cancelled()` said a newer
+    request is waiting."""
     d = packed.density
+    stop = np.zeros(1, np.int64) if stop is None else stop
+    never = np.zeros(1, np.int64)
     image = np.zeros((d, d, 3), np.uint8)
     rays_per_row = np.zeros(d, np.int64)
     passes = schedule.plan(d, interrupted)
@@ -120,7 +131,7 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
         finish = schedule.finishes(d, step, aa)
         while j < d:
             j1 = min(d, j + schedule.band_rows(d, step, aa))
-            rays += render_band(packed, image, j, j1, step, aa, rays_per_row)
+            rays += render_band(packed, image, j, j1, step, aa, rays_per_row, never if finish else stop)
             j = j1
             if not finish and cancelled():
                 return False
@@ -137,5 +148,7 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
         yield image.copy(), PassInfo(generation, index, len(passes), step, aa, seconds, rays,
                                      index == len(passes), 1.0, schedule.preview)
         if index < len(passes) and cancelled():
+            return False
+        if interrupted and (step, aa) == (1, 1) and index < len(passes) and settle(SETTLE_SECONDS):
             return False
     return True

@@ -41,16 +41,19 @@ def check_aa(aa):
 # neither TBB nor OpenMP is installed) aborts on launches from two threads at once, and the window
 # has two (the render thread and the speed chart's measurements).
 KERNEL_LOCK = threading.Lock()
+NEVER = np.zeros(1, np.int64)          # a stop flag that nobody sets
 
 
-def render_part(packed, out, j0, j1, step=1, aa=1, method="robust", precision="float64", rays_per_row=None):
-    """Render rows j0..j1 of `out` at one pixel per step x step block; return the rays cast."""
+def render_part(packed, out, j0, j1, step=1, aa=1, method="robust", precision="float64", rays_per_row=None,
+                stop=None):
+    """Render rows j0..j1 of `out` at one pixel per step x step block; return the rays cast.
+    stop: an int64 array of one; rows not yet begun are skipped once another thread sets it to 1."""
     m, p = options(method, precision)
     if rays_per_row is None:
         rays_per_row = np.zeros(packed.density, dtype=np.int64)
     rays_per_row[j0:j1] = 0
     with KERNEL_LOCK:
-        render_rows(*packed, m, p, aa, j0, j1, step, out, rays_per_row)
+        render_rows(*packed, m, p, aa, j0, j1, step, out, rays_per_row, NEVER if stop is None else stop)
     return int(rays_per_row[j0:j1].sum())
 
 

@@ -32,6 +32,7 @@ GROUPS = {
         "bench_20": "20 spheres, one light, shadows, at 1000 x 1000",
         "bench_100": "100 spheres, one in five a mirror, at 2000 x 2000",
         "cover_500": "500 spheres on a ground sphere, after Ray Tracing in One Weekend's cover",
+        "cover_wide": "500 spheres on a ground sphere, two lights, a wide view of horizon and sky",
     },
 }
 

@@ -118,14 +118,18 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
 def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                aa, j0, j1, step, out, rays_per_row):
+                aa, j0, j1, step, out, rays_per_row, stop):
     """Render rows j0 <= j < j1 of the image, one pixel in `step` along both axes; each
     rendered pixel fills its step x step block of `out` (uint8, density x density x 3),
-    as a mosaic preview. rays_per_row[j] receives the rays cast for row j."""
+    as a mosaic preview. rays_per_row[j] receives the rays cast for row j. Rows not yet begun
+    are left as they are once another thread sets stop[0] (a newer edit in the window)."""
     n = (j1 - j0 + step - 1) // step
     stride = spread_stride(n)
     for jb in prange(n):
         j = j0 + (jb * stride) % n * step
+        if stop[0] != 0:
+            rays_per_row[j] = 0
+            continue
         rays_per_row[j] = render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                      method, precision, aa, j, step, out)
 

@@ -1,0 +1,73 @@
+"""The window's passes (core/render/passes.py) with the real kernel: a newer edit stops the pass
+in flight through the kernel's stop flag, and while a slider is dragged antialiasing waits for
+the drag to settle instead of starting at once."""
+import threading
+
+import numpy as np
+
+from rayscope.core.render import passes
+from rayscope.core.render.pack import pack
+from rayscope.core.render.passes import Schedule, progressive
+from rayscope.core.render.renderer import render, render_part
+from rayscope.core.scene.lecture import LECTURE_TEXT
+from rayscope.core.scene.reader import read_scene
+
+
+def lecture(density):
+    return pack(read_scene(LECTURE_TEXT).scene.with_density(density))
+
+
+def test_a_set_stop_flag_leaves_the_rows_not_yet_begun():
+    packed = lecture(40)
+    out = np.zeros((40, 40, 3), np.uint8)
+    assert render_part(packed, out, 0, 40, stop=np.ones(1, np.int64)) == 0
+    assert not out.any()
+    assert render_part(packed, out, 0, 40, stop=np.zeros(1, np.int64)) > 0
+    assert np.array_equal(out, render(read_scene(LECTURE_TEXT).scene.with_density(40)).image)
+
+
+def test_a_stop_set_by_another_thread_ends_a_long_pass_early():
+    packed = lecture(700)
+    out = np.zeros((700, 700, 3), np.uint8)
+    stop = np.zeros(1, np.int64)
+    timer = threading.Timer(0.002, lambda: stop.__setitem__(0, 1))
+    timer.start()
+    render_part(packed, out, 0, 700, aa=3, stop=stop)       # some 0.5 s of work when not stopped
+    timer.join()
+    rows_done = int(out.any(axis=(1, 2)).sum())
+    assert 0 < rows_done < 700
+
+
+def kernel_band(packed, out, j0, j1, step, aa, rays_per_row, stop):
+    return render_part(packed, out, j0, j1, step, aa, rays_per_row=rays_per_row, stop=stop)
+
+
+def fast_schedule():
+    schedule = Schedule()
+    schedule.sample_seconds = 1e-9        # a fast scene: full resolution at once, then 2x2 and 3x3
+    return schedule
+
+
+def test_while_dragging_antialiasing_waits_for_the_drag_to_settle():
+    packed = lecture(24)
+    waited = []
+
+    def next_edit_comes(seconds):
+        waited.append(seconds)
+        return True
+    shown = list(progressive(packed, fast_schedule(), kernel_band, 1, lambda: False, interrupted=True,
+                             settle=next_edit_comes))
+    assert [(info.step, info.aa) for _, info in shown] == [(1, 1)]
+    assert waited == [passes.SETTLE_SECONDS]
+
+    settled = list(progressive(packed, fast_schedule(), kernel_band, 2, lambda: False, interrupted=True,
+                               settle=lambda seconds: False))
+    assert [(info.step, info.aa) for _, info in settled] == [(1, 1), (1, 2), (1, 3)]
+    assert settled[-1][1].final
+
+
+def test_a_single_edit_does_not_wait_before_antialiasing():
+    waited = []
+    shown = list(progressive(lecture(24), fast_schedule(), kernel_band, 1, lambda: False,
+                             settle=lambda seconds: waited.append(seconds)))
+    assert waited == [] and shown[-1][1].aa == 3
