@@ -51,7 +51,7 @@ def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors):
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
     hits, lits = np.empty((2, HIT_W, n)), np.empty((2, lights.shape[0], LIGHT0_W, n))
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
-    shadow_rays, blocked = np.empty(((n + PACKET - 1) // PACKET, SHADOW_W, PACKET)), np.empty(PACKET, np.int64)
+    shadow_rays, blocked = np.empty((SHADOW_W, n)), np.empty(PACKET, np.int64)
     # generation 1 in the row pass only without a tree, as render_row() does
     row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, nodes.shape[0] == 0, org, dirs, hits, lits,
              child, best_k, best_t, shadow_rays, blocked)
@@ -77,7 +77,7 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
     hits, lits = np.empty((2, HIT_W, n)), np.empty((2, len(lights), LIGHT0_W, n))
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
     row_pass(E, xs, y, spheres, nodes, lights, max_level, 1 / 255, False, org, dirs, hits, lits, child, best_k, best_t,
-             np.empty(((n + PACKET - 1) // PACKET, SHADOW_W, PACKET)), np.empty(PACKET, np.int64))
+             np.empty((SHADOW_W, n)), np.empty(PACKET, np.int64))
     hit_count, shadows = 0, [0, 0]           # shadow rays unblocked, blocked
     for m in range(n):
         o = (E[0], E[1], E[2])

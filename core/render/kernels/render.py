@@ -70,7 +70,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     xs_, best_k_, best_t_, child_ = np.empty(w), np.empty(w, np.int64), np.empty(w), np.empty(w, np.int64)
     org_, dirs_ = np.empty((2, 3, w)), np.empty((2, 3, w))
     hits_, lits_ = np.empty((2, HIT_W, w)), np.empty((2, lights.shape[0], LIGHT0_W, w))
-    shadow_rays_, blocked_ = np.empty(((w + PACKET - 1) // PACKET, SHADOW_W, PACKET)), np.empty(PACKET, np.int64)
+    shadow_rays_, blocked_ = np.empty((SHADOW_W, w)), np.empty(PACKET, np.int64)
     xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
     org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
     shadow_rays, blocked = borrowed(shadow_rays_), borrowed(blocked_)

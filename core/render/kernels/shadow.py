@@ -21,18 +21,20 @@ shows the blocker, runs the one-ray path); whether there is one cannot.
 """
 import math
 
+import numpy as np
 from numba import njit
 
 from .bvh import BX0, BX1, COUNT, HUGE, ITEMS, SKIP
 from .hit import OFFSET_ULPS, U64
-from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, KD, KS, PX,
+from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, H_R, KD, KS, PX,
                      PY, PZ, RADIUS)
 from .vec import dot, normalize, sub
 
 PACKET = 16
-# rays[p, :, m]: the shadow ray of one light from hit p·PACKET + m: origin (3), direction (3), its
-# inverse (3, as bvh.inverse() gives it), dist (-1: not cast). A packet's rows are C-contiguous, so
-# that a loop over its rays loads them as vectors (a strided view made LLVM gather them one by one).
+# rays[:, j]: the shadow ray of one light from hit j: origin (3), direction (3), its inverse (3, as
+# bvh.inverse() gives it), dist (-1: not cast). A packet is PACKET neighbouring columns; its loops
+# index them with unsigned integers, so that their loads are contiguous vectors (with a signed
+# index numba wraps negative ones around, and LLVM gathered the loads one by one).
 SO, SD, SINV, SDIST, SHADOW_W = 0, 3, 6, 9, 10
 
 
@@ -40,14 +42,14 @@ SO, SD, SINV, SDIST, SHADOW_W = 0, 3, 6, 9, 10
 def row_shadows(spheres, nodes, lights, hit, count, lit, rays, blocked):
     """lit[i, G_BLOCKER, j], j < count: a sphere that blocks light i's shadow ray from hit j, or
     -1 (also where trace_sample() casts no shadow ray through occluder(): see casts()).
-    rays (count / PACKET rounded up, SHADOW_W, PACKET) and blocked (PACKET) are scratch."""
+    rays (SHADOW_W, count) and blocked (PACKET) are scratch."""
     for i in range(lights.shape[0]):
         every_shadow_ray(spheres, lights, i, hit, lit, count, rays)
-        for p in range((count + PACKET - 1) // PACKET):
-            size = min(PACKET, count - p * PACKET)
-            packet_walk(spheres, nodes, rays[p], size, blocked)
+        for start in range(0, count, PACKET):
+            size = min(PACKET, count - start)
+            packet_walk(spheres, nodes, rays, start, size, blocked)
             for m in range(size):
-                lit[i, G_BLOCKER, p * PACKET + m] = blocked[m]
+                lit[i, G_BLOCKER, start + m] = blocked[m]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -68,50 +70,43 @@ def casts(spheres, k, P, hit, lit, i, j, Ls):
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
-    """Into rays[p, :, m], hit j = p·PACKET + m < count: the shadow ray from hit j to light i, as
-    trace_sample() computes it (offset_origin(), normalize()), with dist -1 where trace_sample()
-    casts none. No branches (SIMD code), but for the rare ray that needs normalize()'s guarded form."""
+    """Into rays[:, j], j < count: the shadow ray from hit j to light i, as trace_sample() computes
+    it (offset_origin(), normalize()), with dist -1 where trace_sample() casts none. No branches
+    (SIMD code), but for the rare ray that needs normalize()'s guarded form."""
     P = (lights[i, PX], lights[i, PY], lights[i, PZ])
     guarded = 0
-    for p in range((count + PACKET - 1) // PACKET):
-        for m in range(min(PACKET, count - p * PACKET)):
-            j = p * PACKET + m
-            r = spheres[max(int(hit[H_K, j]), 0), RADIUS]
-            qx, qy, qz = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j]
-            nx, ny, nz = hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j]
-            delta = OFFSET_ULPS * U64 * (max(abs(qx), abs(qy), abs(qz)) + r)
-            ox, oy, oz = qx + nx * delta, qy + ny * delta, qz + nz * delta
-            ax, ay, az = P[0] - ox, P[1] - oy, P[2] - oz
-            a2 = ax * ax + ay * ay + az * az
-            la = math.sqrt(a2)
-            inv = 1.0 / la
-            Ls = (ax * inv, ay * inv, az * inv)
-            guarded += not 1e-290 < a2 < 1e290
-            put_ray(rays, p, m, (ox, oy, oz), Ls, la)
-    for p in range((count + PACKET - 1) // PACKET):
-        for m in range(min(PACKET, count - p * PACKET)):
-            j = p * PACKET + m
-            Ls = (rays[p, SD, m], rays[p, SD + 1, m], rays[p, SD + 2, m])
-            rays[p, SDIST, m] = rays[p, SDIST, m] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
+    for j in range(count):
+        qx, qy, qz = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j]
+        nx, ny, nz = hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j]
+        delta = OFFSET_ULPS * U64 * (max(abs(qx), abs(qy), abs(qz)) + hit[H_R, j])
+        ox, oy, oz = qx + nx * delta, qy + ny * delta, qz + nz * delta
+        ax, ay, az = P[0] - ox, P[1] - oy, P[2] - oz
+        a2 = ax * ax + ay * ay + az * az
+        la = math.sqrt(a2)
+        inv = 1.0 / la
+        guarded += not 1e-290 < a2 < 1e290
+        put_ray(rays, j, (ox, oy, oz), (ax * inv, ay * inv, az * inv), la)
+    for j in range(count):
+        Ls = (rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
+        rays[SDIST, j] = rays[SDIST, j] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
     if guarded == 0:
         return
     for j in range(count):
-        p, m = j // PACKET, j % PACKET
-        o = (rays[p, SO, m], rays[p, SO + 1, m], rays[p, SO + 2, m])
+        o = (rays[SO, j], rays[SO + 1, j], rays[SO + 2, j])
         a = sub(P, o)
         if not 1e-290 < dot(a, a) < 1e290:
             Ls, dist = normalize(a)
-            put_ray(rays, p, m, o, Ls, dist if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0)
+            put_ray(rays, j, o, Ls, dist if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def put_ray(rays, p, m, o, d, dist):
+def put_ray(rays, j, o, d, dist):
     inv = (1.0 / d[0] if abs(d[0]) > 1e-300 else math.copysign(HUGE, d[0]),     # bvh.inverse()
            1.0 / d[1] if abs(d[1]) > 1e-300 else math.copysign(HUGE, d[1]),
            1.0 / d[2] if abs(d[2]) > 1e-300 else math.copysign(HUGE, d[2]))
     for c in range(3):
-        rays[p, SO + c, m], rays[p, SD + c, m], rays[p, SINV + c, m] = o[c], d[c], inv[c]
-    rays[p, SDIST, m] = dist
+        rays[SO + c, j], rays[SD + c, j], rays[SINV + c, j] = o[c], d[c], inv[c]
+    rays[SDIST, j] = dist
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -135,44 +130,47 @@ def blocks(b, c, disc, dist):
 
 # Functions of their own, not inlined (as in primary.py): LLVM vectorizes their loops only so.
 @njit(cache=True, error_model="numpy", nogil=True)
-def test_sphere(spheres, k, packet, size, blocked):
+def test_sphere(spheres, k, rays, start, size, blocked):
     """Sphere k against the packet's rays; returns how many it newly blocks. The square root and
     the division are taken only when some unblocked ray's line meets the sphere ahead."""
     cx, cy, cz, r = spheres[k, CX], spheres[k, CY], spheres[k, CZ], spheres[k, RADIUS]
+    first = np.uint64(start)
     ahead = 0
-    for m in range(size):
-        b, c, disc = discriminant(packet[SO, m] - cx, packet[SO + 1, m] - cy, packet[SO + 2, m] - cz, r,
-                                  packet[SD, m], packet[SD + 1, m], packet[SD + 2, m])
+    for m in range(np.uint64(size)):
+        j = first + m
+        b, c, disc = discriminant(rays[SO, j] - cx, rays[SO + 1, j] - cy, rays[SO + 2, j] - cz, r,
+                                  rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
         ahead += (not (c > 0 and b > 0)) and disc >= 0 and blocked[m] < 0
     if ahead == 0:
         return 0
     newly = 0
-    for m in range(size):
-        b, c, disc = discriminant(packet[SO, m] - cx, packet[SO + 1, m] - cy, packet[SO + 2, m] - cz, r,
-                                  packet[SD, m], packet[SD + 1, m], packet[SD + 2, m])
-        hit = blocks(b, c, disc, packet[SDIST, m]) and blocked[m] < 0
+    for m in range(np.uint64(size)):
+        j = first + m
+        b, c, disc = discriminant(rays[SO, j] - cx, rays[SO + 1, j] - cy, rays[SO + 2, j] - cz, r,
+                                  rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
+        hit = blocks(b, c, disc, rays[SDIST, j]) and blocked[m] < 0
         blocked[m] = k if hit else blocked[m]
         newly += hit
     return newly
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def packet_walk(spheres, nodes, packet, size, blocked):
-    """blocked[m]: a sphere that blocks the packet's ray m, or -1. A node's spheres are tested when
+def packet_walk(spheres, nodes, rays, start, size, blocked):
+    """blocked[m]: a sphere that blocks ray start + m, or -1. A node's spheres are tested when
     its box meets the segment of some ray of the packet that nothing has blocked yet."""
     left = 0
     for m in range(size):
         blocked[m] = -1
-        left += packet[SDIST, m] > 0                  # the rays cast (the others have dist -1)
+        left += rays[SDIST, start + m] > 0            # the rays cast (the others have dist -1)
     i = 0 if left > 0 else nodes.shape[0]
     while i < nodes.shape[0]:
-        if box_meets_packet(nodes, i, packet, size, blocked):
+        if box_meets_packet(nodes, i, rays, start, size, blocked):
             count = int(nodes[i, COUNT])
             if count == 0:
                 i += 1
                 continue
             for c in range(count):
-                left -= test_sphere(spheres, int(nodes[i, ITEMS + c]), packet, size, blocked)
+                left -= test_sphere(spheres, int(nodes[i, ITEMS + c]), rays, start, size, blocked)
                 if left == 0:
                     return
         i = int(nodes[i, SKIP])
@@ -185,13 +183,15 @@ def slab(lo, hi, o, inv, t_lo, t_hi):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def box_meets_packet(nodes, i, packet, size, blocked):
+def box_meets_packet(nodes, i, rays, start, size, blocked):
     """The slab test of node i's box against each unblocked ray's segment 0 <= t <= dist."""
+    first = np.uint64(start)
     met = 0
-    for m in range(size):
-        t_lo, t_hi = 0.0, packet[SDIST, m] if blocked[m] < 0 else -1.0
-        t_lo, t_hi = slab(nodes[i, BX0], nodes[i, BX1], packet[SO, m], packet[SINV, m], t_lo, t_hi)
-        t_lo, t_hi = slab(nodes[i, BX0 + 1], nodes[i, BX1 + 1], packet[SO + 1, m], packet[SINV + 1, m], t_lo, t_hi)
-        t_lo, t_hi = slab(nodes[i, BX0 + 2], nodes[i, BX1 + 2], packet[SO + 2, m], packet[SINV + 2, m], t_lo, t_hi)
+    for m in range(np.uint64(size)):
+        j = first + m
+        t_lo, t_hi = 0.0, rays[SDIST, j] if blocked[m] < 0 else -1.0
+        t_lo, t_hi = slab(nodes[i, BX0], nodes[i, BX1], rays[SO, j], rays[SINV, j], t_lo, t_hi)
+        t_lo, t_hi = slab(nodes[i, BX0 + 1], nodes[i, BX1 + 1], rays[SO + 1, j], rays[SINV + 1, j], t_lo, t_hi)
+        t_lo, t_hi = slab(nodes[i, BX0 + 2], nodes[i, BX1 + 2], rays[SO + 2, j], rays[SINV + 2, j], t_lo, t_hi)
         met += t_lo <= t_hi
     return met > 0
