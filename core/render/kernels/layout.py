@@ -59,9 +59,10 @@ A_SHADE = 8         # at the primary hit: (lights blocked by a sphere, lights fa
 SHADE_BLOCKED, SHADE_AWAY = 0, 1                 # the columns of row A_SHADE
 A_LIGHTS = 9        # row A_LIGHTS + i: light i's diffuse + specular over the whole tree
 
-# hit0[:, m] : the primary hit of sample m of a row, found by the row pass (primary.py), and the
-# radius of its sphere (read in rows by the shadow pass: a gather by sphere index kept its loop scalar)
-H_K, H_T, H_Q, H_N0, H_N, H_INSIDE, H_R, HIT_W = columns(1, 1, 3, 3, 3, 1, 1)
+# hit0[:, m] : the primary hit of sample m of a row, found by the row pass (primary.py), the radius
+# of its sphere and whether lights matter there (kd or ks > 0): read in rows by the shadow pass,
+# where a gather by sphere index kept the loop scalar
+H_K, H_T, H_Q, H_N0, H_N, H_INSIDE, H_R, H_SHADED, HIT_W = columns(1, 1, 3, 3, 3, 1, 1, 1)
 
 # light0[i, :, m] : light i at that hit: L, |P - Q|, N·L, and a sphere that blocks it or -1 (shadow.py)
 G_L, G_DIST, G_NDOTL, G_BLOCKER, LIGHT0_W = columns(3, 1, 1, 1)

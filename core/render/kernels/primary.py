@@ -24,8 +24,8 @@ import numpy as np
 from numba import njit
 
 from .hit import interaction, offset_origin
-from .layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_R,
-                     H_T, KR, KT, NOT_SEARCHED, PX, PY, PZ, RADIUS, TRACED)
+from .layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_R, H_SHADED,
+                     H_T, KD, KR, KS, KT, NOT_SEARCHED, PX, PY, PZ, RADIUS, TRACED)
 from .shadow import row_shadows
 from .trace import child_verdict, refract
 from .vec import dot, normalize, scale, sub
@@ -175,6 +175,7 @@ def row_interactions(spheres, org, dirs, count, best_k, best_t, hit):
         hit[H_K, j], hit[H_T, j] = best_k[j], best_t[j]
         hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j] = spheres[k, CX], spheres[k, CY], spheres[k, CZ]
         hit[H_INSIDE, j] = hit[H_R, j] = spheres[k, RADIUS]
+        hit[H_SHADED, j] = 1.0 if spheres[k, KD] != 0 or spheres[k, KS] != 0 else 0.0
     interactions_along(org, dirs, count, hit)
     for j in range(count):                           # where normalize() takes its guarded form
         k = best_k[j]

@@ -26,8 +26,8 @@ from numba import njit
 
 from .bvh import BX0, BX1, COUNT, HUGE, ITEMS, SKIP
 from .hit import OFFSET_ULPS, U64
-from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, H_R, KD, KS, PX,
-                     PY, PZ, RADIUS)
+from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, H_R, H_SHADED, KD, KS,
+                     PX, PY, PZ, RADIUS)
 from .vec import dot, normalize, sub
 
 PACKET = 16
@@ -74,7 +74,7 @@ def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
     it (offset_origin(), normalize()), with dist -1 where trace_sample() casts none. No branches
     (SIMD code), but for the rare ray that needs normalize()'s guarded form."""
     P = (lights[i, PX], lights[i, PY], lights[i, PZ])
-    guarded = 0
+    guarded = inside = 0
     for j in range(count):
         qx, qy, qz = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j]
         nx, ny, nz = hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j]
@@ -85,18 +85,31 @@ def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
         la = math.sqrt(a2)
         inv = 1.0 / la
         guarded += not 1e-290 < a2 < 1e290
+        inside += hit[H_INSIDE, j] > 0
         put_ray(rays, j, (ox, oy, oz), (ax * inv, ay * inv, az * inv), la)
+    # casts(), but for Q's own sphere hiding the light from inside (looked at below), in a loop of
+    # its own: a select on dist in the loop above made LLVM leave it scalar (14 ns a ray against 7)
     for j in range(count):
-        Ls = (rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
-        rays[SDIST, j] = rays[SDIST, j] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
-    if guarded == 0:
+        NdotL = lit[i, G_NDOTL, j]
+        front = hit[H_N, j] * rays[SD, j] + hit[H_N + 1, j] * rays[SD + 1, j] + hit[H_N + 2, j] * rays[SD + 2, j]
+        cast = ((hit[H_K, j] >= 0) & (hit[H_SHADED, j] > 0) & (lit[i, G_DIST, j] != 0)
+                & ((NdotL > 0) | (NdotL != NdotL)) & (front > 0))         # (N·L <= 0 faces away; nan does not)
+        rays[SDIST, j] = rays[SDIST, j] if cast else -1.0
+    if spheres.shape[0] < 2:                         # alone, Q's own sphere blocks nothing: no ray cast
+        for j in range(count):
+            rays[SDIST, j] = -1.0
         return
-    for j in range(count):
+    if guarded + inside == 0:
+        return
+    for j in range(count):                           # the rare rays that need casts() itself
         o = (rays[SO, j], rays[SO + 1, j], rays[SO + 2, j])
         a = sub(P, o)
         if not 1e-290 < dot(a, a) < 1e290:
             Ls, dist = normalize(a)
             put_ray(rays, j, o, Ls, dist if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0)
+        elif hit[H_INSIDE, j] > 0 and rays[SDIST, j] > 0:
+            Ls = (rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
+            rays[SDIST, j] = rays[SDIST, j] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
 
 
 @njit(cache=True, error_model="numpy", inline="always")
