@@ -57,7 +57,11 @@ def main(argv=None):
     probe.wait(lambda: time.perf_counter() - start > 3.0, timeout=10)
     timer.stop()
     probe.watch_loop(False)
-    cpu = {name: seconds - before.get(tid, (name, 0.0))[1] for tid, (name, seconds) in thread_seconds().items()}
+    cpu = {}                                          # name: [CPU seconds, threads of that name]
+    for tid, (name, seconds) in thread_seconds().items():
+        used = cpu.setdefault(name, [0.0, 0])
+        used[0] += seconds - before.get(tid, (name, 0.0))[1]
+        used[1] += 1
     row.slider.setSliderDown(False)
     seconds = time.perf_counter() - start
     full_frames = {g for g, step, aa in probe.paints if step == 1}
@@ -73,8 +77,8 @@ def main(argv=None):
     alone = kernel_alone(w.render.worker, w.document.scene)
     report(coarse, full, len(full_frames) / seconds, len(events) / seconds, shown, probe.max_gap,
            kernel, probe.convert, probe.paint_ms, alone)
-    print(f"CPU seconds of each thread during the {seconds:.1f} s drag:",
-          ", ".join(f"{name} {s:.2f}" for name, s in sorted(cpu.items(), key=lambda x: -x[1]) if s > 0.005))
+    print(f"CPU seconds of the threads during the {seconds:.1f} s drag:",
+          ", ".join(f"{name} ({n}) {s:.2f}" for name, (s, n) in sorted(cpu.items(), key=lambda x: -x[1][0]) if s > 0.005))
     w.document.undo_stack.setClean()
     w.close()
     return 0

@@ -108,6 +108,11 @@ def make_app():
     from PySide6.QtGui import QFont
     from PySide6.QtWidgets import QApplication
     sys.setswitchinterval(0.001)      # hand the GIL to the render thread within 1 ms, not 5
+    # The kernel's OpenMP threads sleep between passes instead of spinning for the next: spinning
+    # took 0.8 of the 2 cores' 6 CPU-seconds in a 3-second drag from the window's own thread
+    # (app/bench_gui.py: 61-62 against 52-54 images a second). Read when OpenMP starts: before the
+    # first parallel kernel, which in the window comes after this.
+    os.environ.setdefault("OMP_WAIT_POLICY", "passive")
     app = QApplication.instance() or QApplication(sys.argv[:1])
     app.setApplicationName("Rayscope")
     app.setOrganizationName("Rayscope")
