@@ -46,6 +46,7 @@ class ImageView(QWidget):
 
     def set_outline(self, points):
         self.outline = points
+        self._outline_cache = None
         self.update()
 
     def set_message(self, text):
@@ -97,9 +98,9 @@ class ImageView(QWidget):
 
     def _outline_path(self):
         """The outline's dashed 2 px stroke in widget coordinates, as a path to fill: built again
-        only when the outline or the view's size changes (a slider drag repaints the view at
-        every frame, and filling the stroke is faster than stroking the dashes each time)."""
-        key = (id(self.outline), self.width(), self.height(), self._image.width(), self._image.height())
+        only when the outline (set_outline) or the view's size changes (a slider drag repaints the
+        view at every frame, and filling the stroke is faster than stroking the dashes each time)."""
+        key = (self.width(), self.height(), self._image.width(), self._image.height())
         if self._outline_cache is None or self._outline_cache[0] != key:
             r, w, h = self.image_rect(), self._image.width(), self._image.height()
             points = [QPointF(r.left() + x * r.width() / w, r.top() + y * r.height() / h) for x, y in self.outline]

@@ -112,13 +112,12 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
                 settle=lambda seconds: False):
     """Yield (image copy, PassInfo) after each pass, and for a partial update during a long one.
     render_band(packed, out, j0, j1, step, aa, rays_per_row, stop) renders rows j0..j1 and returns
-    the rays cast; it skips the rows left once stop[0] is set (by whoever sets `cancelled`).
+    the rays cast; it skips the rows left once stop[0] is set (by whoever sets `cancelled`; stop
+    None: a pass that is finished whatever comes).
     settle(seconds): waits up to `seconds` for a newer request, and says whether one came.
     Returns True when every planned pass was rendered, False when `cancelled()` said a newer
     request is waiting."""
     d = packed.density
-    stop = np.zeros(1, np.int64) if stop is None else stop
-    never = np.zeros(1, np.int64)
     image = np.zeros((d, d, 3), np.uint8)
     rays_per_row = np.zeros(d, np.int64)
     passes = schedule.plan(d, interrupted)
@@ -131,7 +130,7 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
         finish = schedule.finishes(d, step, aa)
         while j < d:
             j1 = min(d, j + schedule.band_rows(d, step, aa))
-            rays += render_band(packed, image, j, j1, step, aa, rays_per_row, never if finish else stop)
+            rays += render_band(packed, image, j, j1, step, aa, rays_per_row, None if finish else stop)
             j = j1
             if not finish and cancelled():
                 return False
