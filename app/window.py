@@ -5,7 +5,7 @@ import time
 
 from PySide6.QtCore import QSettings, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QProgressBar, QTabBar
+from PySide6.QtWidgets import QDockWidget, QMainWindow, QProgressBar, QTabBar
 
 from rayscope.app.document import Document
 from rayscope.core.scene.examples import examples
@@ -15,6 +15,7 @@ from rayscope.app.help import show_about, show_help
 from rayscope.app.widgets.methods import REFERENCE, Methods, label
 from rayscope.app.file_watch import FileWatch
 from rayscope.app.recovery import Recovery
+from rayscope.app.widgets.fixed_label import FixedLabel
 from rayscope.app.widgets.image_view import ImageView
 from rayscope.app.widgets.objects import ObjectPanel
 from rayscope.core.explain.projection import sphere_outline
@@ -90,8 +91,7 @@ class MainWindow(QMainWindow):
         self.resizeDocks([self.objects_dock, self.editor_dock], [340, 440], Qt.Horizontal)
 
     def _status_bar(self):
-        self.pass_label = QLabel()
-        self.pass_label.setMinimumWidth(420)          # no status-bar relayout per pass
+        self.pass_label = FixedLabel("pass 5/5: antialiasing 4×4 · textbook float32 · 1234.5 ms · 123.4 Mrays/s")
         self.progress = QProgressBar()
         self.progress.setMaximumWidth(220)
         self.progress.setRange(0, 0)          # busy until the renderer is ready

@@ -8,6 +8,7 @@ from PySide6.QtGui import QColor, QFont, QImage, QPainter, QPainterPath, QPainte
 from PySide6.QtWidgets import QSizePolicy, QWidget
 
 OUTLINE = QColor(255, 200, 0)
+BACKGROUND = QColor(32, 33, 36)
 
 
 def to_qimage(array):
@@ -22,7 +23,7 @@ class ImageView(QWidget):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.setSizePolicy(QSizePolicy.Expanding, QSizePolicy.Expanding)
-        self._outline_cache = None       # (key, QPainterPath): see _outline_path
+        self._outline_cache = None       # (key, top left, QImage): see _paint_outline
         self.setMinimumSize(200, 200)
         self.setCursor(Qt.CrossCursor)
         self._array = None            # keeps the QImage's memory alive
@@ -32,8 +33,9 @@ class ImageView(QWidget):
         self.grid = None              # the canvas grid of slide 25 (same interface), or None
         self.legend = []              # what a term view's colors mean: [(rgb 0..1 or None, text)]
         self.message = ""             # shown centred when there is no image yet
-        self.setAutoFillBackground(True)
-        self.setStyleSheet("background: #202124;")
+        # paintEvent covers every pixel, so Qt need not erase the view first: at every frame of a
+        # drag that was one more fill of the whole view
+        self.setAttribute(Qt.WA_OpaquePaintEvent)
 
     def set_array(self, array):
         self._array = array
@@ -77,17 +79,21 @@ class ImageView(QWidget):
     # -- events ---------------------------------------------------------------------
     def paintEvent(self, event):
         p = QPainter(self)
-        p.fillRect(self.rect(), QColor(32, 33, 36))
         if self._image is None:
+            p.fillRect(self.rect(), BACKGROUND)
             p.setPen(QColor(220, 220, 220))
             p.drawText(self.rect(), Qt.AlignCenter, self.message)
             return
+        r = self.image_rect()
+        for margin in (QRectF(0, 0, self.width(), r.top() + 1), QRectF(0, r.bottom() - 1, self.width(), self.height()),
+                       QRectF(0, 0, r.left() + 1, self.height()), QRectF(r.right() - 1, 0, self.width(), self.height())):
+            p.fillRect(margin, BACKGROUND)            # around the image only: it covers the rest
         p.setRenderHint(QPainter.SmoothPixmapTransform, False)
-        p.drawImage(self.image_rect(), self._image)
+        p.drawImage(r, self._image)
         p.setRenderHint(QPainter.Antialiasing, True)
         p.setClipRect(self.image_rect())
         if self.outline:
-            p.fillPath(self._outline_path(), OUTLINE)
+            self._paint_outline(p)
         if self.grid is not None:
             self.grid.paint(p, self)
         if self.overlay is not None:            # the whole view: arrows at the image's border stay visible
@@ -96,11 +102,11 @@ class ImageView(QWidget):
         if self.legend:
             self._paint_legend(p)
 
-    def _outline_path(self):
-        """The outline's dashed 2 px stroke in widget coordinates, as a path to fill: built again
-        only when the outline (set_outline) or the view's size changes (a slider drag repaints the
-        view at every frame, and filling the stroke is faster than stroking the dashes each time)."""
-        key = (self.width(), self.height(), self._image.width(), self._image.height())
+    def _paint_outline(self, p):
+        """The outline's dashed 2 px line, drawn from an image made again only when the outline
+        (set_outline) or the view's size changes: a slider drag repaints the view at every frame,
+        and filling the antialiased dashes took 1.5 ms of each paint, the image 0.1-0.3 ms."""
+        key = (self.width(), self.height(), self._image.width(), self._image.height(), self.devicePixelRatioF())
         if self._outline_cache is None or self._outline_cache[0] != key:
             r, w, h = self.image_rect(), self._image.width(), self._image.height()
             points = [QPointF(r.left() + x * r.width() / w, r.top() + y * r.height() / h) for x, y in self.outline]
@@ -110,8 +116,19 @@ class ImageView(QWidget):
             stroker = QPainterPathStroker()
             stroker.setWidth(2)
             stroker.setDashPattern(Qt.DashLine)
-            self._outline_cache = (key, stroker.createStroke(path))
-        return self._outline_cache[1]
+            stroke = stroker.createStroke(path)
+            box = stroke.boundingRect().toAlignedRect().adjusted(-1, -1, 1, 1)
+            ratio = key[-1]
+            image = QImage(box.size() * ratio, QImage.Format_ARGB32_Premultiplied)
+            image.setDevicePixelRatio(ratio)
+            image.fill(Qt.transparent)
+            q = QPainter(image)
+            q.setRenderHint(QPainter.Antialiasing, True)
+            q.translate(-box.left(), -box.top())
+            q.fillPath(stroke, OUTLINE)
+            q.end()
+            self._outline_cache = (key, box.topLeft(), image)
+        p.drawImage(self._outline_cache[1], self._outline_cache[2])
 
     def _paint_legend(self, p):
         """The view's legend at the image's bottom right: a swatch and a line per entry."""

@@ -117,7 +117,9 @@ class NumberRow(QWidget):
         return int(round(min(1.0, max(0.0, t)) * SLIDER_STEPS))
 
     def show_value(self, value):
-        if self.slider.isSliderDown():
+        # untouched when it already shows the value: a refresh after every slider event would
+        # otherwise repaint every row of the panel (3 widgets each) at 60 frames a second
+        if self.slider.isSliderDown() or (self.spin.value() == value and self.slider.value() == self.to_position(value)):
             return
         for w in (self.slider, self.spin):
             w.blockSignals(True)
@@ -153,17 +155,21 @@ class ColorButton(QPushButton):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.rgb = (1.0, 1.0, 1.0)
+        self._shown = None                 # (rgb, font points) of the style sheet set last
         self.setObjectName("swatch")
         self.setMinimumHeight(28)
         self.clicked.connect(self._choose)
 
     def show_value(self, rgb):
+        points = self.window().font().pointSize()     # a style sheet stops the font's propagation
+        if (tuple(rgb), points) == self._shown:       # a new style sheet restyles and repaints
+            return
+        self._shown = (tuple(rgb), points)
         self.rgb = tuple(rgb)
         c = QColor.fromRgbF(*(min(1.0, max(0.0, x)) for x in rgb))
         text = "#000" if c.lightnessF() > 0.5 else "#fff"
         self.setText(" ".join(f"{x:g}" for x in rgb))
         # scoped to the button: a bare style sheet would also paint the color dialog, its child
-        points = self.window().font().pointSize()     # a style sheet stops the font's propagation
         self.setStyleSheet(f"QPushButton#swatch {{ background: {c.name()}; color: {text}; font-size: {points}pt; "
                            f"border: 1px solid #888; border-radius: 4px; }}")
 
