@@ -31,11 +31,13 @@ from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N,
 from .vec import dot, normalize, sub
 
 PACKET = 16
-# rays[:, j]: the shadow ray of one light from hit j: origin (3), direction (3), its inverse (3, as
-# bvh.inverse() gives it), dist (-1: not cast). A packet is PACKET neighbouring columns; its loops
-# index them with unsigned integers, so that their loads are contiguous vectors (with a signed
-# index numba wraps negative ones around, and LLVM gathered the loads one by one).
-SO, SD, SINV, SDIST, SHADOW_W = 0, 3, 6, 9, 10
+# rays[:, c]: the c-th shadow ray cast to one light: origin (3), direction (3), its inverse (3, as
+# bvh.inverse() gives it), dist (-1: not cast after all), and the column j of the hit it leaves.
+# Only the hits that cast a ray get a column, in the row's order, so that a packet is PACKET
+# neighbouring rays however many samples see the sky between them. Its loops index the columns
+# with unsigned integers, so that their loads are contiguous vectors (with a signed index numba
+# wraps negative ones around, and LLVM gathered the loads one by one).
+SO, SD, SINV, SDIST, SJ, SHADOW_W = 0, 3, 6, 9, 10, 11
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -44,12 +46,14 @@ def row_shadows(spheres, nodes, lights, hit, count, lit, rays, blocked):
     -1 (also where trace_sample() casts no shadow ray through occluder(): see casts()).
     rays (SHADOW_W, count) and blocked (PACKET) are scratch."""
     for i in range(lights.shape[0]):
-        every_shadow_ray(spheres, lights, i, hit, lit, count, rays)
-        for start in range(0, count, PACKET):
-            size = min(PACKET, count - start)
+        for j in range(count):
+            lit[i, G_BLOCKER, j] = -1
+        cast = every_shadow_ray(spheres, lights, i, hit, lit, count, rays)
+        for start in range(0, cast, PACKET):
+            size = min(PACKET, cast - start)
             packet_walk(spheres, nodes, rays, start, size, blocked)
             for m in range(size):
-                lit[i, G_BLOCKER, start + m] = blocked[m]
+                lit[i, G_BLOCKER, int(rays[SJ, start + m])] = blocked[m]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -70,12 +74,21 @@ def casts(spheres, k, P, hit, lit, i, j, Ls):
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
-    """Into rays[:, j], j < count: the shadow ray from hit j to light i, as trace_sample() computes
-    it (offset_origin(), normalize()), with dist -1 where trace_sample() casts none. No branches
-    (SIMD code), but for the rare ray that needs normalize()'s guarded form."""
+    """Into rays[:, c]: the shadow rays from the hits j < count to light i, as trace_sample()
+    computes them (offset_origin(), normalize()), one column for each hit where trace_sample()
+    may cast one, with dist -1 where it casts none after all. Returns how many columns."""
+    if spheres.shape[0] < 2:                         # alone, Q's own sphere blocks nothing: no ray cast
+        return 0
+    cast = 0
+    for j in range(count):                           # a hit on a sphere with kd or ks, the light not at Q nor behind
+        NdotL = lit[i, G_NDOTL, j]                   # (N·L <= 0 faces away; nan does not)
+        rays[SJ, cast] = j
+        cast += ((hit[H_K, j] >= 0) & (hit[H_SHADED, j] > 0) & (lit[i, G_DIST, j] != 0)
+                 & ((NdotL > 0) | (NdotL != NdotL)))
     P = (lights[i, PX], lights[i, PY], lights[i, PZ])
     guarded = inside = 0
-    for j in range(count):
+    for c in range(cast):
+        j = int(rays[SJ, c])
         qx, qy, qz = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j]
         nx, ny, nz = hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j]
         delta = OFFSET_ULPS * U64 * (max(abs(qx), abs(qy), abs(qz)) + hit[H_R, j])
@@ -84,32 +97,24 @@ def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
         a2 = ax * ax + ay * ay + az * az
         la = math.sqrt(a2)
         inv = 1.0 / la
+        dx, dy, dz = ax * inv, ay * inv, az * inv
         guarded += not 1e-290 < a2 < 1e290
         inside += hit[H_INSIDE, j] > 0
-        put_ray(rays, j, (ox, oy, oz), (ax * inv, ay * inv, az * inv), la)
-    # casts(), but for Q's own sphere hiding the light from inside (looked at below), in a loop of
-    # its own: a select on dist in the loop above made LLVM leave it scalar (14 ns a ray against 7)
-    for j in range(count):
-        NdotL = lit[i, G_NDOTL, j]
-        front = hit[H_N, j] * rays[SD, j] + hit[H_N + 1, j] * rays[SD + 1, j] + hit[H_N + 2, j] * rays[SD + 2, j]
-        cast = ((hit[H_K, j] >= 0) & (hit[H_SHADED, j] > 0) & (lit[i, G_DIST, j] != 0)
-                & ((NdotL > 0) | (NdotL != NdotL)) & (front > 0))         # (N·L <= 0 faces away; nan does not)
-        rays[SDIST, j] = rays[SDIST, j] if cast else -1.0
-    if spheres.shape[0] < 2:                         # alone, Q's own sphere blocks nothing: no ray cast
-        for j in range(count):
-            rays[SDIST, j] = -1.0
-        return
+        front = nx * dx + ny * dy + nz * dz          # the offset origin still in front of the surface
+        put_ray(rays, c, (ox, oy, oz), (dx, dy, dz), la if front > 0 else -1.0)
     if guarded + inside == 0:
-        return
-    for j in range(count):                           # the rare rays that need casts() itself
-        o = (rays[SO, j], rays[SO + 1, j], rays[SO + 2, j])
+        return cast
+    for c in range(cast):                            # the rare rays that need casts() itself
+        j = int(rays[SJ, c])
+        o = (rays[SO, c], rays[SO + 1, c], rays[SO + 2, c])
         a = sub(P, o)
         if not 1e-290 < dot(a, a) < 1e290:
             Ls, dist = normalize(a)
-            put_ray(rays, j, o, Ls, dist if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0)
-        elif hit[H_INSIDE, j] > 0 and rays[SDIST, j] > 0:
-            Ls = (rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
-            rays[SDIST, j] = rays[SDIST, j] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
+            put_ray(rays, c, o, Ls, dist if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0)
+        elif hit[H_INSIDE, j] > 0 and rays[SDIST, c] > 0:
+            Ls = (rays[SD, c], rays[SD + 1, c], rays[SD + 2, c])
+            rays[SDIST, c] = rays[SDIST, c] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
+    return cast
 
 
 @njit(cache=True, error_model="numpy", inline="always")
