@@ -6,7 +6,7 @@ import numpy as np
 from numba import njit, prange
 
 from .borrow import borrowed, keep_alive
-from .layout import A_LIGHTS, FLOAT64, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
+from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
 from .primary import row_pass
 from .shadow import PACKET, SHADOW_W
 from .trace import trace_sample
@@ -92,13 +92,16 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                 row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits,
                          child, best_k, best_t, shadow_rays, blocked)
             for i in range(min(w, n - start)):
-                if rowwise:
-                    d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
+                if rowwise and hits[0, H_K, i] < 0:
+                    r, g, b, nr = 0.0 + 1.0 * bg[0], 0.0 + 1.0 * bg[1], 0.0 + 1.0 * bg[2], 1   # trace_sample()'s sum for a miss
                 else:
-                    (d, _), m0, j1 = normalize((xs[i] - E[0], y - E[1], -E[2])), -1, -1
-                r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
-                                                 method, precision, stack, rec, rec_lights, False, aux, False,
-                                                 hits, lits, m0, j1)
+                    if rowwise:
+                        d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
+                    else:
+                        (d, _), m0, j1 = normalize((xs[i] - E[0], y - E[1], -E[2])), -1, -1
+                    r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
+                                                     method, precision, stack, rec, rec_lights, False, aux, False,
+                                                     hits, lits, m0, j1)
                 c = (start + i) // aa
                 acc[c, 0] += clamp01(r)
                 acc[c, 1] += clamp01(g)
