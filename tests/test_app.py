@@ -329,3 +329,45 @@ def test_objects_are_added_duplicated_and_deleted_from_the_list_and_undo(qtbot, 
     window.objects.select_key("camera")
     assert not panel.delete.isEnabled() and not panel.duplicate.isEnabled()
     assert [a.text() for a in window.objects.actions()] == ["+ Sphere", "+ Light", "Duplicate", "Delete"]
+
+
+def test_a_slider_repaints_only_its_own_row(qtbot, window):
+    """Every slider event refreshes the panel from the new scene; the rows whose value did not
+    change are left as they are (repainting all of them cost the window its frame rate)."""
+    from PySide6.QtCore import QEvent, QObject
+
+    class PaintCount(QObject):
+        count = 0
+
+        def eventFilter(self, obj, event):
+            if event.type() == QEvent.Paint:
+                PaintCount.count += 1
+            return False
+    moved = window.properties.rows["sphere[0].finish.diffuse"]
+    others = [row for path, row in window.properties.rows.items() if hasattr(row, "spin") and row is not moved]
+    counter = PaintCount()
+    for row in others:
+        for widget in (row.spin, row.spin.lineEdit(), row.slider):
+            widget.installEventFilter(counter)
+    qtbot.wait(50)
+    PaintCount.count = 0
+    for value in (0.5, 0.6, 0.7):
+        moved.slider.setValue(moved.to_position(value))
+        qtbot.wait(30)
+    assert window.document.scene.spheres[0].finish.kd == 0.7
+    assert PaintCount.count == 0
+    assert moved.spin.value() == 0.7
+
+
+def test_the_pass_label_keeps_its_size_and_fits_its_longest_text(qtbot, window):
+    from PySide6.QtGui import QFont
+    label = window.pass_label
+    size = label.size()
+    label.setText("pass 1/1")
+    label.setText(label.longest)
+    assert label.size() == size                       # no relayout of the window per pass
+    assert label.width() >= label.fontMetrics().horizontalAdvance(label.longest)
+    font = QFont(label.font())
+    font.setPointSize(font.pointSize() * 2)           # presentation mode's larger font
+    label.setFont(font)
+    assert label.width() >= label.fontMetrics().horizontalAdvance(label.longest) > size.width()

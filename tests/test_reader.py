@@ -6,6 +6,7 @@ import pytest
 
 from rayscope.core.errors import SceneError
 from rayscope.core.scene.lecture import LECTURE_TEXT
+from rayscope.core.scene.lexer import END, Source, tokenize
 from rayscope.core.scene.model import Finish
 from rayscope.core.scene.reader import read_file, read_scene
 from rayscope.core.scene.writer import write_scene
@@ -141,3 +142,15 @@ def test_the_writer_round_trips_exactly():
     assert again == scene
     assert again.camera.location[1] == -1e-300 and again.spheres[1].radius == 1.0000000000000002
     assert math.copysign(1, again.camera.location[1]) == -1
+
+
+def test_tokens_know_their_place_after_comments_and_blank_lines():
+    text = "/* two\nlines */ camera // a note\n\n\t{ density 3 }\n  sphere{<1,-2.5e1,.5>,1}"
+    tokens = tokenize(Source(text))
+    assert [t.text for t in tokens[:5]] == ["camera", "{", "density", "3", "}"]
+    assert [t.text for t in tokens[5:-1]] == ["sphere", "{", "<", "1", ",", "-2.5e1", ",", ".5", ">", ",", "1", "}"]
+    assert tokens[-1].kind == END and tokens[-1].start == len(text)
+    for t in tokens:
+        line = text.count("\n", 0, t.start) + 1
+        col = t.start - (text.rfind("\n", 0, t.start) + 1) + 1
+        assert (t.line, t.col) == (line, col) and text[t.start:t.end] == t.text, t
