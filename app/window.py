@@ -91,7 +91,7 @@ class MainWindow(QMainWindow):
         self.resizeDocks([self.objects_dock, self.editor_dock], [340, 440], Qt.Horizontal)
 
     def _status_bar(self):
-        self.pass_label = FixedLabel("pass 5/5: antialiasing 4×4 · textbook float32 · 1234.5 ms · 123.4 Mrays/s")
+        self.pass_label = FixedLabel("pass 6/6: antialiasing 16×16 · textbook float32 · 12345.6 ms · 123.4 Mrays/s")
         self.progress = QProgressBar()
         self.progress.setMaximumWidth(220)
         self.progress.setRange(0, 0)          # busy until the renderer is ready
