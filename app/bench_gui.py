@@ -74,6 +74,7 @@ def main(argv=None):
           {k: (round(statistics.median(v), 1), len(v)) for k, v in sorted(passes.items())})
     print(f"slider event handled in the GUI thread: {statistics.median(handled) * 1000:.1f} ms; "
           f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
+    probe.wait(lambda: w.render.done, timeout=60)      # the window idle: its passes after the drag done
     alone = kernel_alone(w.render.worker, w.document.scene)
     report(coarse, full, len(full_frames) / seconds, len(events) / seconds, shown, probe.max_gap,
            kernel, probe.convert, probe.paint_ms, alone)
