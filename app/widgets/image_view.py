@@ -91,7 +91,7 @@ class ImageView(QWidget):
         p.setRenderHint(QPainter.SmoothPixmapTransform, False)
         p.drawImage(r, self._image)
         p.setRenderHint(QPainter.Antialiasing, True)
-        p.setClipRect(self.image_rect())
+        p.setClipRect(r)
         if self.outline:
             self._paint_outline(p)
         if self.grid is not None:
