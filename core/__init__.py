@@ -4,6 +4,7 @@ No Qt here. Importing core points numba's on-disk cache at a folder outside the 
 tree (see kernel_cache.py), unless NUMBA_CACHE_DIR is already set.
 """
 import os
+import sys
 
 from rayscope.core.render import kernel_cache
 
@@ -12,3 +13,7 @@ if "NUMBA_CACHE_DIR" not in os.environ:
     if not _dir.is_dir():                 # new kernel sources: older caches are dead weight
         kernel_cache.prune_stale(keep=_dir)
     os.environ["NUMBA_CACHE_DIR"] = str(_dir)
+    if "numba" in sys.modules:            # numba read its settings when imported, before this line: without
+        # this, the kernels' cache would go to __pycache__ beside their sources, keyed by each file's own
+        # time stamp, and a kernel whose callee in another file had changed would load stale code
+        sys.modules["numba"].config.CACHE_DIR = str(_dir)

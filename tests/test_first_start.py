@@ -100,3 +100,18 @@ def test_prepare_compiles_a_kernel_into_the_cache_in_a_child(tmp_path, monkeypat
     assert child.wait(timeout=600) == 0
     assert prepare.missing([prepare.INSPECT]) == []
     assert kernel_cache.is_cached(prepare.INSPECT)
+
+
+def test_the_kernels_cache_goes_to_rayscopes_folder_even_when_numba_was_imported_first(tmp_path):
+    """numba reads NUMBA_CACHE_DIR when it is imported; a script (or test) that imports it before
+    rayscope would otherwise cache the kernels beside their sources, keyed by each file's own time
+    stamp, and load a kernel compiled against an older callee in another file."""
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    env["XDG_CACHE_HOME"] = str(tmp_path)
+    code = ("import numba\nimport rayscope.core\nfrom rayscope.core.render import kernel_cache\n"
+            "from rayscope.core.render.kernels import render\n"
+            "print(render.render_rows._cache._cache_path)\nprint(kernel_cache.cache_dir())")
+    result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    cache_path, folder = result.stdout.split()
+    assert cache_path.startswith(folder) and folder.startswith(str(tmp_path))

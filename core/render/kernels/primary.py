@@ -140,7 +140,9 @@ def canvas_x_range(E, C, r):
 @njit(cache=True, error_model="numpy", nogil=True)
 def hits_from_eye(fx, fy, fz, r, c, k, dirs, best_k, best_t, m0, m1):
     """Sphere k (f = E - C, c = f·f - r²) against the rays E + t·dirs[:, m], m0 <= m < m1."""
-    for m in range(m0, m1):
+    # an unsigned index: with a signed one, numba wraps a negative m around, and LLVM then keeps
+    # the loop scalar
+    for m in range(np.uint64(m0), np.uint64(m1)):
         hit, t = nearer(fx, fy, fz, c, r, dirs[0, m], dirs[1, m], dirs[2, m], best_t[m])
         best_t[m] = t if hit else best_t[m]
         best_k[m] = k if hit else best_k[m]

@@ -37,7 +37,9 @@ PACKET = 16
 # neighbouring rays however many samples see the sky between them. Its loops index the columns
 # with unsigned integers, so that their loads are contiguous vectors (with a signed index numba
 # wraps negative ones around, and LLVM gathered the loads one by one).
-SO, SD, SINV, SDIST, SJ, SHADOW_W = 0, 3, 6, 9, 10, 11
+SO, SD, SINV, SDIST, SJ = 0, 3, 6, 9, 10
+# and, while the rays are set up, the hit's Q, N and radius
+SQ, SN, SR, SHADOW_W = 11, 14, 17, 18
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -85,23 +87,15 @@ def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
         rays[SJ, cast] = j
         cast += ((hit[H_K, j] >= 0) & (hit[H_SHADED, j] > 0) & (lit[i, G_DIST, j] != 0)
                  & ((NdotL > 0) | (NdotL != NdotL)))
-    P = (lights[i, PX], lights[i, PY], lights[i, PZ])
-    guarded = inside = 0
-    for c in range(cast):
-        j = int(rays[SJ, c])
-        qx, qy, qz = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j]
-        nx, ny, nz = hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j]
-        delta = OFFSET_ULPS * U64 * (max(abs(qx), abs(qy), abs(qz)) + hit[H_R, j])
-        ox, oy, oz = qx + nx * delta, qy + ny * delta, qz + nz * delta
-        ax, ay, az = P[0] - ox, P[1] - oy, P[2] - oz
-        a2 = ax * ax + ay * ay + az * az
-        la = math.sqrt(a2)
-        inv = 1.0 / la
-        dx, dy, dz = ax * inv, ay * inv, az * inv
-        guarded += not 1e-290 < a2 < 1e290
+    inside = 0
+    for c in range(cast):                            # the hits' Q, N and radius into the ray's columns:
+        j = int(rays[SJ, c])                         # loads by index, which LLVM does one by one,
+        for a in range(3):                           # so they are kept out of the arithmetic's loop
+            rays[SQ + a, c], rays[SN + a, c] = hit[H_Q + a, j], hit[H_N + a, j]
+        rays[SR, c] = hit[H_R, j]
         inside += hit[H_INSIDE, j] > 0
-        front = nx * dx + ny * dy + nz * dz          # the offset origin still in front of the surface
-        put_ray(rays, c, (ox, oy, oz), (dx, dy, dz), la if front > 0 else -1.0)
+    P = (lights[i, PX], lights[i, PY], lights[i, PZ])
+    guarded = set_up_rays(P, rays, cast)
     if guarded + inside == 0:
         return cast
     for c in range(cast):                            # the rare rays that need casts() itself
@@ -115,6 +109,29 @@ def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
             Ls = (rays[SD, c], rays[SD + 1, c], rays[SD + 2, c])
             rays[SDIST, c] = rays[SDIST, c] if casts(spheres, int(hit[H_K, j]), P, hit, lit, i, j, Ls) else -1.0
     return cast
+
+
+# A function of its own, not inlined, on contiguous columns: LLVM vectorizes its loop only so.
+@njit(cache=True, error_model="numpy", nogil=True)
+def set_up_rays(P, rays, cast):
+    """rays[:, c] for c < cast from the hit's Q, N and radius in rows SQ, SN, SR: offset_origin(),
+    then normalize() of P - origin; dist -1 where the origin is no longer in front of the surface.
+    Returns how many rays need normalize()'s guarded form (P - origin out of 1e-290..1e290)."""
+    guarded = 0
+    for c in range(np.uint64(cast)):
+        qx, qy, qz = rays[SQ, c], rays[SQ + 1, c], rays[SQ + 2, c]
+        nx, ny, nz = rays[SN, c], rays[SN + 1, c], rays[SN + 2, c]
+        delta = OFFSET_ULPS * U64 * (max(abs(qx), abs(qy), abs(qz)) + rays[SR, c])
+        ox, oy, oz = qx + nx * delta, qy + ny * delta, qz + nz * delta
+        ax, ay, az = P[0] - ox, P[1] - oy, P[2] - oz
+        a2 = ax * ax + ay * ay + az * az
+        la = math.sqrt(a2)
+        inv = 1.0 / la
+        dx, dy, dz = ax * inv, ay * inv, az * inv
+        guarded += not 1e-290 < a2 < 1e290
+        front = nx * dx + ny * dy + nz * dz          # the offset origin still in front of the surface
+        put_ray(rays, c, (ox, oy, oz), (dx, dy, dz), la if front > 0 else -1.0)
+    return guarded
 
 
 @njit(cache=True, error_model="numpy", inline="always")
