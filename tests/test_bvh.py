@@ -64,3 +64,33 @@ def test_bvh_image_equals_plain_loop(seed, method, precision):
 def test_bvh_same_rays_as_plain_loop():
     scene = random_scene(7, 30)
     assert render(scene, bvh=False).rays == render(scene, bvh=True).rays
+
+
+def test_a_walk_from_inside_a_sphere_with_its_exit_in_hand_finds_the_plain_loops_hit():
+    """trace.py starts the walk of a ray inside sphere k with k's far side as the hit in hand: every
+    sphere that overlaps or touches k, nearer than that exit, must still win, ties to the lower index."""
+    from rayscope.core.render.kernels.bvh import bvh_walk
+    from rayscope.core.render.kernels.hit import nearest_hit
+    from rayscope.core.render.kernels.intersect import sphere_roots
+    from rayscope.core.render.kernels.layout import FLOAT64, ROBUST
+    rng = np.random.default_rng(11)
+    scene = random_scene(3, 40)
+    packed = pack(scene, bvh=True)
+    spheres = packed.spheres.copy()
+    spheres[5, :3] = spheres[4, :3] + [spheres[4, 3] + spheres[5, 3], 0, 0]   # 5 touches 4
+    spheres[6, :4] = [*spheres[4, :3], spheres[4, 3] * 0.5]                    # 6 nested in 4
+    nodes = build(spheres[:, :3], spheres[:, 3])
+    no_tree = np.zeros((0, nodes.shape[1]))
+    inside_hits_elsewhere = 0
+    for trial in range(3000):
+        k = int(rng.integers(0, len(spheres)))
+        C, r = spheres[k, :3], spheres[k, 3]
+        o = tuple(C + rng.uniform(-1, 1, 3) * r / 2)
+        d = rng.normal(size=3)
+        d = tuple(d / np.linalg.norm(d))
+        t0, t1 = sphere_roots(o, d, tuple(C), r, ROBUST, FLOAT64)
+        t_exit = t0 if t0 > 0 else t1
+        expected = nearest_hit(spheres, no_tree, o, d, ROBUST, FLOAT64)
+        assert bvh_walk(spheres, nodes, o, d, t_exit, k, ROBUST, FLOAT64) == expected
+        inside_hits_elsewhere += expected[0] != k
+    assert inside_hits_elsewhere > 100          # the overlapping spheres were put to the test

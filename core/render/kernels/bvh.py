@@ -22,6 +22,7 @@ NODE_W = ITEMS + MAX_LEAF
 # Each box is the sphere's box grown by this share of its size and distance from the origin:
 # far more than the error of a float32 hit point, so no box ever cuts off a hit of its sphere.
 PAD_REL = 1e-4
+ANY_HIT = -2             # bvh_walk()'s k_max for the shadow question
 HUGE = 1e300             # stands in for 1/d where d is 0: no nan from 0·inf in the slab test
 
 
@@ -52,12 +53,14 @@ def box_hit(nodes, i, o, inv, t_max):
 # was, and a call costs a few ns against a walk of many boxes (the callers pass borrowed views,
 # so the call takes no reference counts).
 @njit(cache=True, error_model="numpy", nogil=True)
-def bvh_walk(spheres, nodes, o, d, t_max, any_hit, method, precision):
-    """The walk for both questions. any_hit: (k, 0) for a sphere that the shadow ray o + t·d hits at
-    0 < t < t_max, or (-1, t_max). Else (k, t) of the nearest hit with 0 < t < t_max, or (-1, t_max),
-    as the plain loop finds it (pass t_max = inf)."""
+def bvh_walk(spheres, nodes, o, d, t_max, k_max, method, precision):
+    """The walk for both questions. k_max = ANY_HIT: (k, 0) for a sphere that the shadow ray o + t·d
+    hits at 0 < t < t_max, or (-1, t_max). Else (k, t) of the nearest hit, as the plain loop finds it:
+    pass t_max = inf and k_max = -1, or a hit (k_max, t_max) already known, which the walk then keeps
+    unless a nearer one (or one as near of a lower k) turns up: it skips every box beyond t_max."""
+    any_hit = k_max == ANY_HIT
     inv = inverse(d)
-    best_k, best_t = -1, t_max
+    best_k, best_t = (-1 if any_hit else k_max), t_max
     i = 0
     while i < nodes.shape[0]:
         if box_hit(nodes, i, o, inv, best_t):

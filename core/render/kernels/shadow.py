@@ -199,7 +199,9 @@ def packet_walk(spheres, nodes, rays, start, size, blocked):
         left += rays[SDIST, start + m] > 0            # the rays cast (the others have dist -1)
     i = 0 if left > 0 else nodes.shape[0]
     while i < nodes.shape[0]:
-        if box_meets_packet(nodes, i, rays, start, size, blocked):
+        # the root's box holds every ray's origin (a ray leaves a sphere's surface by far less than
+        # the boxes' pad), so the root is entered without its test
+        if i == 0 or box_meets_packet(nodes, i, rays, start, size, blocked):
             count = int(nodes[i, COUNT])
             if count == 0:
                 i += 1

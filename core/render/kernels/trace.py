@@ -12,7 +12,9 @@ import math
 
 from numba import njit
 
+from .bvh import bvh_walk
 from .hit import interaction, nearest_hit, occluder, offset_origin
+from .intersect import sphere_roots
 from .layout import (A_AMBIENT, CX, A_BACKGROUND, A_DIFFUSE, A_INFO, A_LIGHTS, A_MIRROR, A_NORMAL, A_SHADE,
                      SHADE_AWAY, SHADE_BLOCKED,
                      A_SPECULAR, A_TRANSMITTED, ADC_BAILOUT, BLOCKED, ETA, FACES_AWAY, G_BLOCKER, G_DIST, G_L,
@@ -101,6 +103,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
         aux[:, :] = 0.0
     # The ray in hand; a second child waits on the stack while the first is followed.
     w, depth, kind, parent, branch = 1.0, 1, PRIMARY, -1, -1
+    within = -1                                              # a sphere that the ray in hand starts inside
     top = 0
     cr = cg = cb = 0.0
     rays = 0
@@ -115,6 +118,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             d = get3(stack, top, S_D)
             w, depth, kind = stack[top, S_W], int(stack[top, S_DEPTH]), int(stack[top, S_KIND])
             parent, branch = int(stack[top, S_PARENT]), int(stack[top, S_BRANCH])
+            within = -1                                      # (not kept on the stack)
         g, gen = gen, gen + 1
         pre = -1                                             # its column in the row pass's arrays
         if m0 >= 0 and g < 2:
@@ -122,7 +126,16 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
         if pre >= 0:
             k, t = int(hits[g, H_K, pre]), hits[g, H_T, pre]
         else:
-            k, t = nearest_hit(spheres, nodes, o, d, method, precision)
+            k, t = -1, math.inf
+            if within >= 0 and nodes.shape[0] > 0:
+                # a ray inside a sphere leaves it at its far side: only what lies nearer can be hit
+                # instead, so the walk starts with that hit in hand and skips every box beyond it
+                t0, t1 = sphere_roots(o, d, get3(spheres, within, CX), spheres[within, RADIUS], method, precision)
+                t_exit = t0 if t0 > 0 else t1
+                if 0 < t_exit < math.inf:
+                    k, t = bvh_walk(spheres, nodes, o, d, t_exit, within, method, precision)
+            if k < 0:
+                k, t = nearest_hit(spheres, nodes, o, d, method, precision)
         rays += 1
         me = -1
         if record and n_rec < rec.shape[0]:
@@ -205,7 +218,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                 else:
                     # L and N·L are those at Q (SPEC 3); the shadow ray starts just off the
                     # surface and aims at the light, so that near the light it runs where Q→P does
-                    origin = offset_origin(Q, Nn, r, 1.0, precision)
+                    # (computed only where it is cast here or recorded: the row's shadow pass has its own)
                     rays += 1
                     if inside and light_outside:
                         blocker = k                          # from inside, Q's own sphere hides an outside light
@@ -213,6 +226,8 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                         # (alone, Q's own sphere could block nothing: convex, it meets neither a ray
                         # leaving it outward nor a chord to a light inside it)
                         blocker = int(lits[g, i, G_BLOCKER, pre]) if pre >= 0 else NOT_SEARCHED
+                    if blocker == NOT_SEARCHED or me >= 0:
+                        origin = offset_origin(Q, Nn, r, 1.0, precision)
                     if blocker == NOT_SEARCHED:                  # not found by the row's shadow pass (shadow.py)
                         blocker = -1
                         Ls, dist_s = normalize(sub(P, origin))
@@ -299,6 +314,8 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                 rec[me, R_M_STOP] = verdict
         if next_kind >= 0:
             o, d, w, depth, kind, parent, branch = next_o, next_d, next_w, depth + 1, next_kind, me, next_branch
+            # a refracted ray crosses the surface; a reflected one stays on the side it came from
+            within = k if (next_kind == REFRACTED) != inside else -1
         else:
             kind = -1
     return cr, cg, cb, rays, n_rec, n_lrec
