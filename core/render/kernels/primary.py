@@ -63,12 +63,17 @@ def row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org
 def row_directions(E, xs, y, org, dirs):
     """org[:, m] = E, dirs[:, m] = normalize((xs[m], y, 0) - E)."""
     ay, az = y - E[1], -E[2]
+    guarded = 0
     for m in range(xs.shape[0]):
         ax = xs[m] - E[0]
-        la = math.sqrt(ax * ax + ay * ay + az * az)
+        a2 = ax * ax + ay * ay + az * az
+        la = math.sqrt(a2)
         inv = 1.0 / la
         dirs[0, m], dirs[1, m], dirs[2, m] = ax * inv, ay * inv, az * inv
         org[0, m], org[1, m], org[2, m] = E[0], E[1], E[2]
+        guarded += not 1e-290 < a2 < 1e290
+    if guarded == 0:
+        return
     for m in range(xs.shape[0]):                     # normalize()'s guarded form where the direct one is not
         ax = xs[m] - E[0]
         a2 = ax * ax + ay * ay + az * az
@@ -178,7 +183,8 @@ def row_interactions(spheres, org, dirs, count, best_k, best_t, hit):
         hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j] = spheres[k, CX], spheres[k, CY], spheres[k, CZ]
         hit[H_INSIDE, j] = hit[H_R, j] = spheres[k, RADIUS]
         hit[H_SHADED, j] = 1.0 if spheres[k, KD] != 0 or spheres[k, KS] != 0 else 0.0
-    interactions_along(org, dirs, count, hit)
+    if interactions_along(org, dirs, count, hit) == 0:
+        return
     for j in range(count):                           # where normalize() takes its guarded form
         k = best_k[j]
         if k >= 0:
@@ -196,12 +202,16 @@ def row_interactions(spheres, org, dirs, count, best_k, best_t, hit):
 @njit(cache=True, error_model="numpy", nogil=True)
 def interactions_along(org, dirs, count, hit):
     """interaction()'s arithmetic on each ray, its sphere's C and r taken from the Q and inside
-    rows of hit (where row_interactions put them) and replaced by the results."""
+    rows of hit (where row_interactions put them) and replaced by the results. Returns how many
+    hits need normalize()'s guarded form instead (|o + t·d - C|² out of 1e-290..1e290)."""
+    guarded = 0
     for j in range(count):
         cx, cy, cz, r, t = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j], hit[H_INSIDE, j], hit[H_T, j]
         dx, dy, dz = dirs[0, j], dirs[1, j], dirs[2, j]
         ax, ay, az = (org[0, j] + dx * t) - cx, (org[1, j] + dy * t) - cy, (org[2, j] + dz * t) - cz
-        inv = 1.0 / math.sqrt(ax * ax + ay * ay + az * az)
+        a2 = ax * ax + ay * ay + az * az
+        inv = 1.0 / math.sqrt(a2)
+        guarded += (hit[H_K, j] >= 0) & (not 1e-290 < a2 < 1e290)
         n0x, n0y, n0z = ax * inv, ay * inv, az * inv
         inside = dx * n0x + dy * n0y + dz * n0z >= 0
         s = -1.0 if inside else 1.0
@@ -209,6 +219,7 @@ def interactions_along(org, dirs, count, hit):
         hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j] = cx + n0x * r, cy + n0y * r, cz + n0z * r
         hit[H_N0, j], hit[H_N0 + 1, j], hit[H_N0 + 2, j] = n0x, n0y, n0z
         hit[H_N, j], hit[H_N + 1, j], hit[H_N + 2, j] = n0x * s, n0y * s, n0z * s
+    return guarded
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -216,14 +227,19 @@ def row_lights(lights, hit, count, lit):
     """lit[i, :, j], j < count: L, |P - Q| and N·L of light i at ray j's hit."""
     for i in range(lights.shape[0]):
         px, py, pz = lights[i, PX], lights[i, PY], lights[i, PZ]
+        guarded = 0
         for j in range(count):
             ax, ay, az = px - hit[H_Q, j], py - hit[H_Q + 1, j], pz - hit[H_Q + 2, j]
-            la = math.sqrt(ax * ax + ay * ay + az * az)
+            a2 = ax * ax + ay * ay + az * az
+            la = math.sqrt(a2)
             inv = 1.0 / la
             lx, ly, lz = ax * inv, ay * inv, az * inv
             lit[i, G_L, j], lit[i, G_L + 1, j], lit[i, G_L + 2, j] = lx, ly, lz
             lit[i, G_DIST, j], lit[i, G_BLOCKER, j] = la, NOT_SEARCHED
             lit[i, G_NDOTL, j] = hit[H_N, j] * lx + hit[H_N + 1, j] * ly + hit[H_N + 2, j] * lz
+            guarded += (hit[H_K, j] >= 0) & (not 1e-290 < a2 < 1e290)
+        if guarded == 0:
+            continue
         for j in range(count):
             if hit[H_K, j] >= 0:
                 a = (px - hit[H_Q, j], py - hit[H_Q + 1, j], pz - hit[H_Q + 2, j])
