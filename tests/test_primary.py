@@ -149,6 +149,14 @@ def test_sphere_touching_the_rows_plane(side):
     assert (hits > 0) == (side < 1)
 
 
+def test_hits_on_spheres_too_small_for_the_direct_normal():
+    """|Q - C|² below 1e-290: the row pass must take normalize()'s guarded form for these hits
+    (and only these), as interaction() does, next to hits that need none."""
+    x_mid = row_xs(2.0, 11, 1)[5]                  # the ray through the middle sample, along -z
+    spheres = spheres_array([((x_mid, 0.0, -5.0), 1e-150), ((x_mid, 0.0, -8.0), 1e-200), ((0.6, 0.0, -9.0), 1.0)])
+    check_row((x_mid, 0.0, 10.0), 2.0, 11, 1, 0.0, spheres)
+
+
 def test_eye_on_the_canvas_plane():
     """E on z = 0: every direction of a row through the eye's height is degenerate, or nearly."""
     spheres = spheres_array([((0.0, 0.0, 0.0), 5.0), ((20.0, 0.0, 0.0), 2.0)])
