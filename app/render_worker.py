@@ -81,15 +81,16 @@ class RenderWorker(QThread):
 
     def _prepare(self):
         """Compile the missing kernels in two children (the render kernel in one, the others in
-        the other); until they are done, answer requests with numpy previews."""
+        the other), unless a window opened before is compiling them still; until they are done,
+        answer requests with numpy previews."""
         todo = prepare.missing(KERNELS)
         if not todo:
             return
-        self._children = prepare.start([[k for k in todo if k == prepare.RENDER],
-                                        [k for k in todo if k != prepare.RENDER]], detached=True)
+        groups = [g for g in ([k for k in todo if k == prepare.RENDER], [k for k in todo if k != prepare.RENDER]) if g]
+        self._children = [c for c in map(prepare.start_once_in_background, groups) if c is not None]
         said = None
         while not self._stop:
-            running = [c for c in self._children if c.poll() is None]
+            running = [c for c in self._children if c.poll() is None] or [g for g in groups if prepare.compiling(g)]
             left = prepare.missing(KERNELS)
             if left != said:
                 said = left

@@ -71,7 +71,7 @@ def test_a_cold_render_comes_from_numpy_and_prepares_the_kernels_in_the_backgrou
                              "--density", "64"], env=env, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert "numpy renderer" in result.stderr and "with the numpy renderer" in result.stdout
-    lock = tmp_path / "numba" / "prepare.lock"
+    lock = tmp_path / "numba" / "prepare-render_rows.lock"
     pid = int(lock.read_text())
     try:
         os.kill(pid, 0)                                       # the compile is under way
@@ -115,3 +115,18 @@ def test_the_kernels_cache_goes_to_rayscopes_folder_even_when_numba_was_imported
     assert result.returncode == 0, result.stderr
     cache_path, folder = result.stdout.split()
     assert cache_path.startswith(folder) and folder.startswith(str(tmp_path))
+
+
+def test_a_second_start_does_not_compile_what_a_first_one_is_compiling(tmp_path, monkeypatch):
+    """A window opened again within the first minute (or a render after it) waits for the first
+    start's children instead of compiling the same kernels beside them on the same cores."""
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))
+    child = prepare.start_once_in_background([prepare.INSPECT])
+    try:
+        assert child is not None and prepare.compiling([prepare.INSPECT])
+        assert prepare.start_once_in_background([prepare.INSPECT]) is None
+        assert not prepare.compiling([prepare.TERMS])
+    finally:
+        child.kill()
+        child.wait()
+    assert not prepare.compiling([prepare.INSPECT])

@@ -9,12 +9,14 @@ kernels in about a second. `python -m rayscope.core.render.prepare KERNEL...` is
 import os
 import subprocess
 import sys
+import time
 
 from rayscope.core.render import kernel_cache
 
 RENDER, TERMS, INSPECT = "render_rows", "render_terms", "inspect_sample"
 WHAT = {RENDER: "the render kernel", TERMS: "the term views' kernel", INSPECT: "the inspector's kernel"}
 CHILD_NICE = 10          # the compiling children yield the cores to the window
+STALE_SECONDS = 900      # a compile takes one to three minutes
 
 
 def missing(kernels):
@@ -32,17 +34,30 @@ def start(groups, detached=False):
             for group in groups if group]
 
 
-def start_once_in_background(kernels):
-    """Compile `kernels` in a detached child unless one is doing it already (a lock file in the
-    cache folder names its pid)."""
-    lock = kernel_cache.active_dir() / "prepare.lock"
-    lock.parent.mkdir(parents=True, exist_ok=True)
+def lock_file(kernels):
+    """Where a child compiling `kernels` leaves its pid: a file in the cache folder."""
+    return kernel_cache.active_dir() / f"prepare-{'-'.join(kernels)}.lock"
+
+
+def compiling(kernels):
+    """Whether a child, of this process or of another (a window opened before), is compiling
+    `kernels` now. A lock older than STALE_SECONDS is taken for a dead one whose pid was reused."""
+    lock = lock_file(kernels)
     try:
-        pid = int(lock.read_text())
-        os.kill(pid, 0)
-        return None                          # a child is compiling already
+        if time.time() - lock.stat().st_mtime > STALE_SECONDS:
+            return False
+        os.kill(int(lock.read_text()), 0)
+        return True
     except (OSError, ValueError):
-        pass                                 # no lock, or its process is gone
+        return False                         # no lock, or its process is gone
+
+
+def start_once_in_background(kernels):
+    """Compile `kernels` in a detached child unless one is doing it already; the child, or None."""
+    if compiling(kernels):
+        return None
+    lock = lock_file(kernels)
+    lock.parent.mkdir(parents=True, exist_ok=True)
     child, = start([kernels], detached=True)
     lock.write_text(str(child.pid))
     return child
