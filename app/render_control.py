@@ -55,11 +55,12 @@ class RenderControl(QObject):
         scene = scene if scene is not None else self.document.scene
         if scene is None:
             return
-        try:
-            check_image_fits(scene.camera.density)
-        except RayscopeError as e:
-            self.status.emit(str(e))
-            return
+        if self.scene is None or scene.camera.density != self.scene.camera.density:
+            try:                 # (it reads the free memory: not at every slider event)
+                check_image_fits(scene.camera.density)
+            except RayscopeError as e:
+                self.status.emit(str(e))
+                return
         self.scene = scene
         self.generation += 1
         self.done = False

@@ -3,11 +3,13 @@ in flight through the kernel's stop flag, and while a slider is dragged antialia
 the drag to settle instead of starting at once."""
 import threading
 
+import numba
 import numpy as np
 
 from rayscope.core.render import passes
 from rayscope.core.render.pack import pack
 from rayscope.core.render.passes import Schedule, progressive
+from rayscope.core.render.kernels.atomic import fetch_add
 from rayscope.core.render.renderer import render, render_part
 from rayscope.core.scene.lecture import LECTURE_TEXT
 from rayscope.core.scene.reader import read_scene
@@ -36,6 +38,38 @@ def test_a_stop_set_by_another_thread_ends_a_long_pass_early():
     timer.join()
     rows_done = int(out.any(axis=(1, 2)).sum())
     assert 0 < rows_done < 700
+
+
+@numba.njit(parallel=True)
+def share_out(n, takers, seen):
+    """What render_rows does with its rows: each taker takes the next number until none is left."""
+    taken = np.zeros(1, np.int64)
+    for _ in numba.prange(takers):
+        while True:
+            k = fetch_add(taken)
+            if k >= n:
+                break
+            seen[k] += 1
+
+
+def test_rows_shared_out_as_the_threads_go_are_each_taken_once():
+    for takers in (1, 2, 5):
+        seen = np.zeros(20000, np.int64)
+        share_out(len(seen), takers, seen)
+        assert (seen == 1).all()
+
+
+def test_the_image_is_the_same_whatever_the_number_of_threads():
+    packed = lecture(60)
+    one = np.zeros((60, 60, 3), np.uint8)
+    numba.set_num_threads(1)
+    try:
+        rays = render_part(packed, one, 0, 60)
+    finally:
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+    many = np.zeros_like(one)
+    assert render_part(packed, many, 0, 60) == rays
+    assert one.any() and np.array_equal(one, many)
 
 
 def kernel_band(packed, out, j0, j1, step, aa, rays_per_row, stop):

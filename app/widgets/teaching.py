@@ -184,8 +184,10 @@ class Teaching(QObject):
 
     def _show_grid(self):
         scene = self.w.document.scene
+        had = self.w.view.grid is not None
         self.w.view.grid = CanvasGrid(scene.camera, self.pixel) if self.grid.isChecked() and scene else None
-        self.w.view.update()
+        if had or self.w.view.grid is not None:     # a paint less per slider event with the grid off
+            self.w.view.update()
 
     def _pin_toggled(self, on):
         hit = self.tree["ray"]["hit"] if self.tree else None

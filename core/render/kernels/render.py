@@ -5,6 +5,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .atomic import fetch_add
 from .borrow import borrowed, keep_alive
 from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
 from .primary import row_pass
@@ -18,8 +19,8 @@ ROW_CHUNK = 1024          # samples the row pass takes at once, at most
 @njit(cache=True, error_model="numpy")
 def spread_stride(n):
     """A stride coprime to n near n/φ: rows (jb·stride) mod n visit every row once, and any
-    run of consecutive jb (one thread's share of the prange) spreads over the whole image,
-    so that the threads get equal shares of sky and of busy rows."""
+    run of consecutive jb spreads over the whole image, so that the rows left at the end of a
+    pass are as busy as the rest: the threads run out of work together."""
     if n < 3:
         return 1
     stride = int(n * 0.6180339887498949)
@@ -121,20 +122,30 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
 def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                aa, j0, j1, step, out, rays_per_row, stop):
+                aa, j0, j1, step, out, rays_per_row, stop, threads):
     """Render rows j0 <= j < j1 of the image, one pixel in `step` along both axes; each
     rendered pixel fills its step x step block of `out` (uint8, density x density x 3),
     as a mosaic preview. rays_per_row[j] receives the rays cast for row j. Rows not yet begun
-    are left as they are once another thread sets stop[0] (a newer edit in the window)."""
+    are left as they are once another thread sets stop[0] (a newer edit in the window).
+    threads: numba's thread count (numba.get_num_threads(); called in here, it would keep the
+    kernel out of the cache)."""
     n = (j1 - j0 + step - 1) // step
     stride = spread_stride(n)
-    for jb in prange(n):
-        j = j0 + (jb * stride) % n * step
-        if stop[0] != 0:
-            rays_per_row[j] = 0
-            continue
-        rays_per_row[j] = render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
-                                     method, precision, aa, j, step, out)
+    # Each thread takes the next row not yet taken, until none is left: a thread that the
+    # system lends to another program for a while (the window's own thread, while a slider is
+    # dragged) leaves its rows to the others instead of holding up the pass by its share.
+    taken = np.zeros(1, np.int64)
+    for _ in prange(threads):
+        while True:
+            jb = fetch_add(taken)
+            if jb >= n:
+                break
+            j = j0 + (jb * stride) % n * step
+            if stop[0] != 0:
+                rays_per_row[j] = 0
+                continue
+            rays_per_row[j] = render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
+                                         method, precision, aa, j, step, out)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
