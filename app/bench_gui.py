@@ -5,7 +5,7 @@ image painted, (3) full-resolution images painted per second while a slider is d
 60 events per second, (4) the longest the event loop was blocked meanwhile; and where the
 time goes: the window's full-resolution pass against the same kernel call made alone in the
 same run (what `rayscope render --stats` measures), conversion to QImage, painting, and the
-CPU time of each thread during the drag. Prints a Markdown table.
+CPU time of each thread during the drag. Prints the machine and a Markdown table.
 """
 import os
 import statistics
@@ -19,7 +19,9 @@ def main(argv=None):
     from rayscope.app.document import Document
     from rayscope.app.main import make_app
     from rayscope.app.window import MainWindow
+    from rayscope.core.lab import machine
     import tempfile
+    print(f"Machine: {machine.describe()}")
     app = make_app()
     settings = QSettings(os.path.join(tempfile.mkdtemp(), "s.ini"), QSettings.IniFormat)
     w = MainWindow(Document(LECTURE_TEXT, LECTURE_NAME), settings)
@@ -80,6 +82,7 @@ def main(argv=None):
            kernel, probe.convert, probe.paint_ms, alone)
     print(f"CPU seconds of the threads during the {seconds:.1f} s drag:",
           ", ".join(f"{name} ({n}) {s:.2f}" for name, (s, n) in sorted(cpu.items(), key=lambda x: -x[1][0]) if s > 0.005))
+    print(f"load average when done: {machine.load()}")
     w.document.undo_stack.setClean()
     w.close()
     return 0

@@ -1,5 +1,6 @@
 """The benchmark: every method measured, errors against the reference, the Pareto front, the files."""
 import csv
+import os
 
 import numpy as np
 
@@ -47,6 +48,9 @@ def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
     assert float(target["float64_min_ms"]) <= float(target["float64_ms"])
     assert int(target["primary_rays"]) == int(target["density"]) ** 2 and int(target["shadow_rays"]) > 0
     assert "by ray kind" in text
+    machine_line = text.splitlines()[0]       # the figures name the machine and its load
+    assert machine_line.startswith("Machine: ") and f"{os.cpu_count()} CPUs" in machine_line
+    assert "load average" in machine_line and "load average when done" in text
 
 
 def test_numpy_reference_renders_our_image():

@@ -17,6 +17,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from rayscope.core.lab import machine
 from rayscope.core.render.pack import pack
 from rayscope.core.scene.reader import read_file
 from rayscope.core.render.renderer import options, render, render_part, warm_up
@@ -244,7 +245,9 @@ def run(out_dir, quick=False):
     if not povray_path():
         print("rayscope: POV-Ray (the povray command) is not installed: the POV-Ray column is left out "
               "(apt-get install povray adds it)", flush=True)
-    log(f"machine: {os.cpu_count()} CPUs; kernel time, median of {size['repeats']} runs after compilation")
+    before = machine.describe()
+    log(f"machine: {before}")
+    log(f"kernel time: median of {size['repeats']} runs after compilation")
     log("reference: float64, robust, 8x8 antialiasing, max_trace_level 8, adc_bailout 0")
     log("method sweep:")
     rows = sweep(log, size["sweep"], size["repeats"])
@@ -256,6 +259,7 @@ def run(out_dir, quick=False):
     write_csv(os.path.join(out_dir, "targets.csv"), goals)
     write_csv(os.path.join(out_dir, "crossover.csv"), cross)
     with open(os.path.join(out_dir, "bench.txt"), "w") as f:
+        f.write(f"Machine: {before}\n  load average when done: {machine.load()}\n\n")
         f.write(table(rows, goals, cross))
     chart(rows, os.path.join(out_dir, "bench.png"))
     print(f"wrote {out_dir}/bench.txt, bench.csv, targets.csv, crossover.csv, bench.png")
