@@ -3,12 +3,13 @@ found (primary.py), and every light, whether a sphere blocks the shadow ray, as 
 would find it one ray at a time.
 
 A packet is PACKET shadow rays to the same light from neighbouring samples, nearly parallel and
-starting close together. They walk the BVH together: a node is entered when its box is met by
-any of them, and a leaf's spheres are tested against all of the packet's rays at once, in
-branch-free loops that LLVM turns into SIMD code (the box test and the roots of many rays in
-flight instead of one after another). A ray of the packet that a box does not meet is tested
-against that box's spheres anyway: its answer cannot change, since the box holds all of their
-hits, and skipping it would cost a branch per ray.
+starting close together. They walk the BVH together: all of them end at the light, so one cone
+from the light holds them all, and a node is entered when its box may meet that cone (one
+scalar test for the packet); a leaf's spheres that the cone may meet are tested against all of
+the packet's rays at once, in branch-free loops that LLVM turns into SIMD code (the roots of
+many rays in flight instead of one after another). A ray of the packet that misses a box is
+tested against that box's spheres anyway: its answer cannot change, since the box holds all of
+their hits, and skipping it would cost a branch per ray.
 
 Only for scenes with a BVH: without one, a packet would meet every sphere in full, where the
 one-ray loop drops most of them after a dot product (a sphere behind the ray); bench_20's
@@ -24,22 +25,22 @@ import math
 import numpy as np
 from numba import njit
 
-from .bvh import BX0, BX1, COUNT, HUGE, ITEMS, SKIP
+from .bvh import BX0, BX1, COUNT, ITEMS, PAD_REL, SKIP
 from .hit import OFFSET_ULPS, U64
 from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, H_R, H_SHADED, KD, KS,
                      PX, PY, PZ, RADIUS)
 from .vec import dot, normalize, sub
 
 PACKET = 16
-# rays[:, c]: the c-th shadow ray cast to one light: origin (3), direction (3), its inverse (3, as
-# bvh.inverse() gives it), dist (-1: not cast after all), and the column j of the hit it leaves.
+# rays[:, c]: the c-th shadow ray cast to one light: origin (3), direction (3), dist (-1: not
+# cast after all), and the column j of the hit it leaves.
 # Only the hits that cast a ray get a column, in the row's order, so that a packet is PACKET
 # neighbouring rays however many samples see the sky between them. Its loops index the columns
 # with unsigned integers, so that their loads are contiguous vectors (with a signed index numba
 # wraps negative ones around, and LLVM gathered the loads one by one).
-SO, SD, SINV, SDIST, SJ = 0, 3, 6, 9, 10
+SO, SD, SDIST, SJ = 0, 3, 6, 7
 # and, while the rays are set up, the hit's Q, N and radius
-SQ, SN, SR, SHADOW_W = 11, 14, 17, 18
+SQ, SN, SR, SHADOW_W = 8, 11, 14, 15
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -51,9 +52,10 @@ def row_shadows(spheres, nodes, lights, hit, count, lit, rays, blocked):
         for j in range(count):
             lit[i, G_BLOCKER, j] = -1
         cast = every_shadow_ray(spheres, lights, i, hit, lit, count, rays)
+        P = (lights[i, PX], lights[i, PY], lights[i, PZ])
         for start in range(0, cast, PACKET):
             size = min(PACKET, cast - start)
-            packet_walk(spheres, nodes, rays, start, size, blocked)
+            packet_walk(spheres, nodes, P, rays, start, size, blocked)
             for m in range(size):
                 lit[i, G_BLOCKER, int(rays[SJ, start + m])] = blocked[m]
 
@@ -136,11 +138,8 @@ def set_up_rays(P, rays, cast):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def put_ray(rays, j, o, d, dist):
-    inv = (1.0 / d[0] if abs(d[0]) > 1e-300 else math.copysign(HUGE, d[0]),     # bvh.inverse()
-           1.0 / d[1] if abs(d[1]) > 1e-300 else math.copysign(HUGE, d[1]),
-           1.0 / d[2] if abs(d[2]) > 1e-300 else math.copysign(HUGE, d[2]))
     for c in range(3):
-        rays[SO + c, j], rays[SD + c, j], rays[SINV + c, j] = o[c], d[c], inv[c]
+        rays[SO + c, j], rays[SD + c, j] = o[c], d[c]
     rays[SDIST, j] = dist
 
 
@@ -190,45 +189,82 @@ def test_sphere(spheres, k, rays, start, size, blocked):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def packet_walk(spheres, nodes, rays, start, size, blocked):
-    """blocked[m]: a sphere that blocks ray start + m, or -1. A node's spheres are tested when
-    its box meets the segment of some ray of the packet that nothing has blocked yet."""
+def packet_walk(spheres, nodes, P, rays, start, size, blocked):
+    """blocked[m]: a sphere that blocks ray start + m, or -1. A node's spheres are tested when its
+    box may meet the segment of some ray of the packet that nothing has blocked yet: every ray
+    of the packet ends at the light P, so all of them lie in one cone from P (packet_cone), and
+    a box is entered unless it lies outside that cone (cone_meets_box: one scalar test for the
+    packet, where a slab test per ray took 16). The cone holds every ray, so the spheres of each
+    box that some ray meets are tested against all of the packet's rays, which finds every blocker."""
     left = 0
     for m in range(size):
         blocked[m] = -1
         left += rays[SDIST, start + m] > 0            # the rays cast (the others have dist -1)
+    cone = packet_cone(rays, start, size, blocked, P)
     i = 0 if left > 0 else nodes.shape[0]
     while i < nodes.shape[0]:
         # the root's box holds every ray's origin (a ray leaves a sphere's surface by far less than
         # the boxes' pad), so the root is entered without its test
-        if i == 0 or box_meets_packet(nodes, i, rays, start, size, blocked):
+        if i == 0 or cone_meets_box(nodes[i, BX0], nodes[i, BX1], nodes[i, BX0 + 1], nodes[i, BX1 + 1],
+                                    nodes[i, BX0 + 2], nodes[i, BX1 + 2], P, cone):
             count = int(nodes[i, COUNT])
             if count == 0:
                 i += 1
                 continue
             for c in range(count):
-                left -= test_sphere(spheres, int(nodes[i, ITEMS + c]), rays, start, size, blocked)
-                if left == 0:
-                    return
+                k = int(nodes[i, ITEMS + c])
+                # the sphere's own box, padded as the nodes' are, tried first: one scalar test
+                # against a call that tests 16 rays
+                r, cx, cy, cz = spheres[k, RADIUS], spheres[k, CX], spheres[k, CY], spheres[k, CZ]
+                e = r + PAD_REL * (r + abs(cx) + abs(cy) + abs(cz))
+                if not cone_meets_box(cx - e, cx + e, cy - e, cy + e, cz - e, cz + e, P, cone):
+                    continue
+                newly = test_sphere(spheres, k, rays, start, size, blocked)
+                if newly > 0:
+                    left -= newly
+                    if left == 0:
+                        return
+                    cone = packet_cone(rays, start, size, blocked, P)     # narrower without them
         i = int(nodes[i, SKIP])
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def slab(lo, hi, o, inv, t_lo, t_hi):
-    t1, t2 = (lo - o) * inv, (hi - o) * inv
-    return max(t_lo, min(t1, t2)), min(t_hi, max(t1, t2))
+def packet_cone(rays, start, size, blocked, P):
+    """The rays of the packet still unblocked, as seen from the light P: ray m runs from P + u·a_m
+    (u = 0, the light) to its origin (u = 1), a_m = origin - P. Returns the box of the a_m
+    (x lo, x hi, y lo, y hi, z lo, z hi): the cone {P + u·a : 0 <= u <= 1, a in that box}
+    holds every such ray."""
+    x0 = y0 = z0 = math.inf
+    x1 = y1 = z1 = -math.inf
+    for m in range(size):
+        j = start + m
+        if rays[SDIST, j] > 0 and blocked[m] < 0:
+            ax, ay, az = rays[SO, j] - P[0], rays[SO + 1, j] - P[1], rays[SO + 2, j] - P[2]
+            x0, x1, y0, y1, z0, z1 = min(x0, ax), max(x1, ax), min(y0, ay), max(y1, ay), min(z0, az), max(z1, az)
+    return (x0, x1, y0, y1, z0, z1)
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
-def box_meets_packet(nodes, i, rays, start, size, blocked):
-    """The slab test of node i's box against each unblocked ray's segment 0 <= t <= dist."""
-    first = np.uint64(start)
-    met = 0
-    for m in range(np.uint64(size)):
-        j = first + m
-        t_lo, t_hi = 0.0, rays[SDIST, j] if blocked[m] < 0 else -1.0
-        t_lo, t_hi = slab(nodes[i, BX0], nodes[i, BX1], rays[SO, j], rays[SINV, j], t_lo, t_hi)
-        t_lo, t_hi = slab(nodes[i, BX0 + 1], nodes[i, BX1 + 1], rays[SO + 1, j], rays[SINV + 1, j], t_lo, t_hi)
-        t_lo, t_hi = slab(nodes[i, BX0 + 2], nodes[i, BX1 + 2], rays[SO + 2, j], rays[SINV + 2, j], t_lo, t_hi)
-        met += t_lo <= t_hi
-    return met > 0
+@njit(cache=True, error_model="numpy", inline="always")
+def cone_meets_box(x0, x1, y0, y1, z0, z1, P, cone):
+    """Whether the box [x0, x1] x [y0, y1] x [z0, z1] may meet the cone of packet_cone(): some
+    0 <= u <= 1 for which, on every axis, u·a lies within the box (relative to P) for some a of
+    the cone's interval. The intervals of u, one axis at a time (interval arithmetic; its
+    roundoff, some ulps, is far below the boxes' pad)."""
+    box = (x0, x1, y0, y1, z0, z1)
+    u0, u1 = 0.0, 1.0
+    for axis in range(3):
+        L, H = box[2 * axis] - P[axis], box[2 * axis + 1] - P[axis]
+        A0, A1 = cone[2 * axis], cone[2 * axis + 1]
+        if A0 > 0:                                    # u·A0 <= H
+            u1 = min(u1, H / A0)
+        elif A0 < 0:
+            u0 = max(u0, H / A0)
+        elif H < 0:
+            return False
+        if A1 > 0:                                    # u·A1 >= L
+            u0 = max(u0, L / A1)
+        elif A1 < 0:
+            u1 = min(u1, L / A1)
+        elif L > 0:
+            return False
+    return u0 <= u1
