@@ -10,6 +10,7 @@ from numba import njit
 from rayscope.core.render.kernels.hit import interaction, nearest_hit, occluder, offset_origin
 from rayscope.core.render.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR, PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
 from rayscope.core.render.bvh import build
+from rayscope.core.render.kernels.local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from rayscope.core.render.kernels.primary import row_pass
 from rayscope.core.render.kernels.shadow import PACKET, SHADOW_W
 from rayscope.core.render.kernels.trace import trace_sample
@@ -44,9 +45,9 @@ def lights_array(points):
 
 
 @njit
-def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors):
+def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors, done):
     """Each sample of the row traced from the row pass (colors[0]) and by the one-ray path (colors[1]),
-    both through `nodes` (a BVH, or none)."""
+    both through `nodes` (a BVH, or none); where row_local() shades it (done), its color in colors[2]."""
     n = xs.shape[0]
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
     hits, lits = np.empty((2, HIT_W, n)), np.empty((2, lights.shape[0], LIGHT0_W, n))
@@ -57,7 +58,13 @@ def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors):
              child, best_k, best_t, shadow_rays, blocked)
     stack, rec, rec_lights, aux = np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)), np.empty((1, LREC_W)), np.empty((1, 3))
     Ia, bg = np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3])
+    local = np.empty((LOCAL_W, n))
+    row_local(spheres, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], n, local)
     for m in range(n):
+        done[m] = local[LC_DONE, m] > 0
+        if done[m]:                                   # the local color where the tree ends at the hit
+            colors[2, m, 0], colors[2, m, 1], colors[2, m, 2] = local[LC_R, m], local[LC_G, m], local[LC_B, m]
+            colors[2, m, 3] = local[LC_RAYS, m]
         for path in range(2):
             m0, j1 = (m, child[m]) if path == 0 else (-1, -1)
             d = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m])
@@ -105,10 +112,12 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
                     blocker = occluder(spheres, nodes, origin, Ls, dist_s, ROBUST, FLOAT64)
                     assert (lits[0, i, G_BLOCKER, m] >= 0) == (blocker >= 0), f"sample {m}, light {i}"
                     shadows[blocker >= 0] += 1
-    colors = np.empty((2, n, 4))
-    child = both_paths(E, xs, y, spheres, nodes, lights, max_level, 1 / 255, colors)
+    colors, done = np.empty((3, n, 4)), np.zeros(n, np.bool_)
+    child = both_paths(E, xs, y, spheres, nodes, lights, max_level, 1 / 255, colors, done)
     np.testing.assert_array_equal(colors[0], colors[1])       # bit for bit, and the same rays cast
-    return hit_count, int((child >= 0).sum()), shadows
+    np.testing.assert_array_equal(colors[2][done], colors[1][done])
+    assert not (done & (child >= 0)).any()                    # only trees that end at the hit
+    return hit_count, int((child >= 0).sum()), shadows, int(done.sum())
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -131,9 +140,10 @@ def test_random_rows_match_the_one_ray_path(seed, tree):
     # (one at a centre; one so far that normalize() takes its guarded form)
     nodes = build(spheres[:, CX:CZ + 1], spheres[:, RADIUS]) if tree else NO_BVH
     counts = [check_row(E, 60.0, 40, 2, y, spheres, lights, nodes=nodes) for y in np.linspace(-29, 29, 15)]
-    assert sum(h for h, _, _ in counts) > 0 and (tree or sum(c for _, c, _ in counts) > 0)
+    assert sum(h for h, _, _, _ in counts) > 0 and (tree or sum(c for _, c, _, _ in counts) > 0)
     if tree:                                                      # rays blocked and rays not
-        assert min(sum(s[b] for _, _, s in counts) for b in (0, 1)) > 0
+        assert min(sum(s[b] for _, _, s, _ in counts) for b in (0, 1)) > 0
+        assert sum(d for _, _, _, d in counts) > 0                # samples shaded by row_local()
 
 
 @pytest.mark.parametrize("side", [1 - 1e-9, 1.0, 1 + 1e-9])
@@ -145,7 +155,7 @@ def test_sphere_touching_the_rows_plane(side):
     d, _ = normalize((row_xs(s, density, 1)[120] - E[0], y - E[1], -E[2]))
     r = 4.0
     C = E + 90.0 * np.array(d) + normal * r * side
-    hits, _, _ = check_row(E, s, density, 1, y, spheres_array([(tuple(C), r)]))
+    hits, _, _, _ = check_row(E, s, density, 1, y, spheres_array([(tuple(C), r)]))
     assert (hits > 0) == (side < 1)
 
 

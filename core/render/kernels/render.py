@@ -8,6 +8,7 @@ from numba import njit, prange
 from .atomic import fetch_add
 from .borrow import borrowed, keep_alive
 from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
+from .local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from .primary import row_pass
 from .shadow import PACKET, SHADOW_W
 from .trace import trace_sample
@@ -75,6 +76,11 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
     org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
     shadow_rays, blocked = borrowed(shadow_rays_), borrowed(blocked_)
+    # the samples whose tree ends at the primary hit, shaded from the row pass's records (local.py):
+    # where the shadow pass has found every verdict (a BVH), or no sphere can block another
+    ending = rowwise and (nodes.shape[0] > 0 or spheres.shape[0] == 1)
+    local_ = np.empty((LOCAL_W, w))
+    local = borrowed(local_)
     # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk, one
     # ray at a time: gathering them through the tree in the row pass measured no faster)
     children = rowwise and nodes.shape[0] == 0
@@ -92,9 +98,13 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
             if rowwise:
                 row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits,
                          child, best_k, best_t, shadow_rays, blocked)
+            if ending:
+                row_local(spheres, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], w, local)
             for i in range(min(w, n - start)):
                 if rowwise and hits[0, H_K, i] < 0:
                     r, g, b, nr = 0.0 + 1.0 * bg[0], 0.0 + 1.0 * bg[1], 0.0 + 1.0 * bg[2], 1   # trace_sample()'s sum for a miss
+                elif ending and local[LC_DONE, i] > 0:
+                    r, g, b, nr = local[LC_R, i], local[LC_G, i], local[LC_B, i], int(local[LC_RAYS, i])
                 else:
                     if rowwise:
                         d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
@@ -116,7 +126,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
             for x in range(i, min(i + step, density)):
                 out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
     keep_alive((stack_, rec_, rec_lights_, aux_, xs_, best_k_, best_t_, child_, org_, dirs_, hits_, lits_,
-                shadow_rays_, blocked_, acc_))
+                shadow_rays_, blocked_, local_, acc_))
     return rays
 
 
