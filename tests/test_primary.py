@@ -59,7 +59,7 @@ def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors, don
     stack, rec, rec_lights, aux = np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)), np.empty((1, LREC_W)), np.empty((1, 3))
     Ia, bg = np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3])
     local = np.empty((LOCAL_W, n))
-    row_local(spheres, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], n, local)
+    row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], n, local)
     for m in range(n):
         done[m] = local[LC_DONE, m] > 0
         if done[m]:                                   # the local color where the tree ends at the hit
@@ -141,9 +141,9 @@ def test_random_rows_match_the_one_ray_path(seed, tree):
     nodes = build(spheres[:, CX:CZ + 1], spheres[:, RADIUS]) if tree else NO_BVH
     counts = [check_row(E, 60.0, 40, 2, y, spheres, lights, nodes=nodes) for y in np.linspace(-29, 29, 15)]
     assert sum(h for h, _, _, _ in counts) > 0 and (tree or sum(c for _, c, _, _ in counts) > 0)
+    assert sum(d for _, _, _, d in counts) > 0                    # samples shaded by row_local()
     if tree:                                                      # rays blocked and rays not
         assert min(sum(s[b] for _, _, s, _ in counts) for b in (0, 1)) > 0
-        assert sum(d for _, _, _, d in counts) > 0                # samples shaded by row_local()
 
 
 @pytest.mark.parametrize("side", [1 - 1e-9, 1.0, 1 + 1e-9])

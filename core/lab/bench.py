@@ -30,6 +30,7 @@ TARGETS = [("lecture", "lecture.pov", 300, 10), ("lecture", "lecture.pov", 1000,
            ("bench_20", "bench_20.pov", 1000, 60), ("bench_100", "bench_100.pov", 2000, 500),
            ("cover_500", "cover_500.pov", 1000, 400), ("cover_wide", "cover_wide.pov", 1000, 400)]
 POVRAY_GOAL = 0.20       # at most this share of POV-Ray's trace time, on every target scene
+POVRAY_RUNS = 3          # POV-Ray's time is the median of this many runs, as Rayscope's is a median
 REPEATS = 5
 # --quick: the same steps on tiny images, one run each (the test that every command runs)
 QUICK = dict(sweep=[(n, f, 24) for n, f, _ in SWEEP], targets=[(n, f, 32, g) for n, f, _, g in TARGETS],
@@ -81,27 +82,29 @@ def ray_kinds(scene, repeats=REPEATS):
     """Kernel ms and rays of each kind: primary (the scene without lights and at depth 1), secondary
     (without lights, at its depth: what that adds) and shadow rays with the lighting they serve
     (the whole scene: what the lights add). Secondary rays do not depend on the lights, so the
-    three differences add up to the whole render."""
+    three differences add up to the whole render. The three scenes are rendered in turn and each
+    is timed by its fastest run: this machine's speed drifts between seconds, and a difference of
+    medians taken one scene after the other could come out below zero."""
     base = dict(REFERENCE, aa=1, max_level=None, bailout=None)
     dark = replace(scene, lights=())
-    whole, primary, unlit = (timed_rays(s, base, repeats) for s in (scene, replace(dark, max_trace_level=1), dark))
+    whole, primary, unlit = fastest_in_turn((scene, replace(dark, max_trace_level=1), dark), base, repeats)
     return dict(primary_ms=primary[0] * 1e3, primary_rays=primary[1],
                 secondary_ms=(unlit[0] - primary[0]) * 1e3, secondary_rays=unlit[1] - primary[1],
                 shadow_ms=(whole[0] - unlit[0]) * 1e3, shadow_rays=whole[1] - unlit[1])
 
 
-def timed_rays(scene, st, repeats):
-    """(median kernel seconds, rays cast) of `repeats` runs after one untimed run."""
-    packed = pack(with_settings(scene, st))
-    d = packed.density
-    image = np.zeros((d, d, 3), np.uint8)
-    times, rays = [], 0
+def fastest_in_turn(scenes, st, repeats):
+    """[(fastest kernel seconds, rays cast)] of each scene, rendered in turn `repeats` times after one untimed round."""
+    packed = [pack(with_settings(scene, st)) for scene in scenes]
+    images = [np.zeros((p.density, p.density, 3), np.uint8) for p in packed]
+    best, rays = [float("inf")] * len(scenes), [0] * len(scenes)
     for n in range(repeats + 1):
-        start = time.perf_counter()
-        rays = render_part(packed, image, 0, d)
-        if n:
-            times.append(time.perf_counter() - start)
-    return statistics.median(times), rays
+        for k, (p, image) in enumerate(zip(packed, images)):
+            start = time.perf_counter()
+            rays[k] = render_part(p, image, 0, p.density)
+            if n:
+                best[k] = min(best[k], time.perf_counter() - start)
+    return list(zip(best, rays))
 
 
 def errors(image, reference):
@@ -170,7 +173,8 @@ def targets(out_dir, log, goals=TARGETS, repeats=REPEATS):
             os.makedirs(os.path.join(out_dir, "povray"), exist_ok=True)
             pov = os.path.join(out_dir, "povray", f"{name}_{density}.pov")
             export(scene, pov)
-            pov_s = run_povray(pov, pov[:-4] + "_povray.png", density)
+            runs = [run_povray(pov, pov[:-4] + "_povray.png", density) for _ in range(POVRAY_RUNS)]
+            pov_s = statistics.median(runs) if None not in runs else None
             if pov_s:
                 row.update(povray_s=pov_s, povray_ratio=t64 / pov_s)
         row.update(ray_kinds(scene, repeats))

@@ -1,4 +1,6 @@
 """The benchmark's table (text) and chart (PNG: log time against log error, the Pareto front)."""
+from rayscope.core.lab.bench import POVRAY_RUNS
+
 ERROR_FLOOR = 1e-5       # an error of 0 (the point equals the reference) is drawn here
 
 
@@ -48,9 +50,9 @@ def table(rows, goals, cross):
         out.append(f"  {g['scene']:10s} {g['density']:7d} {g['target_ms']:7d} {g['float64_ms']:9.1f} "
                    f"{g['float64_min_ms']:7.1f} "
                    f"{g['float32_ms']:9.1f} {g['float32_rmse']:9.2e} {g['float32_share_off']:8.3%} {pov} {npx}")
-    out.append("  (ms: median, min: fastest run; ratio: Rayscope's median kernel time over POV-Ray's printed")
-    out.append("   trace time; numpy x: how many times faster than core/render/numpy_renderer.py, whose time is")
-    out.append("   measured at a small density and scaled by the pixel count)")
+    out.append("  (ms: median, min: fastest run; ratio: Rayscope's median kernel time over the median of POV-Ray's")
+    out.append(f"   printed trace time in {POVRAY_RUNS} runs; numpy x: how many times faster than")
+    out.append("   core/render/numpy_renderer.py, whose time is measured at a small density and scaled by the pixel count)")
     out.append("")
     out.append("Where the float64 time goes, by ray kind (ms, and millions of rays cast):")
     out.append(f"  {'scene':10s} {'density':>7s} {'primary':>16s} {'secondary':>16s} {'shadow+lighting':>16s}")
@@ -58,7 +60,8 @@ def table(rows, goals, cross):
         out.append(f"  {g['scene']:10s} {g['density']:7d} " + " ".join(
             f"{g[k + '_ms']:7.1f} ({g[k + '_rays'] / 1e6:5.2f}M)" for k in ("primary", "secondary", "shadow")))
     out.append("  (primary: the scene without lights at depth 1; secondary: what its depth adds without lights;")
-    out.append("   shadow+lighting: what the lights add; the three add up to the float64 time)")
+    out.append("   shadow+lighting: what the lights add; the three add up to the fastest float64 run;")
+    out.append("   each scene timed by its fastest run, the three rendered in turn)")
     out.append("")
     out.append("BVH crossover (random scenes, kernel ms):")
     for c in cross:

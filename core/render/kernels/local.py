@@ -3,18 +3,21 @@ pass's records: the local model of SPEC section 3 and nothing else,
 
     I = ka·Ia·O + Σ_i visible [ kd·Ip_i·O·(N·L_i) + ks·Ip_i·O·max(R_i·V, 0)^n ],
 
-for a hit that spawns no ray (kt and kr zero, or their rays cut by the depth or the bailout)
-and whose lights' shadow verdicts the row's shadow pass has found (shadow.py). Such samples are
-most of a large scene's image (the ground, the matte spheres); trace_sample() would take each
-through its ray stack, its recorder's branches and its generic reads, about twice the time of
-this loop. The arithmetic is trace_sample()'s, operation for operation (tests/test_primary.py
+for a hit that spawns no ray (kt and kr zero, or their rays cut by the depth or the bailout),
+with the shadow verdicts of the row's shadow pass (shadow.py) where it ran, else found here as
+trace_sample() finds them. Such samples are most of a large scene's image (the ground, the matte
+spheres); trace_sample() would take each through its ray stack, its recorder's branches and its
+generic reads. The arithmetic is trace_sample()'s, operation for operation (tests/test_primary.py
 holds it to the same bits and the same rays counted); any other sample keeps trace_sample().
+For the reference method only (float64, robust roots), as the row pass.
 """
 from numba import njit
 
-from .layout import (CX, CY, CZ, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, IB, IG, IR, KA, KD, KR,
-                     KS, KT, N, NOT_SEARCHED, OB, OG, OR, PX, PY, PZ, RADIUS, TRACED)
+from .hit import occluder, offset_origin
+from .layout import (CX, CY, CZ, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, IB, IG, IR,
+                     KA, KD, KR, KS, KT, N, NOT_SEARCHED, OB, OG, OR, PX, PY, PZ, RADIUS, ROBUST, TRACED)
 from .trace import child_verdict
+from .vec import dot, normalize, sub
 
 # local[:, m]: the sample's color, the rays it casts, and whether it was computed here (1) or is
 # left to trace_sample() (0)
@@ -30,7 +33,7 @@ def ends_here(spheres, k, max_level, bailout):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_local(spheres, lights, Ia, max_level, bailout, dirs, hit, lit, count, local):
+def row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs, hit, lit, count, local):
     """local[:, m], m < count, for the primary hits hit[:, m] (lit: their lights) that end there."""
     for m in range(count):
         local[LC_DONE, m] = 0.0
@@ -66,9 +69,13 @@ def row_local(spheres, lights, Ia, max_level, bailout, dirs, hit, lit, count, lo
             blocker = -1
             if spheres.shape[0] > 1:
                 blocker = int(lit[i, G_BLOCKER, m])
-            if blocker == NOT_SEARCHED:
-                known = False
-                break
+            if blocker == NOT_SEARCHED:                # no shadow pass ran (no tree): trace_sample()'s own search
+                Q = (hit[H_Q, m], hit[H_Q + 1, m], hit[H_Q + 2, m])
+                origin = offset_origin(Q, Nn, r, 1.0, FLOAT64)
+                Ls, dist_s = normalize(sub(P, origin))
+                blocker = -1
+                if dot(Nn, Ls) > 0:
+                    blocker = occluder(spheres, nodes, origin, Ls, dist_s, ROBUST, FLOAT64)
             if blocker >= 0:
                 continue
             L = (lit[i, G_L, m], lit[i, G_L + 1, m], lit[i, G_L + 2, m])

@@ -76,9 +76,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
     xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
     org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
     shadow_rays, blocked = borrowed(shadow_rays_), borrowed(blocked_)
-    # the samples whose tree ends at the primary hit, shaded from the row pass's records (local.py):
-    # where the shadow pass has found every verdict (a BVH), or no sphere can block another
-    ending = rowwise and (nodes.shape[0] > 0 or spheres.shape[0] == 1)
+    # the samples whose tree ends at the primary hit, shaded from the row pass's records (local.py)
     local_ = np.empty((LOCAL_W, w))
     local = borrowed(local_)
     # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk, one
@@ -98,12 +96,11 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
             if rowwise:
                 row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits,
                          child, best_k, best_t, shadow_rays, blocked)
-            if ending:
-                row_local(spheres, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], w, local)
+                row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], w, local)
             for i in range(min(w, n - start)):
                 if rowwise and hits[0, H_K, i] < 0:
                     r, g, b, nr = 0.0 + 1.0 * bg[0], 0.0 + 1.0 * bg[1], 0.0 + 1.0 * bg[2], 1   # trace_sample()'s sum for a miss
-                elif ending and local[LC_DONE, i] > 0:
+                elif rowwise and local[LC_DONE, i] > 0:
                     r, g, b, nr = local[LC_R, i], local[LC_G, i], local[LC_B, i], int(local[LC_RAYS, i])
                 else:
                     if rowwise:
