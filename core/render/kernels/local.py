@@ -49,7 +49,7 @@ def row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs, hit, lit, co
         inside = hit[H_INSIDE, m] > 0
         lr, lg, lb = ka * Ia[0] * O[0], ka * Ia[1] * O[1], ka * Ia[2] * O[2]
         rays = 1
-        known = True                                  # every verdict is the shadow pass's
+        known = True                                  # False: a case left to trace_sample()
         for i in range(lights.shape[0]):
             P = (lights[i, PX], lights[i, PY], lights[i, PZ])
             PC = (P[0] - C[0], P[1] - C[1], P[2] - C[2])

@@ -213,8 +213,8 @@ def packet_walk(spheres, nodes, P, rays, start, size, blocked):
                 continue
             for c in range(count):
                 k = int(nodes[i, ITEMS + c])
-                # the sphere's own box, padded as the nodes' are, tried first: one scalar test
-                # against a call that tests 16 rays
+                # the sphere's own box (padded at least as much as the nodes' are) tried first:
+                # one scalar test against a call that tests 16 rays
                 r, cx, cy, cz = spheres[k, RADIUS], spheres[k, CX], spheres[k, CY], spheres[k, CZ]
                 e = r + PAD_REL * (r + abs(cx) + abs(cy) + abs(cz))
                 if not cone_meets_box(cx - e, cx + e, cy - e, cy + e, cz - e, cz + e, P, cone):
