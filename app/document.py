@@ -7,7 +7,7 @@ from PySide6.QtGui import QUndoCommand, QUndoStack
 
 from rayscope.core.scene.edit import set_value
 from rayscope.core.errors import SceneError
-from rayscope.core.scene.reader import read_scene
+from rayscope.core.scene.reader import read_scene, reread
 
 TYPING_MERGE_SECONDS = 1.5      # keystrokes closer than this are one undo step
 
@@ -51,6 +51,7 @@ class Document(QObject):
         self.undo_stack = QUndoStack(self)
         self.path, self.name = path, name
         self.text, self.parsed, self.error = text, None, None
+        self._edited = None            # (text, its Parsed) from set_value's quick read, or None
         self.disk_text = text if path else None   # the file's text when last read or written
         self._reparse()
         if self.error is not None:
@@ -76,6 +77,8 @@ class Document(QObject):
         if self.parsed is None or self.error is not None:
             return False
         text = set_value(self.parsed, path, value)
+        # the statement it changed, read again alone: the whole of a 500-sphere scene took 57 ms
+        self._edited = (text, reread(self.parsed, text, path.split(".")[0], self.name))
         self.set_text(text, "control", key or ("control", path), f"Change {path}")
         return True
 
@@ -113,8 +116,9 @@ class Document(QObject):
         self._reparse()
 
     def _reparse(self):
+        edited, self._edited = self._edited, None
         try:
-            parsed = read_scene(self.text, self.name)
+            parsed = edited[1] if edited and edited[0] == self.text and edited[1] else read_scene(self.text, self.name)
         except SceneError as e:
             self.error = e
             self.errorChanged.emit(e)

@@ -371,3 +371,24 @@ def test_the_pass_label_keeps_its_size_and_fits_its_longest_text(qtbot, window):
     font.setPointSize(font.pointSize() * 2)           # presentation mode's larger font
     label.setFont(font)
     assert label.width() >= label.fontMetrics().horizontalAdvance(label.longest) > size.width()
+
+
+def test_a_slider_edit_reads_again_only_the_statement_it_changed(qtbot, monkeypatch):
+    """A control's edit of a 500-sphere scene: one statement read again (the whole text took 57 ms
+    a slider event), the same Parsed as the whole text read; undo reads the whole text."""
+    import rayscope.app.document as document_module
+    from rayscope.core.scene.examples import SCENES
+    from rayscope.core.scene.reader import read_scene
+    text = open(os.path.join(SCENES, "cover_500.pov")).read()
+    document = Document(text, "cover_500.pov")
+    whole_reads = []
+    monkeypatch.setattr(document_module, "read_scene", lambda *a: whole_reads.append(1) or read_scene(*a))
+    changed = []
+    document.sceneChanged.connect(changed.append)
+    for value in (0.25, 0.5, 0.75):
+        assert document.set_value("sphere[7].finish.diffuse", value, key="drag")
+    assert whole_reads == [] and len(changed) == 3
+    assert document.parsed == read_scene(document.text)
+    assert document.scene.spheres[7].finish.kd == 0.75
+    document.undo_stack.undo()
+    assert whole_reads == [1] and document.text == text

@@ -2,7 +2,7 @@
 import pytest
 
 from rayscope.core.scene.edit import set_value
-from rayscope.core.errors import RayscopeError
+from rayscope.core.errors import RayscopeError, SceneError
 from rayscope.core.scene.lecture import LECTURE_TEXT
 from rayscope.core.scene.reader import read_scene
 
@@ -111,3 +111,46 @@ def test_adding_to_a_scene_without_that_kind_and_deleting_a_one_line_object():
     assert key == "light_source[0]" and len(read_scene(text).scene.lights) == 1
     text = delete_object(read_scene(text), "sphere[0]")
     assert read_scene(text).scene.spheres == () and text.startswith("camera { location <0, 0, 80>")
+
+
+# A slider's edit, read again statement by statement (reader.reread): the same Parsed as the whole text read.
+MIXED = """// every kind of statement, some fields absent
+camera { location <0, 5, 80> screen_size 60 density 40 }
+light_ambient { rgb <0.2, 0.1, 0.1> }
+background { rgb <0, 0, 0.1> }
+global_settings { max_trace_level 4 }
+light_source { <-100, 125, 150>, rgb <1, 1, 1> }
+light_source { <50, 80, 20>, rgb <0.5, 0.5, 0.4> }
+sphere { <10, 0, -20>, 35 color { rgb <0, 1, 0> } finish { ambient 0.2 diffuse 0.4 specular 0.8 phong_size 90 } }
+sphere { <-20, 5, -40>, 10  // one line, no finish
+}
+sphere { <0, -1e3, -40>, 1e3 color rgb <0.5, 0.5, 0.5> finish { reflection 0.3 } }
+"""
+
+
+def test_a_statement_read_again_alone_is_the_whole_text_read():
+    import random
+    from rayscope.core.scene.reader import reread
+    rng = random.Random(5)
+    parsed = read_scene(MIXED)
+    paths = [p for p in parsed.spans if "." in p] + [      # absent fields, inserted into their block
+        "sphere[1].finish.phong_size", "sphere[1].color.rgb", "sphere[2].finish.diffuse", "camera.screen_size"]
+    alone = refused = 0
+    for path in paths * 3:
+        v = rng.choice([0.5, 2.0, 37.25, 1e-3, 0.0, -1.0])   # some out of range: the reader refuses them
+        vector = path.endswith(("center", "location", "position", "rgb"))
+        text = set_value(parsed, path, (v, v, v) if vector else v)
+        try:
+            whole = read_scene(text)
+        except SceneError:
+            whole = None
+        quick = reread(parsed, text, path.split(".")[0])
+        if whole is None:
+            assert quick is None, path                        # an error is left to the whole read
+            refused += 1
+        else:
+            assert quick == whole, path                       # scene, every span and the text
+            alone += 1
+    assert alone > 50 and refused > 5
+    assert reread(parsed, MIXED.replace("35 color", "35 } color"), "sphere[0]") is None    # a brace: no
+    assert reread(parsed, MIXED.replace("density 40", "density 41"), "sphere[0]") is None  # elsewhere: no

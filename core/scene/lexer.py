@@ -50,11 +50,14 @@ class Source:
         return SceneError(message, self.filename, line, col, offset, length)
 
 
-def tokenize(source):
-    """Return the list of tokens of `source`, ending with an END token."""
+def tokenize(source, start=0, end=None):
+    """Return the list of tokens of `source` (of its text from `start` to `end` only, when given),
+    ending with an END token."""
     text, tokens = source.text, []
-    line, line_start = 1, 0                   # of the current place, counted as the scan goes
-    for m in _SCAN.finditer(text):
+    end = len(text) if end is None else end
+    line, col = source.position(start)        # of the current place, counted as the scan goes
+    line_start = start - (col - 1)
+    for m in _SCAN.finditer(text, start, end):
         group, i = m.lastgroup, m.start()
         if group == "blank":
             newlines = text.count("\n", i, m.end())
@@ -67,6 +70,6 @@ def tokenize(source):
             raise source.error(f"unexpected character {text[i]!r}", i)
         else:
             tokens.append(Token(_KIND[group], m.group(), i, m.end(), line, i - line_start + 1))
-    line, col = source.position(len(text))
-    tokens.append(Token(END, "", len(text), len(text), line, col))
+    line, col = source.position(end)
+    tokens.append(Token(END, "", end, end, line, col))
     return tokens

@@ -7,7 +7,7 @@ A block's span ends just after its closing brace.
 """
 import difflib
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from rayscope.core.scene import keywords as kw
 from rayscope.core.errors import SceneError
@@ -25,6 +25,50 @@ class Parsed:
 def read_scene(text, filename="<text>"):
     source = Source(text, filename)
     return _Reader(source).scene()
+
+
+# the statements that may be read again on their own: (the Scene's field, whether a tuple of them,
+# the reader's method for the statement's body)
+_ALONE = {"sphere": ("spheres", True, "sphere"), "light_source": ("lights", True, "light_source"),
+          "camera": ("camera", False, "camera"), "light_ambient": ("Ia", False, "single_color"),
+          "background": ("background", False, "single_color")}
+
+
+def reread(parsed, text, key, filename="<text>"):
+    """read_scene(text, filename), for a `text` that differs from parsed.text only within the
+    statement `key` ("sphere[2]", "camera", ...; a slider's edit): that statement is read again
+    and the rest of `parsed` kept, its spans shifted by the change in length. A slider sends 60
+    edits a second; this reads some 40 tokens instead of the whole scene. None where the edit
+    is not of that kind or the statement no longer reads on its own (a typo, a brace): the
+    caller then reads the whole text, which also gives the error as it would be given."""
+    kind = key.split("[")[0]
+    if kind not in _ALONE or key not in parsed.spans:
+        return None
+    start, end = parsed.spans[key]
+    delta = len(text) - len(parsed.text)
+    new_end = end + delta
+    if new_end <= start or text[:start] != parsed.text[:start] or text[new_end:] != parsed.text[end:]:
+        return None
+    source = Source(text, filename)
+    try:
+        reader = _Reader(source, tokenize(source, start, new_end))
+        word = reader.take()
+        if word.text != kind:
+            return None
+        field, indexed, body = _ALONE[kind]
+        value = reader.block(key, word, getattr(reader, body))
+    except SceneError:
+        return None
+    if reader.peek().kind != END:
+        return None
+    spans = {path: (a + delta if a >= end else a, b + delta if b >= end else b)
+             for path, (a, b) in parsed.spans.items() if path != key and not path.startswith(key + ".")}
+    spans.update(reader.spans)
+    if indexed:
+        items = list(getattr(parsed.scene, field))
+        items[int(key[len(kind) + 1:-1])] = value
+        value = tuple(items)
+    return Parsed(replace(parsed.scene, **{field: value}), spans, text)
 
 
 def read_text(path):
@@ -56,9 +100,9 @@ def _describe(token):
 
 
 class _Reader:
-    def __init__(self, source):
+    def __init__(self, source, tokens=None):
         self.source = source
-        self.tokens = tokenize(source)
+        self.tokens = tokenize(source) if tokens is None else tokens
         self.pos = 0
         self.spans = {}
 
