@@ -42,6 +42,9 @@ def main(argv=None):
         full.append(probe.full_paint(gen) - t0)
         probe.wait(lambda: w.render.done)
     settled_infos = list(probe.infos)
+    # the kernel alone just before the drag and just after: the machine's speed drifts by
+    # up to 2x between minutes here, and the drag lies between the two
+    alone_before = kernel_alone(w.render.worker, w.document.scene)
     # a drag: one slider event per display frame for 3 s, while a 1 ms timer watches the loop
     probe.reset()
     events, start = [], time.perf_counter()
@@ -77,7 +80,7 @@ def main(argv=None):
     print(f"slider event handled in the GUI thread: {statistics.median(handled) * 1000:.1f} ms; "
           f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
     probe.wait(lambda: w.render.done, timeout=60)      # the window idle: its passes after the drag done
-    alone = kernel_alone(w.render.worker, w.document.scene)
+    alone = (alone_before, kernel_alone(w.render.worker, w.document.scene))
     report(coarse, full, len(full_frames) / seconds, len(events) / seconds, shown, probe.max_gap,
            kernel, probe.convert, probe.paint_ms, alone)
     print(f"CPU seconds of the threads during the {seconds:.1f} s drag:",
@@ -206,11 +209,13 @@ def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint, al
     print(f"| full-resolution images painted per second while dragging | {fps:.1f} (slider events {event_rate:.1f}/s) | 58 |")
     print(f"| slider events shown at full resolution | {100 * shown:.0f} % | 95 % |")
     print(f"| longest event-loop block while rendering | {gap * 1000:.1f} ms | 12 ms |")
-    print(f"| the same kernel call alone (render --stats) | {alone * 1000:.1f} ms (median) | |")
+    print(f"| the same kernel call alone (render --stats), before / after the drag | "
+          f"{alone[0] * 1000:.1f} / {alone[1] * 1000:.1f} ms (medians) | |")
+    alone = statistics.mean(alone)
     if kernel:
         window = statistics.median(kernel)
         print(f"| the window's full-resolution pass while dragging | {window * 1000:.1f} ms (median), "
-              f"{window / alone:.2f} x the kernel alone | 1.3 x |")
+              f"{window / alone:.2f} x the kernel alone (the mean of the two) | 1.3 x |")
     print(f"| numpy -> QImage | {statistics.median(convert):.3f} ms (median) | |")
     print(f"| painting the image view | {statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max) | |")
 
