@@ -38,7 +38,7 @@ def reread(parsed, text, key, filename="<text>"):
     """read_scene(text, filename), for a `text` that differs from parsed.text only within the
     statement `key` ("sphere[2]", "camera", ...; a slider's edit): that statement is read again
     and the rest of `parsed` kept, its spans shifted by the change in length. A slider sends 60
-    edits a second; this reads some 40 tokens instead of the whole scene. None where the edit
+    edits a second; this reads that statement's tokens instead of the whole scene. None where the edit
     is not of that kind or the statement no longer reads on its own (a typo, a brace): the
     caller then reads the whole text, which also gives the error as it would be given."""
     kind = key.split("[")[0]
