@@ -69,7 +69,8 @@ def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors, don
             m0, j1 = (m, child[m]) if path == 0 else (-1, -1)
             d = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m])
             r, g, b, rays, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, 0, 0,
-                                               stack, rec, rec_lights, False, aux, False, hits, lits, m0, j1)
+                                               stack, rec, rec_lights, False, aux, False, hits, lits, m0, j1,
+                                               org, dirs)
             colors[path, m, 0], colors[path, m, 1], colors[path, m, 2], colors[path, m, 3] = r, g, b, rays
     return child
 

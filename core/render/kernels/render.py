@@ -109,7 +109,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                         (d, _), m0, j1 = normalize((xs[i] - E[0], y - E[1], -E[2])), -1, -1
                     r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                                      method, precision, stack, rec, rec_lights, False, aux, False,
-                                                     hits, lits, m0, j1)
+                                                     hits, lits, m0, j1, org, dirs)
                 c = (start + i) // aa
                 acc[c, 0] += clamp01(r)
                 acc[c, 1] += clamp01(g)
@@ -160,18 +160,18 @@ def terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
     stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
                                        np.empty((1, LREC_W)), np.empty((A_LIGHTS + lights.shape[0], 3)))
     stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
-    hits_, lits_ = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1))       # unused: no row pass
-    hits, lits = borrowed(hits_), borrowed(lits_)
+    hits_, lits_, rays_ = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1)), np.empty((2, 3, 1))   # unused: no row pass
+    hits, lits, rays = borrowed(hits_), borrowed(lits_), borrowed(rays_)
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
     for i in range(density):
         d = primary_direction(E, s, density, i, j, 1, 0, 0)
         trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                     stack, rec, rec_lights, False, aux, True, hits, lits, -1, -1)
+                     stack, rec, rec_lights, False, aux, True, hits, lits, -1, -1, rays, rays)
         for a in range(aux.shape[0]):
             for c in range(3):
                 terms[j, i, a, c] = aux[a, c]
-    keep_alive((stack_, rec_, rec_lights_, aux_, hits_, lits_))
+    keep_alive((stack_, rec_, rec_lights_, aux_, hits_, lits_, rays_))
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
@@ -191,7 +191,7 @@ def inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bai
     (r, g, b, rays, n_rec, n_rec_lights) as trace_sample does."""
     stack = np.empty((max_level + 2, STACK_W))
     aux = np.empty((1, 3))
-    hits, lits = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1))       # unused: the one-ray path
+    hits, lits, rays = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1)), np.empty((2, 3, 1))   # unused: the one-ray path
     d = primary_direction(E, s, density, i, j, aa, p, q)
     return trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                        stack, rec, rec_lights, True, aux, False, hits, lits, -1, -1)
+                        stack, rec, rec_lights, True, aux, False, hits, lits, -1, -1, rays, rays)

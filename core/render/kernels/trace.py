@@ -69,11 +69,17 @@ def child_verdict(w, depth, max_level, bailout):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def refract(d, N, inside, eta):
-    """Snell at the surface: (direction, is_tir, mu, cos_i, k). N faces the incoming ray."""
+def snell(d, N, inside, eta):
+    """(mu, cos_i, k) at the surface: k < 0 is total internal reflection. N faces the incoming ray."""
     cos_i = min(1.0, -dot(d, N))            # |d·N| can exceed 1 by an ulp
     mu = eta if inside else 1.0 / eta       # leaving: eta/1; entering: 1/eta
-    k = 1.0 - mu * mu * (1.0 - cos_i * cos_i)
+    return mu, cos_i, 1.0 - mu * mu * (1.0 - cos_i * cos_i)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def refract(d, N, inside, eta):
+    """Snell at the surface: (direction, is_tir, mu, cos_i, k). N faces the incoming ray."""
+    mu, cos_i, k = snell(d, N, inside, eta)
     if k < 0:                                # total internal reflection: the mirror direction
         return add(d, scale(N, 2.0 * cos_i)), True, mu, cos_i, k
     T = add(scale(d, mu), scale(N, mu * cos_i - math.sqrt(k)))
@@ -90,13 +96,14 @@ def refract(d, N, inside, eta):
 # the callers also pass borrowed views (borrow.py) so the inlined copy takes none either.
 @njit(cache=True, error_model="numpy", nogil=True, inline="always")
 def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                 stack, rec, rec_lights, record, aux, want_aux, hits, lits, m0, j1):
+                 stack, rec, rec_lights, record, aux, want_aux, hits, lits, m0, j1, org, dirs):
     """Trace the ray origin + t·direction (unit) and its tree. Returns (r, g, b, rays, n_rec, n_rec_lights):
     the unclamped color, the number of rays cast (primary, shadow, secondary), and how many
     rows of rec and rec_lights were written. m0 >= 0: the ray is sample m0 of a row for which
     the row pass (primary.py) has found the primary hit, its interaction record and its lights'
-    L (hits[0, :, m0], lits[0, :, :, m0]), and, where j1 >= 0, the same for the ray taken next
-    (hits[1, :, j1], lits[1, :, :, j1]); m0 = -1: the one-ray path computes them all here."""
+    L (hits[0, :, m0], lits[0, :, :, m0]), and, where j1 >= 0, the ray taken next (org[1, :, j1],
+    dirs[1, :, j1]) and the same records for it (hits[1, :, j1], lits[1, :, :, j1]); m0 = -1:
+    the one-ray path computes them all here."""
     o = (origin[0], origin[1], origin[2])
     d = (direction[0], direction[1], direction[2])
     if want_aux:
@@ -288,13 +295,22 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             rec[me, R_INSIDE], rec[me, R_T_STOP], rec[me, R_M_STOP] = inside, NOT_NEEDED, NOT_NEEDED
 
         next_kind = -1
+        # the row pass spawned the primary hit's first child already (row_children): taken from it,
+        # not computed a second time
+        spawned = pre >= 0 and g == 0 and j1 >= 0
         if kt > 0:                                           # transmission, or total internal reflection
             verdict = child_verdict(w * kt, depth + 1, max_level, bailout)
-            if verdict == TRACED or me >= 0:
+            if spawned and verdict == TRACED:
+                mu, cos_i, kk = snell(d, Nn, inside, eta)
+                tir = kk < 0
+            elif verdict == TRACED or me >= 0:
                 T, tir, mu, cos_i, kk = refract(d, Nn, inside, eta)
             if verdict == TRACED:
-                side = 1.0 if tir else -1.0                 # a refracted ray crosses the surface
-                next_o, next_d, next_w = offset_origin(Q, Nn, r, side, precision), T, w * kt
+                if spawned:
+                    next_o, next_d = col3(org, 1, 0, j1), col3(dirs, 1, 0, j1)
+                else:                                        # a refracted ray crosses the surface
+                    next_o, next_d = offset_origin(Q, Nn, r, 1.0 if tir else -1.0, precision), T
+                next_w = w * kt
                 next_kind = TIR if tir else REFRACTED
                 next_branch = A_TRANSMITTED if branch < 0 else branch
             if me >= 0:
