@@ -3,9 +3,11 @@
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
 60 events per second, (4) the longest the event loop was blocked meanwhile; and where the
-time goes: the window's full-resolution pass against the same kernel call made alone in the
-same run (what `rayscope render --stats` measures), conversion to QImage, painting, and the
-CPU time of each thread during the drag. Prints the machine and a Markdown table.
+time goes: the window's full-resolution pass against `rayscope render --default --stats` run in
+the same run (a process of its own, one kernel call, as the issue's check takes it) and against
+the same kernel call repeated back to back in this process (the machine's best pace),
+conversion to QImage, painting, and the CPU time of each thread during the drag. Prints the
+machine and a Markdown table.
 """
 import os
 import statistics
@@ -45,6 +47,7 @@ def main(argv=None):
     # the kernel alone just before the drag and just after: the machine's speed drifts by
     # up to 2x between minutes here, and the drag lies between the two
     alone_before = kernel_alone(w.render.worker, w.document.scene)
+    stats = render_stats_ms()
     # a drag: one slider event per display frame for 3 s, while a 1 ms timer watches the loop
     probe.reset()
     events, start = [], time.perf_counter()
@@ -81,8 +84,9 @@ def main(argv=None):
           f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
     probe.wait(lambda: w.render.done, timeout=60)      # the window idle: its passes after the drag done
     alone = (alone_before, kernel_alone(w.render.worker, w.document.scene))
+    stats += render_stats_ms()
     report(coarse, full, len(full_frames) / seconds, len(events) / seconds, shown, probe.max_gap,
-           kernel, probe.convert, probe.paint_ms, alone)
+           kernel, probe.convert, probe.paint_ms, alone, stats)
     print(f"CPU seconds of the threads during the {seconds:.1f} s drag:",
           ", ".join(f"{name} ({n}) {s:.2f}" for name, (s, n) in sorted(cpu.items(), key=lambda x: -x[1][0]) if s > 0.005))
     print(f"load average when done: {machine.load()}")
@@ -91,9 +95,27 @@ def main(argv=None):
     return 0
 
 
+def render_stats_ms(runs=3):
+    """The kernel times `rayscope render --default --stats` prints (seconds), one process per run,
+    the window idle meanwhile: what the issue compares the window with."""
+    import re
+    import subprocess
+    import tempfile
+    times = []
+    with tempfile.TemporaryDirectory() as folder:
+        for _ in range(runs):
+            done = subprocess.run([sys.executable, "-m", "rayscope", "render", "--default", "--stats",
+                                   "-o", os.path.join(folder, "lecture.png")], capture_output=True, text=True)
+            found = re.search(r"samples/pixel, ([0-9.]+) ms,", done.stdout)
+            if found:                   # (not when the kernels are not compiled: a numpy image)
+                times.append(float(found.group(1)) / 1000)
+    return times
+
+
 def kernel_alone(worker, scene):
-    """The full-resolution kernel call for the window's scene, made alone (the window idle):
-    the median of 15 after one untimed call, as `rayscope render --stats` times it."""
+    """The full-resolution kernel call for the window's scene, made alone (the window idle) and
+    back to back: the median of 15 after one untimed call. A call after a pause, as each of the
+    window's passes and `render --stats` come, can take longer on some machines."""
     import numpy as np
     from rayscope.core.render.pack import pack
     from rayscope.core.render.renderer import render_part
@@ -200,7 +222,7 @@ class Probe:
             self._last_tick = now
 
 
-def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint, alone):
+def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint, alone, stats):
     ms = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median), {max(xs) * 1000:.1f} ms (max)"
     print("| measure | result | target |")
     print("|---|---|---|")
@@ -209,13 +231,20 @@ def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint, al
     print(f"| full-resolution images painted per second while dragging | {fps:.1f} (slider events {event_rate:.1f}/s) | 58 |")
     print(f"| slider events shown at full resolution | {100 * shown:.0f} % | 95 % |")
     print(f"| longest event-loop block while rendering | {gap * 1000:.1f} ms | 12 ms |")
-    print(f"| the same kernel call alone (render --stats), before / after the drag | "
+    if stats:
+        print(f"| `rayscope render --default --stats`, {len(stats)} runs before and after the drag | "
+              f"{statistics.median(stats) * 1000:.1f} ms (median), {min(stats) * 1000:.1f} to "
+              f"{max(stats) * 1000:.1f} | |")
+    print(f"| the same kernel call back to back in this process, before / after the drag | "
           f"{alone[0] * 1000:.1f} / {alone[1] * 1000:.1f} ms (medians) | |")
     alone = statistics.mean(alone)
     if kernel:
         window = statistics.median(kernel)
-        print(f"| the window's full-resolution pass while dragging | {window * 1000:.1f} ms (median), "
-              f"{window / alone:.2f} x the kernel alone (the mean of the two) | 1.3 x |")
+        print(f"| the window's full-resolution pass while dragging | {window * 1000:.1f} ms (median) | |")
+        if stats:
+            print(f"| the window's pass against `render --stats` | {window / statistics.median(stats):.2f} x | 1.3 x |")
+        print(f"| the window's pass against the kernel back to back (the mean of the two) | "
+              f"{window / alone:.2f} x | |")
     print(f"| numpy -> QImage | {statistics.median(convert):.3f} ms (median) | |")
     print(f"| painting the image view | {statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max) | |")
 
