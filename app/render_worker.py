@@ -7,7 +7,12 @@ threading layer allows one at a time).
 
 On a first start the kernels are compiled in child processes (core/render/prepare.py) while
 this thread answers requests with the numpy renderer, so the window has images at once.
+
+Its signals are emitted by a second Python thread (the poster), in order: an emit waits for the
+GIL while the GUI thread holds it (painting, a slider's edit), 2.5-3.5 ms at the 90th percentile
+of a drag's passes, and the next pass need not wait with it.
 """
+import queue
 import threading
 import time
 
@@ -43,6 +48,9 @@ class RenderWorker(QThread):
         self.interrupted = False             # the last render was cancelled by a newer request
         self.method = R.REFERENCE            # (intersection, precision), set from the GUI thread
         self._reference = None               # (packed, image): float64 robust's image of that scene
+        self._outbox = queue.SimpleQueue()   # (signal, args) for the poster thread; None: stop
+        self._poster = threading.Thread(target=self._post, name="RenderPoster", daemon=True)
+        self._poster.start()
 
     # -- GUI thread -----------------------------------------------------------------
     def request(self, generation, packed, want_terms=False, want_difference=False):
@@ -57,6 +65,18 @@ class RenderWorker(QThread):
             self._stop_pass[0] = 1
             self._cv.notify()
         self.wait()          # compiling children go on: they write the cache for the next start
+        self._outbox.put(None)
+        self._poster.join(timeout=5)
+
+    # -- the poster thread ----------------------------------------------------------
+    def _post(self):
+        while (item := self._outbox.get()) is not None:
+            signal, args = item
+            signal.emit(*args)
+
+    def _send(self, signal, *args):
+        """Emit signal(*args) from the poster thread, after everything sent before it."""
+        self._outbox.put((signal, args))
 
     # -- worker thread --------------------------------------------------------------
     def run(self):
@@ -67,15 +87,15 @@ class RenderWorker(QThread):
             if self._stop:
                 return
             for k, kernel in enumerate(KERNELS, 1):      # loads from the cache, or compiles here
-                self.preparing.emit(k - 1, len(KERNELS), f"loading {prepare.WHAT[kernel]}")
+                self._send(self.preparing, k - 1, len(KERNELS), f"loading {prepare.WHAT[kernel]}")
                 prepare.compile_kernel(kernel)
         except Exception as e:                # a broken install: say so in the window
-            self.failed.emit(f"the renderer could not start: {e}")
+            self._send(self.failed, f"the renderer could not start: {e}")
             return
         # The render threads (this one and the kernel's pool, born in warm-up) yield to the GUI
         # thread: on two cores they would otherwise slow every paint and slider event.
         _lower_priority((_threads() - before) | {threading.get_native_id()})
-        self.ready.emit(time.perf_counter() - start)
+        self._send(self.ready, time.perf_counter() - start)
         while (job := self._next_job()) is not None:
             self._render(*job)
 
@@ -94,7 +114,7 @@ class RenderWorker(QThread):
             left = prepare.missing(KERNELS)
             if left != said:
                 said = left
-                self.preparing.emit(len(KERNELS) - len(left), len(KERNELS),
+                self._send(self.preparing, len(KERNELS) - len(left), len(KERNELS),
                                     "compiling (first start only, about a minute)" if left else "loading them")
             if not running:
                 return
@@ -139,14 +159,14 @@ class RenderWorker(QThread):
                 except StopIteration as end:
                     self.interrupted = not end.value
                     return
-                self.passDone.emit(image, info)
+                self._send(self.passDone, image, info)
                 if (info.step, info.aa, info.fraction) == (1, 1, 1.0) and not preview:
                     if want_terms:
                         self._terms(generation, packed, method)
                     if want_difference:
-                        self.differenceDone.emit(generation, image, self._reference_image(packed, method, image))
+                        self._send(self.differenceDone, generation, image, self._reference_image(packed, method, image))
         except Exception as e:
-            self.failed.emit(f"render failed: {e}")
+            self._send(self.failed, f"render failed: {e}")
 
     def _reference_image(self, packed, method, image):
         """float64 robust's full image of this scene: the one just rendered when that is the
@@ -160,7 +180,7 @@ class RenderWorker(QThread):
         return self._reference[1]
 
     def _terms(self, generation, packed, method):
-        self.termsDone.emit(generation, packed_terms(packed, *method))
+        self._send(self.termsDone, generation, packed_terms(packed, *method))
 
 
 RENDER_NICE = 5

@@ -121,6 +121,23 @@ def test_an_edit_during_a_render_cancels_it(qtbot, window):
     assert window.render.last_info.generation == first + 1 and window.render.last_info.final
 
 
+def test_the_render_signals_arrive_in_the_order_sent_and_stop_ends_their_thread(qtbot):
+    from rayscope.app.render_worker import RenderWorker
+    worker = RenderWorker()
+    got = []
+    worker.passDone.connect(lambda image, info: got.append(("pass", info)))
+    worker.termsDone.connect(lambda generation, terms: got.append(("terms", generation)))
+    sent = []
+    for k in range(60):          # a pass's image, then the terms of that pass, as the render thread sends them
+        worker._send(worker.passDone, None, k)
+        worker._send(worker.termsDone, k, None)
+        sent += [("pass", k), ("terms", k)]
+    qtbot.waitUntil(lambda: len(got) == len(sent), timeout=5000)
+    assert got == sent
+    worker.stop()                # (never started: only the poster thread to end)
+    assert not worker._poster.is_alive()
+
+
 def test_one_slider_drag_is_one_undo_step(qtbot, window):
     row = window.properties.rows["sphere[0].finish.phong_size"]
     stack = window.document.undo_stack
