@@ -21,7 +21,7 @@ sphere { <10, 0, -20>, 35
   finish { ambient 0.2 diffuse 0.4 specular 0.8 phong_size 90 }
 }
 """
-WAIT_MS = 120_000      # the first test may compile the kernels
+WAIT_MS = 300_000      # the first test may compile the kernels (2.5 to 4 min on a slow 2-core minute)
 
 
 def make_window(qtbot, tmp_path, text=SMALL, name="small.pov", path=""):

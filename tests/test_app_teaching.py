@@ -30,7 +30,7 @@ sphere { <0, 0, 0>, 14  color { rgb <1, 1, 1> }
 sphere { <-14, 12, -30>, 10  color { rgb <1, 0.2, 0.2> } }
 sphere { <-25, 30, 45>, 3 }
 """
-WAIT_MS = 120_000
+WAIT_MS = 300_000      # the first test may compile the kernels (2.5 to 4 min on a slow 2-core minute)
 
 
 @pytest.fixture
