@@ -2,6 +2,7 @@
 in flight through the kernel's stop flag, and while a slider is dragged antialiasing waits for
 the drag to settle instead of starting at once."""
 import threading
+import time
 
 import numba
 import numpy as np
@@ -31,13 +32,21 @@ def test_a_set_stop_flag_leaves_the_rows_not_yet_begun():
 def test_a_stop_set_by_another_thread_ends_a_long_pass_early():
     packed = lecture(700)
     out = np.zeros((700, 700, 3), np.uint8)
+    rays_per_row = np.zeros(700, np.int64)
     stop = np.zeros(1, np.int64)
-    timer = threading.Timer(0.002, lambda: stop.__setitem__(0, 1))
-    timer.start()
-    render_part(packed, out, 0, 700, aa=3, stop=stop)       # some 0.5 s of work when not stopped
-    timer.join()
-    rows_done = int(out.any(axis=(1, 2)).sum())
-    assert 0 < rows_done < 700
+
+    def stop_once_begun():                                   # set while the kernel is in its rows
+        while not rays_per_row.any():
+            time.sleep(0.0002)
+        stop[0] = 1
+
+    watcher = threading.Thread(target=stop_once_begun)
+    watcher.start()
+    render_part(packed, out, 0, 700, aa=3, rays_per_row=rays_per_row, stop=stop)   # some 0.5 s unstopped
+    watcher.join()
+    rows_done = int((rays_per_row > 0).sum())
+    assert 0 < rows_done < 350                               # (the whole pass would be 700)
+    assert out.any(axis=(1, 2)).sum() <= rows_done
 
 
 @numba.njit(parallel=True)

@@ -52,11 +52,10 @@ def row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs, hit, lit, co
         known = True                                  # False: a case left to trace_sample()
         for i in range(lights.shape[0]):
             P = (lights[i, PX], lights[i, PY], lights[i, PZ])
-            PC = (P[0] - C[0], P[1] - C[1], P[2] - C[2])
-            light_outside = PC[0] * PC[0] + PC[1] * PC[1] + PC[2] * PC[2] > r * r
             if kd == 0 and ks == 0:                   # no shadow ray where it cannot matter
                 continue
-            if inside and light_outside:              # hidden by Q's own sphere
+            PC = (P[0] - C[0], P[1] - C[1], P[2] - C[2])
+            if inside and PC[0] * PC[0] + PC[1] * PC[1] + PC[2] * PC[2] > r * r:   # hidden by Q's own sphere
                 rays += 1
                 continue
             dist, NdotL = lit[i, G_DIST, m], lit[i, G_NDOTL, m]

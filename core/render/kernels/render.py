@@ -5,7 +5,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .atomic import fetch_add
+from .atomic import fetch_add, load_flag
 from .borrow import borrowed, keep_alive
 from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
 from .local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
@@ -40,6 +40,14 @@ def primary_direction(E, s, density, i, j, aa, p, q):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def pixel_of(sample, aa):
+    """sample // aa, through a float division: exact below 2**52 (a non-integer quotient lies at
+    least 1/aa from the next integer, far more than its rounding); the integer division takes 40
+    to 90 cycles and does not vectorize."""
+    return int(sample / aa)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def to_8bit(v):
     return np.uint8(math.floor(255.0 * v + 0.5))
 
@@ -49,50 +57,71 @@ def clamp01(x):
     return min(1.0, max(0.0, x))
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def chunk_width(n):
+    """The row pass takes a row's n samples in chunks of this width (the last one may reach past
+    the row): small at any density, and in the cache."""
+    chunks = (n + ROW_CHUNK - 1) // ROW_CHUNK
+    return (n + chunks - 1) // chunks
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_scratch(density, step, aa, max_level, n_lights):
+    """One thread's working arrays for render_row() at this density, step and aa, allocated once
+    per pass: allocated per row, their 16 allocations and frees took 4 % of the lecture scene's time."""
+    count = (density + step - 1) // step
+    w = chunk_width(count * aa)
+    return (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)), np.empty((1, LREC_W)), np.empty((1, 3)),
+            np.empty(w), np.empty(w, np.int64), np.empty(w), np.empty(w, np.int64),
+            np.empty((2, 3, w)), np.empty((2, 3, w)), np.empty((2, HIT_W, w)),
+            np.empty((2, n_lights, LIGHT0_W, w)), np.empty((SHADOW_W, w)), np.empty(PACKET, np.int64),
+            np.empty((LOCAL_W, w)), np.empty((count, 3)))
+
+
 @njit(cache=True, error_model="numpy", nogil=True)
 def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-               aa, j, step, out):
+               aa, j, step, out, scratch):
     """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
-    Returns the rays cast."""
+    scratch: row_scratch(density, step, aa, max_level, lights). Returns the rays cast."""
     # all of a row's primary rays at once (primary.py) for the reference method; the others
     # (float32, the textbook roots) keep the one-ray path that they are measured by
     rowwise = method == ROBUST and precision == FLOAT64
     count = (density + step - 1) // step
     n = count * aa                                  # samples along one sub-row
-    stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
-                                       np.empty((1, LREC_W)), np.empty((1, 3)))
+    (stack_, rec_, rec_lights_, aux_, xs_, best_k_, best_t_, child_, org_, dirs_, hits_, lits_,
+     shadow_rays_, blocked_, local_, acc_) = scratch
     stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
     E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
                                          borrowed(Ia), borrowed(bg))
     # the row pass's arrays (primary.py): the primary rays (generation 0) and the rays they
     # spawn first (generation 1), one row per quantity (structure of arrays), for a chunk of
-    # the row at a time: small at any density (and in the cache)
-    chunks = (n + ROW_CHUNK - 1) // ROW_CHUNK
-    w = (n + chunks - 1) // chunks                  # the chunk's width; the last one may reach past the row
-    xs_, best_k_, best_t_, child_ = np.empty(w), np.empty(w, np.int64), np.empty(w), np.empty(w, np.int64)
-    org_, dirs_ = np.empty((2, 3, w)), np.empty((2, 3, w))
-    hits_, lits_ = np.empty((2, HIT_W, w)), np.empty((2, lights.shape[0], LIGHT0_W, w))
-    shadow_rays_, blocked_ = np.empty((SHADOW_W, w)), np.empty(PACKET, np.int64)
+    # the row at a time
+    w = chunk_width(n)
     xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
     org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
     shadow_rays, blocked = borrowed(shadow_rays_), borrowed(blocked_)
     # the samples whose tree ends at the primary hit, shaded from the row pass's records (local.py)
-    local_ = np.empty((LOCAL_W, w))
     local = borrowed(local_)
     # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk, one
     # ray at a time: gathering them through the tree in the row pass measured no faster)
     children = rowwise and nodes.shape[0] == 0
-    acc_ = np.zeros((count, 3))
     acc = borrowed(acc_)
+    for c in range(count):
+        acc[c, 0] = acc[c, 1] = acc[c, 2] = 0.0
     rays = 0
     for q in range(aa):
         y = s / 2 - (j + (q + 0.5) / aa) * s / density
         for start in range(0, n, w):
             # primary_direction's arithmetic, with what does not change along the row taken out
             # of the loop; past the row's end, rays just beyond the canvas (computed, not used)
-            for i in range(w):
-                c, p = (start + i) // aa, (start + i) % aa
-                xs[i] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
+            if aa == 1:                             # p = 0: (0 + 0.5) / 1 is 0.5 exactly
+                for i in range(w):
+                    xs[i] = -s / 2 + ((start + i) * step + 0.5) * s / density
+            else:
+                for i in range(w):
+                    c = pixel_of(start + i, aa)
+                    p = start + i - c * aa
+                    xs[i] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
             if rowwise:
                 row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits,
                          child, best_k, best_t, shadow_rays, blocked)
@@ -110,20 +139,23 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                     r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
                                                      method, precision, stack, rec, rec_lights, False, aux, False,
                                                      hits, lits, m0, j1, org, dirs)
-                c = (start + i) // aa
+                c = start + i if aa == 1 else pixel_of(start + i, aa)
                 acc[c, 0] += clamp01(r)
                 acc[c, 1] += clamp01(g)
                 acc[c, 2] += clamp01(b)
                 rays += nr
     samples = aa * aa
-    for c in range(count):
-        R, G, B = to_8bit(acc[c, 0] / samples), to_8bit(acc[c, 1] / samples), to_8bit(acc[c, 2] / samples)
-        i = c * step
-        for y in range(j, min(j + step, density)):
-            for x in range(i, min(i + step, density)):
-                out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
-    keep_alive((stack_, rec_, rec_lights_, aux_, xs_, best_k_, best_t_, child_, org_, dirs_, hits_, lits_,
-                shadow_rays_, blocked_, local_, acc_))
+    if step == 1:                                   # the full image: a pixel per sample group, no block
+        for c in range(count):
+            for ch in range(3):
+                out[j, c, ch] = to_8bit(acc[c, ch] / samples)
+    else:
+        for c in range(count):
+            R, G, B = to_8bit(acc[c, 0] / samples), to_8bit(acc[c, 1] / samples), to_8bit(acc[c, 2] / samples)
+            i = c * step
+            for y in range(j, min(j + step, density)):
+                for x in range(i, min(i + step, density)):
+                    out[y, x, 0], out[y, x, 1], out[y, x, 2] = R, G, B
     return rays
 
 
@@ -143,16 +175,17 @@ def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
     # dragged) leaves its rows to the others instead of holding up the pass by its share.
     taken = np.zeros(1, np.int64)
     for _ in prange(threads):
+        scratch = row_scratch(density, step, aa, max_level, lights.shape[0])
         while True:
             jb = fetch_add(taken)
             if jb >= n:
                 break
             j = j0 + (jb * stride) % n * step
-            if stop[0] != 0:
+            if load_flag(stop) != 0:
                 rays_per_row[j] = 0
                 continue
             rays_per_row[j] = render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
-                                         method, precision, aa, j, step, out)
+                                         method, precision, aa, j, step, out, scratch)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)

@@ -201,13 +201,13 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
             specular = (0.0, 0.0, 0.0)
             Ip = get3(lights, i, IR)
             P = get3(lights, i, PX)
-            light_outside = dot(sub(P, C), sub(P, C)) > r * r
+            hidden = inside and dot(sub(P, C), sub(P, C)) > r * r    # an outside light, Q's own sphere between
             if kd == 0 and ks == 0:                          # no shadow ray where it cannot matter
                 status = NOT_NEEDED_LIGHT
                 if me >= 0:                                  # the inspector still shows L, N·L and R
                     L, dist = normalize(sub(P, Q))
                     NdotL = dot(Nn, L)
-            elif inside and light_outside and not record:    # hidden by Q's own sphere (below): adds 0
+            elif hidden and not record:                      # (below): adds 0
                 rays += 1
                 if want_aux and branch < 0:
                     aux[A_SHADE, SHADE_BLOCKED] += 1.0
@@ -227,7 +227,7 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                     # surface and aims at the light, so that near the light it runs where Q→P does
                     # (computed only where it is cast here or recorded: the row's shadow pass has its own)
                     rays += 1
-                    if inside and light_outside:
+                    if hidden:
                         blocker = k                          # from inside, Q's own sphere hides an outside light
                     elif spheres.shape[0] > 1:
                         # (alone, Q's own sphere could block nothing: convex, it meets neither a ray
