@@ -16,7 +16,7 @@ from numba import njit
 from .hit import occluder, offset_origin
 from .layout import (CX, CY, CZ, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, IB, IG, IR,
                      KA, KD, KR, KS, KT, N, NOT_SEARCHED, OB, OG, OR, PX, PY, PZ, RADIUS, ROBUST, TRACED)
-from .trace import child_verdict
+from .trace import child_verdict, phong_adds_nothing
 from .vec import dot, normalize, sub
 
 # local[:, m]: the sample's color, the rays it casts, and whether it was computed here (1) or is
@@ -80,11 +80,14 @@ def row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs, hit, lit, co
             L = (lit[i, G_L, m], lit[i, G_L + 1, m], lit[i, G_L + 2, m])
             R = (Nn[0] * (2.0 * NdotL) - L[0], Nn[1] * (2.0 * NdotL) - L[1], Nn[2] * (2.0 * NdotL) - L[2])
             RdotV = R[0] * V[0] + R[1] * V[1] + R[2] * V[2]
-            phong = min(1.0, RdotV) ** n if RdotV > 0 else 0.0
             Ip = (lights[i, IR], lights[i, IG], lights[i, IB])
-            lr += kd * Ip[0] * O[0] * NdotL + ks * Ip[0] * O[0] * phong
-            lg += kd * Ip[1] * O[1] * NdotL + ks * Ip[1] * O[1] * phong
-            lb += kd * Ip[2] * O[2] * NdotL + ks * Ip[2] * O[2] * phong
+            diffuse = (kd * Ip[0] * O[0] * NdotL, kd * Ip[1] * O[1] * NdotL, kd * Ip[2] * O[2] * NdotL)
+            a = (ks * Ip[0] * O[0], ks * Ip[1] * O[1], ks * Ip[2] * O[2])
+            x = min(1.0, RdotV)
+            phong = 0.0 if not RdotV > 0 or phong_adds_nothing(x, n, a, diffuse) else x ** n
+            lr += diffuse[0] + a[0] * phong
+            lg += diffuse[1] + a[1] * phong
+            lb += diffuse[2] + a[2] * phong
         if known:
             # trace_sample()'s sum: c = 0 + w·local with w = 1
             local[LC_R, m], local[LC_G, m], local[LC_B, m] = 0.0 + 1.0 * lr, 0.0 + 1.0 * lg, 0.0 + 1.0 * lb

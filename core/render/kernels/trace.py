@@ -91,6 +91,33 @@ def refract(d, N, inside, eta):
     return T, False, mu, cos_i, k
 
 
+# s < d·2**-54 lies under half an ulp of d > 0 (d < 2**(e+1), its ulp is 2**(e-52)): d + s rounds to d
+UNDER_HALF_ULP = 2.0 ** -54
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def phong_adds_nothing(x, n, a, diffuse):
+    """Whether diffuse[c] + a[c]·pow(x, n) rounds to diffuse[c] in every channel (x = min(1, R·V)
+    in (0, 1]; a[c] = ks·Ip·O, the specular term's factor), so that the sum is the same without
+    calling pow() (libm's pow is 6-9 % of a render). For x <= 1 and n >= 1, x^n <= x^floor(n) <= B:
+    B from square-and-multiply on floor(n) (under 64 roundings, far inside the 1e-12 of slack;
+    1e-300 more for underflow), and pow() lies within an ulp of x^n. a·B rounds no lower than
+    a·pow(x, n) does."""
+    if not 1.0 <= n <= 1e6:
+        return False
+    k, y, base = int(n), 1.0, x
+    while k > 0:
+        if k & 1:
+            y *= base
+        base *= base
+        k >>= 1
+    B = (y + 1e-300) * (1.0 + 1e-12)
+    for c in range(3):
+        if a[c] != 0 and not a[c] * B < diffuse[c] * UNDER_HALF_ULP:
+            return False
+    return True
+
+
 # Inlined into each caller: called per sample, a separate function would take and drop a
 # reference to each of its arrays every time (atomic calls, about 150 ns a sample, measured);
 # the callers also pass borrowed views (borrow.py) so the inlined copy takes none either.
@@ -245,9 +272,16 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
                     else:
                         R = sub(scale(Nn, 2.0 * NdotL), L)                 # R = 2N(N·L) - L
                         RdotV = dot(R, V)
-                        phong = min(1.0, RdotV) ** n if RdotV > 0 else 0.0  # max(R·V, 0)^n (n > 0), R·V <= 1
                         diffuse = (kd * Ip[0] * O[0] * NdotL, kd * Ip[1] * O[1] * NdotL, kd * Ip[2] * O[2] * NdotL)
-                        specular = (ks * Ip[0] * O[0] * phong, ks * Ip[1] * O[1] * phong, ks * Ip[2] * O[2] * phong)
+                        a = (ks * Ip[0] * O[0], ks * Ip[1] * O[1], ks * Ip[2] * O[2])
+                        # max(R·V, 0)^n (n > 0), R·V <= 1; not computed where it cannot change the
+                        # color (the inspector and the term views show it all the same)
+                        x = min(1.0, RdotV)
+                        if not RdotV > 0 or (not record and not want_aux and phong_adds_nothing(x, n, a, diffuse)):
+                            phong = 0.0
+                        else:
+                            phong = x ** n
+                        specular = (a[0] * phong, a[1] * phong, a[2] * phong)
                         lr += diffuse[0] + specular[0]
                         lg += diffuse[1] + specular[1]
                         lb += diffuse[2] + specular[2]
