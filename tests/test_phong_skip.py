@@ -7,8 +7,8 @@ from hypothesis import given, settings, strategies as st
 from rayscope.core.render.kernels.trace import phong_adds_nothing
 
 unit = st.floats(min_value=5e-324, max_value=1.0)
-exponent = st.floats(min_value=0.01, max_value=2000.0)
-factor = st.floats(min_value=0.0, max_value=50.0)
+exponent = st.floats(min_value=0.01, max_value=1e5)
+factor = st.floats(min_value=-50.0, max_value=50.0)
 
 
 @settings(max_examples=3000, deadline=None)
@@ -37,3 +37,4 @@ def test_the_lecture_spheres_dim_side_skips_and_its_highlight_does_not():
     assert not phong_adds_nothing(0.3, 0.5, a, diffuse)     # n < 1: x^n is no longer below x^floor(n)
     assert not phong_adds_nothing(0.3, 90.0, a, (0.0, 0.0, 0.0))   # nothing to hide it under
     assert not phong_adds_nothing(0.3, 90.0, a, (0.0, math.nan, 0.0))
+    assert phong_adds_nothing(0.9, 1e5, a, diffuse)         # beyond 1024 the bound is 0.9^1024: 1e-47

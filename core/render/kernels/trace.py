@@ -99,13 +99,13 @@ UNDER_HALF_ULP = 2.0 ** -54
 def phong_adds_nothing(x, n, a, diffuse):
     """Whether diffuse[c] + a[c]·pow(x, n) rounds to diffuse[c] in every channel (x = min(1, R·V)
     in (0, 1]; a[c] = ks·Ip·O, the specular term's factor), so that the sum is the same without
-    calling pow() (libm's pow is 6-9 % of a render). For x <= 1 and n >= 1, x^n <= x^floor(n) <= B:
-    B from square-and-multiply on floor(n) (under 64 roundings, far inside the 1e-12 of slack;
-    1e-300 more for underflow), and pow() lies within an ulp of x^n. a·B rounds no lower than
-    a·pow(x, n) does."""
-    if not 1.0 <= n <= 1e6:
+    calling pow() (libm's pow is 6-9 % of a render). For x <= 1 and n >= 1, x^n <= x^k <= B with
+    k = floor(min(n, 1024)): B from square-and-multiply on k (relative error under 2100 roundings,
+    2.4e-13, inside the 1e-12 of slack; 1e-300 more for underflow), and pow() lies within an ulp of
+    x^n. |a·pow(x, n)| then rounds no higher than |a|·B does."""
+    if not n >= 1.0:
         return False
-    k, y, base = int(n), 1.0, x
+    k, y, base = int(min(n, 1024.0)), 1.0, x
     while k > 0:
         if k & 1:
             y *= base
@@ -113,7 +113,7 @@ def phong_adds_nothing(x, n, a, diffuse):
         k >>= 1
     B = (y + 1e-300) * (1.0 + 1e-12)
     for c in range(3):
-        if a[c] != 0 and not a[c] * B < diffuse[c] * UNDER_HALF_ULP:
+        if a[c] != 0 and not abs(a[c]) * B < diffuse[c] * UNDER_HALF_ULP:
             return False
     return True
 
