@@ -36,7 +36,8 @@ def test_a_stop_set_by_another_thread_ends_a_long_pass_early():
     stop = np.zeros(1, np.int64)
 
     def stop_once_begun():                                   # set while the kernel is in its rows
-        while not rays_per_row.any():
+        give_up = time.monotonic() + 60                      # (a kernel that fails must not hang the test)
+        while not rays_per_row.any() and time.monotonic() < give_up:
             time.sleep(0.0002)
         stop[0] = 1
 
