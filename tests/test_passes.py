@@ -115,3 +115,26 @@ def test_a_single_edit_does_not_wait_before_antialiasing():
     shown = list(progressive(lecture(24), fast_schedule(), kernel_band, 1, lambda: False,
                              settle=lambda seconds: waited.append(seconds)))
     assert waited == [] and shown[-1][1].aa == 3
+
+
+def test_a_drag_on_shading_is_recorded_once_then_shaded_without_mosaics():
+    import dataclasses
+    from rayscope.core.render.relight import Relight
+    scene = read_scene(LECTURE_TEXT).scene.with_density(24)
+    finish = scene.spheres[0].finish
+    relight = Relight()
+
+    def drag(generation, n):
+        edited = dataclasses.replace(scene, spheres=(dataclasses.replace(scene.spheres[0],
+                                                                          finish=dataclasses.replace(finish, n=n)),))
+        packed = pack(edited)
+        shown = list(progressive(packed, fast_schedule(), kernel_band, generation, lambda: False, interrupted=True,
+                                 settle=lambda seconds: True, full_image=relight.full_image))
+        return shown, render(edited).image
+    for generation, n, shaded in ((1, 30.0, False), (2, 40.0, False), (3, 50.0, True), (4, 60.0, True)):
+        shown, expected = drag(generation, n)
+        (image, info), = shown                                 # the full image only: no mosaic first
+        assert (info.step, info.aa, info.shaded) == (1, 1, shaded)
+        assert (info.rays == 0) == shaded                      # the first edit traces, the second records
+        assert np.array_equal(image, expected)
+

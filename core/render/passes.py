@@ -6,6 +6,7 @@ a stop flag before each row); a long pass is cut into bands so that the rows don
 The band renderer is a parameter: the numba kernels (renderer.render_part), or the numpy
 renderer while the kernels are being compiled on a first start (numpy_renderer.render_part).
 """
+import math
 import time
 from dataclasses import dataclass
 
@@ -20,6 +21,9 @@ AA_BUDGET_SECONDS = 2.0     # antialiasing passes are added while they stay with
 FINISH_FULL_SECONDS = 0.15  # a full-resolution pass this short is finished before a newer request
                             # is taken, so a drag shows full images instead of only mosaics
 PREVIEW_PASS_SECONDS = 4.0  # the numpy preview refines while its next pass is predicted this short
+RECORD_FULL_SECONDS = 0.05  # while a slider is dragged, the rays of a scene whose full pass takes less
+                            # may be recorded (4-7 times the pass, once, not stopped) and shaded
+                            # again for each edit of shading alone (relight.py)
 SETTLE_SECONDS = 0.06       # while a slider is dragged, antialiasing waits this long for the next
                             # edit: started at once, it would only be stopped, and take the cores
                             # from the window's own work meanwhile
@@ -37,12 +41,18 @@ class PassInfo:
     final: bool
     fraction: float = 1.0   # rows done, for a partial update
     preview: bool = False   # from the numpy renderer, while the kernels are prepared
+    relight: str = ""       # "recorded": traced, its rays kept; "shaded": shaded again from them,
+                            # none cast (relight.py)
+
+    @property
+    def shaded(self):
+        return self.relight == "shaded"
 
     @property
     def label(self):
         what = f"mosaic {self.step}×{self.step}" if self.step > 1 else \
             ("full resolution" if self.aa == 1 else f"antialiasing {self.aa}×{self.aa}")
-        where = " (numpy preview)" if self.preview else ""
+        where = " (numpy preview)" if self.preview else (" (shaded again)" if self.shaded else "")
         return f"pass {self.index}/{self.count}: {what}{where}"
 
 
@@ -89,6 +99,10 @@ class Schedule:
         full = self.sample_seconds * density * density
         return [(1, aa) for aa in (2, 3) if full * aa * aa <= AA_BUDGET_SECONDS]
 
+    def full_seconds(self, density):
+        """The full pass's predicted seconds (inf before a first measurement)."""
+        return self.sample_seconds * density * density if self.sample_seconds else math.inf
+
     def finishes(self, density, step, aa):
         """Whether this pass is rendered to its end even when a newer request comes."""
         return (step, aa) == (1, 1) and self.sample_seconds is not None \
@@ -109,12 +123,16 @@ class Schedule:
 
 
 def progressive(packed, schedule, render_band, generation, cancelled, interrupted=False, stop=None,
-                settle=lambda seconds: False):
+                settle=lambda seconds: False, full_image=None):
     """Yield (image copy, PassInfo) after each pass, and for a partial update during a long one.
     render_band(packed, out, j0, j1, step, aa, rays_per_row, stop) renders rows j0..j1 and returns
     the rays cast; it skips the rows left once stop[0] is set (by whoever sets `cancelled`; stop
     None: a pass that is finished whatever comes).
     settle(seconds): waits up to `seconds` for a newer request, and says whether one came.
+    full_image(packed, out, short): the full-resolution image at once, or None where it cannot
+    be had so (relight.py: an edit of shading alone; `short`: the full pass is short enough to
+    trace and record its rays); when it can, the mosaics before it are left out, and its time
+    is not taken as the render's.
     Returns True when every planned pass was rendered, False when `cancelled()` said a newer
     request is waiting."""
     d = packed.density
@@ -122,30 +140,40 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
     rays_per_row = np.zeros(d, np.int64)
     passes = schedule.plan(d, interrupted)
     index = 0
+    at_once = None
+    if full_image is not None and (1, 1) in passes:
+        t0 = time.perf_counter()
+        at_once = full_image(packed, image, schedule.full_seconds(d) < RECORD_FULL_SECONDS)
+        if at_once is not None:
+            passes = passes[passes.index((1, 1)):]
     while index < len(passes):
         step, aa = passes[index]
         index += 1
-        t0 = time.perf_counter()
-        last_emit, rays, j = t0, 0, 0
-        finish = schedule.finishes(d, step, aa)
-        while j < d:
-            j1 = min(d, j + schedule.band_rows(d, step, aa))
-            rays += render_band(packed, image, j, j1, step, aa, rays_per_row, None if finish else stop)
-            j = j1
-            if not finish and cancelled():
-                return False
-            now = time.perf_counter()
-            if now - last_emit > PARTIAL_EMIT_SECONDS and j < d:
-                last_emit = now
-                yield image.copy(), PassInfo(generation, index, len(passes), step, aa, now - t0, rays,
-                                             False, j / d, schedule.preview)
-        seconds = time.perf_counter() - t0
-        if step == 1 or schedule.preview:
-            schedule.measured(d, step, aa, seconds)
+        if at_once is not None and index == 1:
+            rays, seconds = at_once, time.perf_counter() - t0
+        else:
+            t0 = time.perf_counter()
+            last_emit, rays, j = t0, 0, 0
+            finish = schedule.finishes(d, step, aa)
+            while j < d:
+                j1 = min(d, j + schedule.band_rows(d, step, aa))
+                rays += render_band(packed, image, j, j1, step, aa, rays_per_row, None if finish else stop)
+                j = j1
+                if not finish and cancelled():
+                    return False
+                now = time.perf_counter()
+                if now - last_emit > PARTIAL_EMIT_SECONDS and j < d:
+                    last_emit = now
+                    yield image.copy(), PassInfo(generation, index, len(passes), step, aa, now - t0, rays,
+                                                 False, j / d, schedule.preview)
+            seconds = time.perf_counter() - t0
+            if step == 1 or schedule.preview:
+                schedule.measured(d, step, aa, seconds)
         if (step, aa) == (1, 1) and index == len(passes):
             passes += schedule.aa_passes(d)      # the first measurement decides the antialiasing
         yield image.copy(), PassInfo(generation, index, len(passes), step, aa, seconds, rays,
-                                     index == len(passes), 1.0, schedule.preview)
+                                     index == len(passes), 1.0, schedule.preview,
+                                     ("recorded" if at_once else "shaded") if at_once is not None and index == 1 else "")
         if index < len(passes) and cancelled():
             return False
         if interrupted and (step, aa) == (1, 1) and index < len(passes) and settle(SETTLE_SECONDS):

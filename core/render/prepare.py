@@ -14,7 +14,9 @@ import time
 from rayscope.core.render import kernel_cache
 
 RENDER, TERMS, INSPECT = "render_rows", "render_terms", "inspect_sample"
-WHAT = {RENDER: "the render kernel", TERMS: "the term views' kernel", INSPECT: "the inspector's kernel"}
+RECORD, SHADE = "record_rows", "shade_rows"          # relight.py (after INSPECT: the record calls it)
+WHAT = {RENDER: "the render kernel", TERMS: "the term views' kernel", INSPECT: "the inspector's kernel",
+        RECORD: "the shading record's kernel", SHADE: "the shading kernel"}
 CHILD_NICE = 10          # the compiling children yield the cores to the window
 STALE_SECONDS = 900      # a compile takes one to three minutes
 
@@ -79,6 +81,13 @@ def compile_kernel(name):
         render_terms(*packed, m, p, 0, 1, np.zeros((1, 1, A_LIGHTS + 1, 3), np.float32))
     elif name == INSPECT:
         inspect_sample(*packed, m, p, 1, 0, 0, 0, 0, np.zeros((8, RAY_W)), np.zeros((8, LREC_W)))
+    elif name in (RECORD, SHADE):
+        from rayscope.core.render.relight import Relight
+        relight, out = Relight(), np.zeros((1, 1, 3), np.uint8)
+        relight.full_image(packed, out, record=False)
+        relight.full_image(packed._replace(Ia=packed.Ia + 0.5), out)      # recorded
+        if name == SHADE:
+            relight.full_image(packed, out)                                 # shaded
     else:
         raise ValueError(f"no kernel {name!r}")
 

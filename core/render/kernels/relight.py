@@ -1,0 +1,98 @@
+"""A scene's rays recorded once, then shaded again for each edit that changes only shading.
+
+A slider on ka, kd, ks, n, a color or a light's color changes no ray: every hit, normal, shadow
+ray and weight stays what it was, and only the sums of Phong's terms change. record_rows traces
+one centre sample per pixel with the inspector's recorder (inspect_sample) and keeps, for each
+ray of a pixel's tree in the order it was taken: its weight w, the sphere hit (-1: the
+background), and for each light N·L and R·V where the light reaches the hit (-1 where it
+does not). shade_rows then sums ambient + Σ (diffuse + specular) at each hit, and w times that
+into the pixel, in trace_sample's order, operation for operation: the image is the render's,
+bit for bit (tests/test_relight.py).
+"""
+import numpy as np
+from numba import njit, prange
+
+from .layout import IR, KA, KD, KS, L_LIGHT, L_NDOTL, L_RAY, L_RDOTV, L_STATUS, LREC_W, N, OR, R_SPHERE, R_W, \
+    RAY_W, REACHES
+from .render import clamp01, inspect_sample, to_8bit
+from .trace import phong_adds_nothing
+
+END = -2              # node_k past a pixel's last ray
+OVERFLOW = -3         # rays_per_row[j] of a row with a tree larger than the record holds
+
+
+@njit(cache=True, error_model="numpy", parallel=True, nogil=True)
+def record_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
+                j0, j1, node_w, node_k, reach, out, rays_per_row):
+    """Rows j0 <= j < j1, one centre sample per pixel: the image into out (as render_rows at
+    step 1, aa 1), each pixel's rays into node_w, node_k (density x density x cap) and reach
+    (density x density x cap x lights x 2: N·L, R·V). rays_per_row[j]: the rays cast, or
+    OVERFLOW where a tree had more than cap rays."""
+    cap = node_k.shape[2]
+    m_lights = lights.shape[0]
+    for j in prange(j0, j1):
+        rec = np.empty((cap + 1, RAY_W))
+        rec_lights = np.empty(((cap + 1) * max(1, m_lights), LREC_W))
+        rays, overflow = 0, False
+        for i in range(density):
+            r, g, b, nr, n_rec, n_lrec = inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level,
+                                                        bailout, method, precision, 1, i, j, 0, 0, rec, rec_lights)
+            overflow = overflow or n_rec > cap
+            rays += nr
+            for m in range(cap):
+                node_k[j, i, m] = int(rec[m, R_SPHERE]) if m < n_rec else END
+                node_w[j, i, m] = rec[m, R_W] if m < n_rec else 0.0
+                for li in range(m_lights):
+                    reach[j, i, m, li, 0] = -1.0
+                    reach[j, i, m, li, 1] = 0.0
+            for q in range(n_lrec):
+                m, li = int(rec_lights[q, L_RAY]), int(rec_lights[q, L_LIGHT])
+                if m < cap and rec_lights[q, L_STATUS] == REACHES:
+                    reach[j, i, m, li, 0] = rec_lights[q, L_NDOTL]          # > 0 where the light reaches
+                    reach[j, i, m, li, 1] = rec_lights[q, L_RDOTV]
+            out[j, i, 0] = to_8bit((0.0 + clamp01(r)) / 1)
+            out[j, i, 1] = to_8bit((0.0 + clamp01(g)) / 1)
+            out[j, i, 2] = to_8bit((0.0 + clamp01(b)) / 1)
+        rays_per_row[j] = OVERFLOW if overflow else rays
+
+
+@njit(cache=True, error_model="numpy", parallel=True, nogil=True)
+def shade_rows(spheres, lights, Ia, bg, node_w, node_k, reach, j0, j1, out):
+    """Rows j0 <= j < j1 of out from a record (record_rows) and the scene's shading now:
+    trace_sample's sums, in its order (a miss adds w·bg; a hit w·(ambient + Σ diffuse + specular))."""
+    density, cap = node_k.shape[1], node_k.shape[2]
+    for j in prange(j0, j1):
+        for i in range(density):
+            cr = cg = cb = 0.0
+            for m in range(cap):
+                k = node_k[j, i, m]
+                if k == END:
+                    break
+                w = node_w[j, i, m]
+                if k < 0:
+                    cr += w * bg[0]
+                    cg += w * bg[1]
+                    cb += w * bg[2]
+                    continue
+                O = (spheres[k, OR], spheres[k, OR + 1], spheres[k, OR + 2])
+                ka, kd, ks, n = spheres[k, KA], spheres[k, KD], spheres[k, KS], spheres[k, N]
+                lr, lg, lb = ka * Ia[0] * O[0], ka * Ia[1] * O[1], ka * Ia[2] * O[2]
+                for li in range(lights.shape[0]):
+                    NdotL = reach[j, i, m, li, 0]
+                    if not NdotL > 0:
+                        continue
+                    RdotV = reach[j, i, m, li, 1]
+                    Ip = (lights[li, IR], lights[li, IR + 1], lights[li, IR + 2])
+                    diffuse = (kd * Ip[0] * O[0] * NdotL, kd * Ip[1] * O[1] * NdotL, kd * Ip[2] * O[2] * NdotL)
+                    a = (ks * Ip[0] * O[0], ks * Ip[1] * O[1], ks * Ip[2] * O[2])
+                    x = min(1.0, RdotV)
+                    phong = x ** n if RdotV > 0 and not phong_adds_nothing(x, n, a, diffuse) else 0.0
+                    lr += diffuse[0] + a[0] * phong
+                    lg += diffuse[1] + a[1] * phong
+                    lb += diffuse[2] + a[2] * phong
+                cr += w * lr
+                cg += w * lg
+                cb += w * lb
+            out[j, i, 0] = to_8bit((0.0 + clamp01(cr)) / 1)
+            out[j, i, 1] = to_8bit((0.0 + clamp01(cg)) / 1)
+            out[j, i, 2] = to_8bit((0.0 + clamp01(cb)) / 1)
