@@ -2,8 +2,10 @@
 
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
-60 events per second, (4) the longest the event loop was blocked meanwhile; and where the
-time goes: the window's full-resolution pass against `rayscope render --default --stats` run in
+60 events per second, twice: on n (shading only: the window shades recorded rays again,
+core/render/relight.py) and on eta (the rays change: every image is traced), (4) the longest
+the event loop was blocked meanwhile; and where the time goes: the window's traced
+full-resolution pass against `rayscope render --default --stats` run in
 the same run (a process of its own, one kernel call, as the issue's check takes it) and against
 the same kernel call repeated back to back in this process (the machine's best pace),
 conversion to QImage, painting, and the CPU time of each thread during the drag. Prints the
@@ -16,7 +18,7 @@ import time
 
 
 def main(argv=None):
-    from PySide6.QtCore import QSettings, QTimer
+    from PySide6.QtCore import QSettings
     from rayscope.core.scene.lecture import LECTURE_NAME, LECTURE_TEXT
     from rayscope.app.document import Document
     from rayscope.app.main import make_app
@@ -48,7 +50,36 @@ def main(argv=None):
     # up to 2x between minutes here, and the drag lies between the two
     alone_before = kernel_alone(w.render.worker, w.document.scene)
     stats = render_stats_ms()
-    # a drag: one slider event per display frame for 3 s, while a 1 ms timer watches the loop
+    # two drags, each one slider event per display frame for 3 s, while a 1 ms timer watches
+    # the loop: on n, where the window shades recorded rays again (relight.py), and on eta,
+    # where every image is traced
+    shading = drag(w, probe, row)
+    traced = drag(w, probe, w.properties.rows["sphere[0].finish.index"])
+    passes = {}
+    for info in settled_infos:
+        passes.setdefault((info.step, info.aa), []).append(info.seconds * 1000)
+    print("passes (step, aa): median ms, count:",
+          {k: (round(statistics.median(v), 1), len(v)) for k, v in sorted(passes.items())})
+    print(f"slider event handled in the GUI thread: {statistics.median(handled) * 1000:.1f} ms; "
+          f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
+    probe.wait(lambda: w.render.done, timeout=60)      # the window idle: its passes after the drag done
+    alone = (alone_before, kernel_alone(w.render.worker, w.document.scene))
+    stats += render_stats_ms()
+    report(coarse, full, shading, traced, probe.convert, probe.paint_ms, alone, stats)
+    for what, d in (("n", shading), ("eta", traced)):
+        print(f"CPU seconds of the threads during the {d['seconds']:.1f} s drag on {what}:",
+              ", ".join(f"{name} ({n}) {s:.2f}" for name, (s, n) in sorted(d["cpu"].items(), key=lambda x: -x[1][0])
+                        if s > 0.005))
+    print(f"load average when done: {machine.load()}")
+    w.document.undo_stack.setClean()
+    w.close()
+    return 0
+
+
+def drag(w, probe, row, seconds=3.0):
+    """Drag `row`'s slider at one event per display frame; what reached the screen."""
+    from PySide6.QtCore import QTimer
+    probe.wait(lambda: w.render.done, timeout=60)
     probe.reset()
     events, start = [], time.perf_counter()
     timer = QTimer()
@@ -62,37 +93,23 @@ def main(argv=None):
     timer.start()
     probe.watch_loop(True)
     before = thread_seconds()
-    probe.wait(lambda: time.perf_counter() - start > 3.0, timeout=10)
+    probe.wait(lambda: time.perf_counter() - start > seconds, timeout=10)
     timer.stop()
     probe.watch_loop(False)
     cpu = {}                                          # name: [CPU seconds, threads of that name]
-    for tid, (name, seconds) in thread_seconds().items():
+    for tid, (name, used_seconds) in thread_seconds().items():
         used = cpu.setdefault(name, [0.0, 0])
-        used[0] += seconds - before.get(tid, (name, 0.0))[1]
+        used[0] += used_seconds - before.get(tid, (name, 0.0))[1]
         used[1] += 1
     row.slider.setSliderDown(False)
-    seconds = time.perf_counter() - start
+    took = time.perf_counter() - start
     full_frames = {g for g, step, aa in probe.paints if step == 1}
-    shown = len(full_frames & set(events)) / max(1, len(events))
-    kernel = [info.seconds for info in probe.infos if info.step == 1 and info.aa == 1 and info.final is not None]
-    passes = {}
-    for info in settled_infos:
-        passes.setdefault((info.step, info.aa), []).append(info.seconds * 1000)
-    print("passes (step, aa): median ms, count:",
-          {k: (round(statistics.median(v), 1), len(v)) for k, v in sorted(passes.items())})
-    print(f"slider event handled in the GUI thread: {statistics.median(handled) * 1000:.1f} ms; "
-          f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
-    probe.wait(lambda: w.render.done, timeout=60)      # the window idle: its passes after the drag done
-    alone = (alone_before, kernel_alone(w.render.worker, w.document.scene))
-    stats += render_stats_ms()
-    report(coarse, full, len(full_frames) / seconds, len(events) / seconds, shown, probe.max_gap,
-           kernel, probe.convert, probe.paint_ms, alone, stats)
-    print(f"CPU seconds of the threads during the {seconds:.1f} s drag:",
-          ", ".join(f"{name} ({n}) {s:.2f}" for name, (s, n) in sorted(cpu.items(), key=lambda x: -x[1][0]) if s > 0.005))
-    print(f"load average when done: {machine.load()}")
-    w.document.undo_stack.setClean()
-    w.close()
-    return 0
+    full_passes = [info for info in probe.infos if info.step == 1 and info.aa == 1 and info.fraction == 1.0]
+    return {"fps": len(full_frames) / took, "events": len(events) / took,
+            "shown": len(full_frames & set(events)) / max(1, len(events)), "gap": probe.max_gap,
+            "traced": [info.seconds for info in full_passes if not info.relight],
+            "recorded": [info.seconds for info in full_passes if info.relight == "recorded"],
+            "shaded": [info.seconds for info in full_passes if info.shaded], "cpu": cpu, "seconds": took}
 
 
 def render_stats_ms(runs=3):
@@ -222,31 +239,39 @@ class Probe:
             self._last_tick = now
 
 
-def report(coarse, full, fps, event_rate, shown, gap, kernel, convert, paint, alone, stats):
+def report(coarse, full, shading, traced, convert, paint, alone, stats):
     ms = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median), {max(xs) * 1000:.1f} ms (max)"
-    print("| measure | result | target |")
-    print("|---|---|---|")
-    print(f"| slider move -> first coarse image painted | {ms(coarse)} | 16 ms |")
-    print(f"| slider move -> full 300 x 300 image painted | {ms(full)} | 50 ms |")
-    print(f"| full-resolution images painted per second while dragging | {fps:.1f} (slider events {event_rate:.1f}/s) | 58 |")
-    print(f"| slider events shown at full resolution | {100 * shown:.0f} % | 95 % |")
-    print(f"| longest event-loop block while rendering | {gap * 1000:.1f} ms | 12 ms |")
+    passes = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median of {len(xs)})" if xs else "none"
+    drags = (shading, traced)
+
+    def row(measure, show, target=""):
+        print(f"| {measure} | {' | '.join(show(d) for d in drags)} | {target} |")
+    print("| measure | drag on n (shading only) | drag on eta (rays change) | target |")
+    print("|---|---|---|---|")
+    print(f"| slider move -> first coarse image painted (single moves of n) | {ms(coarse)} | | 16 ms |")
+    print(f"| slider move -> full 300 x 300 image painted (single moves of n) | {ms(full)} | | 50 ms |")
+    row("full-resolution images painted per second while dragging",
+        lambda d: f"{d['fps']:.1f} (slider events {d['events']:.1f}/s)", "58")
+    row("slider events shown at full resolution", lambda d: f"{100 * d['shown']:.0f} %", "95 %")
+    row("longest event-loop block while rendering", lambda d: f"{d['gap'] * 1000:.1f} ms", "12 ms")
+    row("full passes shaded again from recorded rays (relight.py)", lambda d: passes(d["shaded"]))
+    row("full passes traced, their rays recorded", lambda d: passes(d["recorded"]))
+    row("full passes traced", lambda d: passes(d["traced"]))
     if stats:
-        print(f"| `rayscope render --default --stats`, {len(stats)} runs before and after the drag | "
+        print(f"| `rayscope render --default --stats`, {len(stats)} runs before and after the drags | "
               f"{statistics.median(stats) * 1000:.1f} ms (median), {min(stats) * 1000:.1f} to "
-              f"{max(stats) * 1000:.1f} | |")
-    print(f"| the same kernel call back to back in this process, before / after the drag | "
-          f"{alone[0] * 1000:.1f} / {alone[1] * 1000:.1f} ms (medians) | |")
-    alone = statistics.mean(alone)
-    if kernel:
-        window = statistics.median(kernel)
-        print(f"| the window's full-resolution pass while dragging | {window * 1000:.1f} ms (median) | |")
+              f"{max(stats) * 1000:.1f} | | |")
+    print(f"| the same kernel call back to back in this process, before / after the drags | "
+          f"{alone[0] * 1000:.1f} / {alone[1] * 1000:.1f} ms (medians) | | |")
+    if traced["traced"]:
+        window = statistics.median(traced["traced"])
         if stats:
-            print(f"| the window's pass against `render --stats` | {window / statistics.median(stats):.2f} x | 1.3 x |")
-        print(f"| the window's pass against the kernel back to back (the mean of the two) | "
-              f"{window / alone:.2f} x | |")
-    print(f"| numpy -> QImage | {statistics.median(convert):.3f} ms (median) | |")
-    print(f"| painting the image view | {statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max) | |")
+            print(f"| the window's traced pass against `render --stats` | | "
+                  f"{window / statistics.median(stats):.2f} x | 1.3 x |")
+        print(f"| the window's traced pass against the kernel back to back (the mean of the two) | | "
+              f"{window / statistics.mean(alone):.2f} x | |")
+    print(f"| numpy -> QImage | {statistics.median(convert):.3f} ms (median) | | |")
+    print(f"| painting the image view | {statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max) | | |")
 
 
 if __name__ == "__main__":

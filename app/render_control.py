@@ -42,6 +42,7 @@ class RenderControl(QObject):
         self.last_info = None
         self.last_image = None
         self.scene = None
+        self.dragging = lambda: False  # whether a slider is held down (the window sets it)
         document.sceneChanged.connect(self.request)
 
     def start(self):
@@ -66,7 +67,7 @@ class RenderControl(QObject):
         self.done = False
         self.requested_at = time.perf_counter()
         # before the kernels are ready the worker answers with numpy previews
-        self.worker.request(self.generation, pack(scene), self.want_terms, self.want_difference)
+        self.worker.request(self.generation, pack(scene), self.want_terms, self.want_difference, self.dragging())
 
     def set_want_terms(self, on):
         if on != self.want_terms:

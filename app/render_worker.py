@@ -21,10 +21,11 @@ from PySide6.QtCore import QThread, Signal
 
 from rayscope.core.render import numpy_renderer, prepare
 from rayscope.core.render import renderer as R
+from rayscope.core.render.relight import Relight
 from rayscope.core.explain.term_views import packed_terms
 from rayscope.core.render.passes import Schedule, progressive
 
-KERNELS = (prepare.RENDER, prepare.TERMS, prepare.INSPECT)
+KERNELS = (prepare.RENDER, prepare.TERMS, prepare.INSPECT, prepare.RECORD, prepare.SHADE)
 POLL_SECONDS = 0.25          # how often the compiling children are looked at while idle
 
 
@@ -39,7 +40,7 @@ class RenderWorker(QThread):
     def __init__(self, parent=None):
         super().__init__(parent)
         self._cv = threading.Condition()
-        self._pending = None                 # (generation, packed, want_terms)
+        self._pending = None                 # (generation, packed, want_terms, want_difference, dragging)
         self._stop = False
         self._stop_pass = np.zeros(1, np.int64)   # set with each request: the kernel drops the rest of its pass
         self._children = []
@@ -48,14 +49,16 @@ class RenderWorker(QThread):
         self.interrupted = False             # the last render was cancelled by a newer request
         self.method = R.REFERENCE            # (intersection, precision), set from the GUI thread
         self._reference = None               # (packed, image): float64 robust's image of that scene
+        self.relight = Relight()             # a slider on shading alone: the image without tracing
         self._outbox = queue.SimpleQueue()   # (signal, args) for the poster thread; None: stop
         self._poster = threading.Thread(target=self._post, name="RenderPoster", daemon=True)
         self._poster.start()
 
     # -- GUI thread -----------------------------------------------------------------
-    def request(self, generation, packed, want_terms=False, want_difference=False):
+    def request(self, generation, packed, want_terms=False, want_difference=False, dragging=False):
+        """dragging: a slider is held down (its edits of shading alone are shaded from recorded rays)."""
         with self._cv:
-            self._pending = (generation, packed, want_terms, want_difference)
+            self._pending = (generation, packed, want_terms, want_difference, dragging)
             self._stop_pass[0] = 1
             self._cv.notify()
 
@@ -143,16 +146,18 @@ class RenderWorker(QThread):
                 self._cv.wait(seconds)
         return self._cancelled()
 
-    def _render(self, generation, packed, want_terms, want_difference=False, preview=False):
+    def _render(self, generation, packed, want_terms, want_difference=False, dragging=False, preview=False):
         method = R.REFERENCE if preview else self.method      # the same for every pass of a render
 
         def kernel_band(packed, out, j0, j1, step, aa, rays_per_row, stop):
             return R.render_part(packed, out, j0, j1, step, aa, *method, rays_per_row=rays_per_row, stop=stop)
+        def full_image(packed, out, short):
+            return self.relight.full_image(packed, out, dragging and short, method)
         schedule, band = (self.preview_schedule, numpy_renderer.render_part) if preview else \
             (self.schedule, kernel_band)
         try:
             passes = progressive(packed, schedule, band, generation, self._cancelled, self.interrupted, self._stop_pass,
-                                 self._settle)
+                                 self._settle, None if preview else full_image)
             while True:
                 try:
                     image, info = next(passes)

@@ -55,6 +55,7 @@ class MainWindow(QMainWindow):
         self.recovery = Recovery(document, recovery_folder, self)
         self.file_watch = FileWatch(self)
         self.render = RenderControl(document, self)
+        self.render.dragging = self.properties.dragging
         self._docks()
         self._status_bar()
         self._menus()
@@ -250,7 +251,7 @@ class MainWindow(QMainWindow):
     def _show_image(self, image, info):
         if not self.teaching.showing_terms():
             self.view.set_array(image)
-        rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and not info.preview else ""
+        rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and info.rays and not info.preview else ""
         method = "" if self.render.method == REFERENCE else f" · {label(*self.render.method)}"
         self.pass_label.setText(f"{info.label}{method} · {info.seconds * 1000:.1f} ms{rate}")
         # a progress bar only for a long render: updating it costs more than a fast pass

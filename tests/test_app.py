@@ -159,6 +159,29 @@ def test_one_slider_drag_is_one_undo_step(qtbot, window):
     assert window.document.text == dragged and window.editor.text() == dragged
 
 
+def test_a_drag_on_a_shading_slider_shows_the_render_shaded_from_recorded_rays(qtbot, window):
+    from rayscope.core.render.renderer import render
+    shown = []
+    window.render.imageReady.connect(lambda image, info: shown.append((image.copy(), info)))
+    full = lambda generation: [(image, info) for image, info in shown
+                               if info.generation == generation and (info.step, info.aa, info.fraction) == (1, 1, 1.0)]
+    row = window.properties.rows["sphere[0].finish.phong_size"]
+    for position in (200, 250):                            # single moves: traced (the first image comes at once)
+        row.slider.setValue(position)
+        qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)
+    assert shown and not any(info.relight for _, info in shown)
+    row.slider.setSliderDown(True)
+    for position in (300, 400, 500, 600, 700):
+        row.slider.setValue(position)
+        generation = window.render.generation
+        qtbot.waitUntil(lambda: bool(full(generation)), timeout=WAIT_MS)
+    row.slider.setSliderDown(False)
+    assert [info.relight for _, info in shown if info.step == 1 and info.aa == 1][-2:] == ["shaded", "shaded"]
+    (image, info), = full(generation)
+    assert "shaded again" in info.label and info.rays == 0
+    assert np.array_equal(image, render(window.document.scene).image)
+
+
 def test_open_and_save_round_trip(qtbot, window, tmp_path):
     source = tmp_path / "in.pov"
     source.write_text(SMALL.replace("density 40", "density 32"))
