@@ -31,7 +31,7 @@ def main(argv=None):
     w = MainWindow(Document(LECTURE_TEXT, LECTURE_NAME), settings)
     w.show()
     probe = Probe(app, w)
-    probe.wait(lambda: w.render.done, timeout=300)
+    probe.wait(lambda: w.render.done and w.render.is_ready, timeout=600)   # the kernels, not numpy previews
     row = w.properties.rows["sphere[0].finish.phong_size"]
     coarse, full, handled, arrived = [], [], [], []
     for k in range(30):                               # single slider moves, settled in between
@@ -81,6 +81,7 @@ def drag(w, probe, row, seconds=3.0):
     from PySide6.QtCore import QTimer
     probe.wait(lambda: w.render.done, timeout=60)
     probe.reset()
+    probe.max_gap = 0.0
     events, start = [], time.perf_counter()
     timer = QTimer()
     timer.setInterval(16)

@@ -11,7 +11,7 @@ renders as usual and drops the record.
 import numpy as np
 
 from rayscope.core.render.kernels.layout import IR, KA, KD, KS, LIGHT_W, N, OR, SPHERE_W
-from rayscope.core.render.kernels.relight import END, OVERFLOW, record_rows, shade_rows
+from rayscope.core.render.kernels.relight import OVERFLOW, kept, record_rows, shade_rows
 from rayscope.core.render.renderer import KERNEL_LOCK, options
 
 RAYS_PER_PIXEL = 8        # a pixel's tree is recorded up to this many rays (the lecture's has 3)
@@ -75,9 +75,7 @@ class Relight:
             self._refused = (packed, method)
             return None
         rays = int(rays_per_row.sum())
-        used = max(1, int((node_k != END).sum(axis=2).max()))      # the largest tree: shading reads no more
-        node_w, node_k, reach = (np.ascontiguousarray(a[:, :, :used]) for a in (node_w, node_k, reach))
-        self._record = (packed, method, node_w, node_k, reach)
+        self._record = (packed, method, *kept(node_w, node_k, reach))
         return rays
 
     @staticmethod

@@ -14,7 +14,8 @@ from numba import njit, prange
 
 from .layout import IR, KA, KD, KS, L_LIGHT, L_NDOTL, L_RAY, L_RDOTV, L_STATUS, LREC_W, N, OR, R_SPHERE, R_W, \
     RAY_W, REACHES
-from .render import clamp01, inspect_sample, to_8bit
+from .borrow import borrowed, keep_alive
+from .render import clamp01, inspect_sample_in, inspect_scratch, to_8bit
 from .trace import phong_adds_nothing
 
 END = -2              # node_k past a pixel's last ray
@@ -31,12 +32,20 @@ def record_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
     cap = node_k.shape[2]
     m_lights = lights.shape[0]
     for j in prange(j0, j1):
-        rec = np.empty((cap + 1, RAY_W))
-        rec_lights = np.empty(((cap + 1) * max(1, m_lights), LREC_W))
+        # working arrays once a row, and borrowed views (borrow.py) of every array passed: a call
+        # per pixel would otherwise allocate its own and count references to its 13 arrays, a
+        # quarter of the record's time (lecture at 300, one thread: 65 against 48 ms)
+        rec_ = np.empty((cap + 1, RAY_W))
+        rec_lights_ = np.empty(((cap + 1) * max(1, m_lights), LREC_W))
+        stack_, aux_, hits_, lits_, rays_ = inspect_scratch(max_level)
+        rec, rec_lights, stack, aux = borrowed(rec_), borrowed(rec_lights_), borrowed(stack_), borrowed(aux_)
+        hits, lits, ray_cols = borrowed(hits_), borrowed(lits_), borrowed(rays_)
+        Eb, sp, nd, lt, Iab, bgb = borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights), borrowed(Ia), borrowed(bg)
         rays, overflow = 0, False
         for i in range(density):
-            r, g, b, nr, n_rec, n_lrec = inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level,
-                                                        bailout, method, precision, 1, i, j, 0, 0, rec, rec_lights)
+            r, g, b, nr, n_rec, n_lrec = inspect_sample_in(Eb, s, density, sp, nd, lt, Iab, bgb, max_level, bailout,
+                                                           method, precision, 1, i, j, 0, 0, rec, rec_lights,
+                                                           stack, aux, hits, lits, ray_cols)
             overflow = overflow or n_rec > cap
             rays += nr
             for m in range(cap):
@@ -54,6 +63,7 @@ def record_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
             out[j, i, 1] = to_8bit((0.0 + clamp01(g)) / 1)
             out[j, i, 2] = to_8bit((0.0 + clamp01(b)) / 1)
         rays_per_row[j] = OVERFLOW if overflow else rays
+        keep_alive((rec_, rec_lights_, stack_, aux_, hits_, lits_, rays_))
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
@@ -96,3 +106,17 @@ def shade_rows(spheres, lights, Ia, bg, node_w, node_k, reach, j0, j1, out):
             out[j, i, 0] = to_8bit((0.0 + clamp01(cr)) / 1)
             out[j, i, 1] = to_8bit((0.0 + clamp01(cg)) / 1)
             out[j, i, 2] = to_8bit((0.0 + clamp01(cb)) / 1)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def kept(node_w, node_k, reach):
+    """The record cut to as many rays a pixel as its largest tree has: shading reads no more.
+    (Here and not in numpy: the copy takes milliseconds, which would hold the GIL from the window.)"""
+    used = 1
+    for j in range(node_k.shape[0]):
+        for i in range(node_k.shape[1]):
+            m = 0
+            while m < node_k.shape[2] and node_k[j, i, m] != END:
+                m += 1
+            used = max(used, m)
+    return node_w[:, :, :used].copy(), node_k[:, :, :used].copy(), reach[:, :, :used].copy()

@@ -222,9 +222,23 @@ def inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bai
                    aa, i, j, p, q, rec, rec_lights):
     """Trace sample (p, q) of pixel (i, j) with the recorder on. Returns
     (r, g, b, rays, n_rec, n_rec_lights) as trace_sample does."""
-    stack = np.empty((max_level + 2, STACK_W))
-    aux = np.empty((1, 3))
-    hits, lits, rays = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1)), np.empty((2, 3, 1))   # unused: the one-ray path
+    stack, aux, hits, lits, rays = inspect_scratch(max_level)
+    return inspect_sample_in(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
+                             aa, i, j, p, q, rec, rec_lights, stack, aux, hits, lits, rays)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def inspect_scratch(max_level):
+    """inspect_sample_in's working arrays: the stack, aux, and the row pass's (unused: the one-ray path)."""
+    return (np.empty((max_level + 2, STACK_W)), np.empty((1, 3)), np.empty((2, HIT_W, 1)),
+            np.empty((2, 1, LIGHT0_W, 1)), np.empty((2, 3, 1)))
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def inspect_sample_in(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
+                      aa, i, j, p, q, rec, rec_lights, stack, aux, hits, lits, rays):
+    """inspect_sample with its working arrays given (inspect_scratch): the record of a whole
+    image (relight.py) calls it for every pixel."""
     d = primary_direction(E, s, density, i, j, aa, p, q)
     return trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                         stack, rec, rec_lights, True, aux, False, hits, lits, -1, -1, rays, rays)
