@@ -2,7 +2,7 @@
 
 A slider on ka, kd, ks, n, a color or a light's color changes no ray: every hit, normal, shadow
 ray and weight stays what it was, and only the sums of Phong's terms change. record_rows traces
-one centre sample per pixel with the inspector's recorder (inspect_sample) and keeps, for each
+one centre sample per pixel with the inspector's recorder (inspect_sample_in) and keeps, for each
 ray of a pixel's tree in the order it was taken: its weight w, the sphere hit (-1: the
 background), and for each light N·L and R·V where the light reaches the hit (-1 where it
 does not). shade_rows then sums ambient + Σ (diffuse + specular) at each hit, and w times that
