@@ -2,7 +2,7 @@
 
 numba compiles a kernel in the process that first calls it and holds the interpreter while it
 does (about 45 s for the render kernel on 2 cores). Run here in child processes, the compile
-keeps the window's event loop free and the window's three kernels compile two at a time; the
+keeps the window's event loop free and the window's five kernels compile in two children; the
 children write numba's on-disk cache (kernel_cache.py), from which the caller then loads the
 kernels in about a second. `python -m rayscope.core.render.prepare KERNEL...` is the child.
 """
