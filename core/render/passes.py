@@ -71,11 +71,11 @@ class Schedule:
         full resolution: otherwise a stream of edits would only ever show mosaics."""
         if self.preview:
             return self.preview_plan(density)
-        full = self.sample_seconds * density * density if self.sample_seconds else None
-        if interrupted and full is not None and full < FINISH_FULL_SECONDS:
+        full = self.full_seconds(density)
+        if interrupted and full < FINISH_FULL_SECONDS:
             return [(1, 1)] + self.aa_passes(density)
         passes = [(8, 1)] if density > 8 else []
-        if full is not None and full < FAST_FULL_SECONDS:
+        if full < FAST_FULL_SECONDS:
             passes.append((1, 1))
         else:
             passes += [(s, 1) for s in (4, 2) if s < density] + [(1, 1)]
@@ -94,9 +94,7 @@ class Schedule:
             return []
         if self.aa is not None:
             return [(1, self.aa)] if self.aa > 1 else []
-        if not self.sample_seconds:
-            return []
-        full = self.sample_seconds * density * density
+        full = self.full_seconds(density)             # (inf before a measurement: none)
         return [(1, aa) for aa in (2, 3) if full * aa * aa <= AA_BUDGET_SECONDS]
 
     def full_seconds(self, density):
@@ -105,8 +103,7 @@ class Schedule:
 
     def finishes(self, density, step, aa):
         """Whether this pass is rendered to its end even when a newer request comes."""
-        return (step, aa) == (1, 1) and self.sample_seconds is not None \
-            and self.sample_seconds * density * density < FINISH_FULL_SECONDS
+        return (step, aa) == (1, 1) and self.full_seconds(density) < FINISH_FULL_SECONDS
 
     def band_rows(self, density, step, aa):
         if not self.sample_seconds:
