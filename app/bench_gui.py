@@ -2,8 +2,9 @@
 
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
-60 events per second, twice: on n (shading only: the window shades recorded rays again,
-core/render/relight.py) and on eta (the rays change: every image is traced), (4) the longest
+60 events per second, three times: on n (shading only: the window shades recorded rays again,
+core/render/relight.py), on kt (the rays' weights change: shaded again too) and on eta (the
+rays change: every image is traced), (4) the longest
 the event loop was blocked meanwhile; and where the time goes: the window's traced
 full-resolution pass against `rayscope render --default --stats` run in
 the same run (a process of its own, one kernel call, as the issue's check takes it) and against
@@ -50,11 +51,12 @@ def main(argv=None):
     # up to 2x between minutes here, and the drag lies between the two
     alone_before = kernel_alone(w.render.worker, w.document.scene)
     stats = render_stats_ms()
-    # two drags, each one slider event per display frame for 3 s, while a 1 ms timer watches
-    # the loop: on n, where the window shades recorded rays again (relight.py), and on eta,
-    # where every image is traced
-    shading = drag(w, probe, row)
-    traced = drag(w, probe, w.properties.rows["sphere[0].finish.index"])
+    # three drags, each one slider event per display frame for 3 s, while a 1 ms timer watches
+    # the loop: on n and kt, where the window shades recorded rays again (relight.py), and on
+    # eta, where every image is traced
+    drags = {what: drag(w, probe, w.properties.rows[key]) for what, key in
+             (("n", "sphere[0].finish.phong_size"), ("kt", "sphere[0].finish.transparent"),
+              ("eta", "sphere[0].finish.index"))}
     passes = {}
     for info in settled_infos:
         passes.setdefault((info.step, info.aa), []).append(info.seconds * 1000)
@@ -65,8 +67,8 @@ def main(argv=None):
     probe.wait(lambda: w.render.done, timeout=60)      # the window idle: its passes after the drag done
     alone = (alone_before, kernel_alone(w.render.worker, w.document.scene))
     stats += render_stats_ms()
-    report(coarse, full, shading, traced, probe.convert, probe.paint_ms, alone, stats)
-    for what, d in (("n", shading), ("eta", traced)):
+    report(coarse, full, drags, probe.convert, probe.paint_ms, alone, stats)
+    for what, d in drags.items():
         print(f"CPU seconds of the threads during the {d['seconds']:.1f} s drag on {what}:",
               ", ".join(f"{name} ({n}) {s:.2f}" for name, (s, n) in sorted(d["cpu"].items(), key=lambda x: -x[1][0])
                         if s > 0.005))
@@ -240,17 +242,18 @@ class Probe:
             self._last_tick = now
 
 
-def report(coarse, full, shading, traced, convert, paint, alone, stats):
+def report(coarse, full, drags, convert, paint, alone, stats):
     ms = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median), {max(xs) * 1000:.1f} ms (max)"
     passes = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median of {len(xs)})" if xs else "none"
-    drags = (shading, traced)
+    traced = drags["eta"]
+    blank = " |" * (len(drags) - 1)
 
     def row(measure, show, target=""):
-        print(f"| {measure} | {' | '.join(show(d) for d in drags)} | {target} |")
-    print("| measure | drag on n (shading only) | drag on eta (rays change) | target |")
-    print("|---|---|---|---|")
-    print(f"| slider move -> first coarse image painted (single moves of n) | {ms(coarse)} | | 16 ms |")
-    print(f"| slider move -> full 300 x 300 image painted (single moves of n) | {ms(full)} | | 50 ms |")
+        print(f"| {measure} | {' | '.join(show(d) for d in drags.values())} | {target} |")
+    print("| measure | drag on n (shading only) | drag on kt (weights) | drag on eta (rays change) | target |")
+    print("|---|---|---|---|---|")
+    print(f"| slider move -> first coarse image painted (single moves of n) | {ms(coarse)} |{blank} 16 ms |")
+    print(f"| slider move -> full 300 x 300 image painted (single moves of n) | {ms(full)} |{blank} 50 ms |")
     row("full-resolution images painted per second while dragging",
         lambda d: f"{d['fps']:.1f} (slider events {d['events']:.1f}/s)", "58")
     row("slider events shown at full resolution", lambda d: f"{100 * d['shown']:.0f} %", "95 %")
@@ -258,22 +261,21 @@ def report(coarse, full, shading, traced, convert, paint, alone, stats):
     row("full passes shaded again from recorded rays (relight.py)", lambda d: passes(d["shaded"]))
     row("full passes traced, their rays recorded", lambda d: passes(d["recorded"]))
     row("full passes traced", lambda d: passes(d["traced"]))
+    first = lambda measure, value: print(f"| {measure} | {value} |{blank} |")         # under the first drag
+    last = lambda measure, value, target="": print(f"| {measure} |{blank} {value} | {target} |")   # under eta's
     if stats:
-        print(f"| `rayscope render --default --stats`, {len(stats)} runs before and after the drags | "
-              f"{statistics.median(stats) * 1000:.1f} ms (median), {min(stats) * 1000:.1f} to "
-              f"{max(stats) * 1000:.1f} | | |")
-    print(f"| the same kernel call back to back in this process, before / after the drags | "
-          f"{alone[0] * 1000:.1f} / {alone[1] * 1000:.1f} ms (medians) | | |")
+        first(f"`rayscope render --default --stats`, {len(stats)} runs before and after the drags",
+              f"{statistics.median(stats) * 1000:.1f} ms (median), {min(stats) * 1000:.1f} to {max(stats) * 1000:.1f}")
+    first("the same kernel call back to back in this process, before / after the drags",
+          f"{alone[0] * 1000:.1f} / {alone[1] * 1000:.1f} ms (medians)")
     if traced["traced"]:
         window = statistics.median(traced["traced"])
         if stats:
-            print(f"| the window's traced pass against `render --stats` | | "
-                  f"{window / statistics.median(stats):.2f} x | 1.3 x |")
-        print(f"| the window's traced pass against the kernel back to back (the mean of the two) | | "
-              f"{window / statistics.mean(alone):.2f} x | |")
-    print(f"| numpy -> QImage | {statistics.median(convert):.3f} ms (median) | | |")
-    print(f"| painting the image view | {statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max) | | |")
-
+            last("the window's traced pass against `render --stats`", f"{window / statistics.median(stats):.2f} x", "1.3 x")
+        last("the window's traced pass against the kernel back to back (the mean of the two)",
+             f"{window / statistics.mean(alone):.2f} x")
+    first("numpy -> QImage", f"{statistics.median(convert):.3f} ms (median)")
+    first("painting the image view", f"{statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max)")
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -159,13 +159,14 @@ def test_one_slider_drag_is_one_undo_step(qtbot, window):
     assert window.document.text == dragged and window.editor.text() == dragged
 
 
-def test_a_drag_on_a_shading_slider_shows_the_render_shaded_from_recorded_rays(qtbot, window):
+@pytest.mark.parametrize("value", ["phong_size", "transparent"])     # n; kt, which changes only weights
+def test_a_drag_on_a_shading_slider_shows_the_render_shaded_from_recorded_rays(qtbot, window, value):
     from rayscope.core.render.renderer import render
     shown = []
     window.render.imageReady.connect(lambda image, info: shown.append((image.copy(), info)))
     full = lambda generation: [(image, info) for image, info in shown
                                if info.generation == generation and (info.step, info.aa, info.fraction) == (1, 1, 1.0)]
-    row = window.properties.rows["sphere[0].finish.phong_size"]
+    row = window.properties.rows[f"sphere[0].finish.{value}"]
     for position in (200, 250):                            # single moves: traced (the first image comes at once)
         row.slider.setValue(position)
         qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)

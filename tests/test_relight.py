@@ -1,5 +1,6 @@
-"""A record of a scene's rays, shaded again after an edit of shading alone, gives the render's
-image bit for bit (core/render/relight.py); edits that change a ray are never shaded from it."""
+"""A record of a scene's rays, shaded again after an edit of shading alone (or of kt and kr,
+which change only weights), gives the render's image bit for bit (core/render/relight.py);
+edits that change a ray are never shaded from it."""
 import dataclasses
 
 import numpy as np
@@ -35,10 +36,13 @@ def random_scene(seed, n=8, density=36, lights=2):
 
 def shading_edit(scene, rng):
     """The scene with random ka, kd, ks, n, colors, light colors, Ia and background (kd and ks
-    never both 0 where they were not)."""
+    never both 0 where they were not), and kt and kr from 0.1 to 1 where they are not 0 (no
+    weight below adc_bailout 1/255 at max_trace_level 3)."""
     def finish(f):
         kd, ks = rng.choice([0.0, rng.uniform(0, 1)]), rng.uniform(0.05, 1)
-        return dataclasses.replace(f, ka=rng.uniform(0, 1), kd=kd, ks=ks, n=float(rng.choice([1.0, 7.5, 90.0, 2e4])))
+        kt, kr = (rng.uniform(0.1, 1) if k > 0 else 0.0 for k in (f.kt, f.kr))
+        return dataclasses.replace(f, ka=rng.uniform(0, 1), kd=kd, ks=ks, n=float(rng.choice([1.0, 7.5, 90.0, 2e4])),
+                                   kt=kt, kr=kr)
     spheres = tuple(dataclasses.replace(s, O=tuple(rng.uniform(0, 1, 3)), finish=finish(s.finish)) for s in scene.spheres)
     lights = tuple(dataclasses.replace(l, Ip=tuple(rng.uniform(0, 1.5, 3))) for l in scene.lights)
     return dataclasses.replace(scene, spheres=spheres, lights=lights, Ia=tuple(rng.uniform(0, 0.5, 3)),
@@ -89,9 +93,9 @@ def edits_that_change_rays(scene):
     s0, f0, l0 = scene.spheres[0], scene.spheres[0].finish, scene.lights[0]
     sphere = lambda **kw: dataclasses.replace(scene, spheres=(dataclasses.replace(s0, **kw),) + scene.spheres[1:])
     yield sphere(center=(s0.center[0] + 0.5, *s0.center[1:]))
-    yield sphere(finish=dataclasses.replace(f0, kt=0.3))
+    yield sphere(finish=dataclasses.replace(f0, kt=0.0 if f0.kt > 0 else 0.3))    # a child more or less
     yield sphere(finish=dataclasses.replace(f0, eta=1.9))
-    yield sphere(finish=dataclasses.replace(f0, kr=0.4))
+    yield sphere(finish=dataclasses.replace(f0, kr=0.0 if f0.kr > 0 else 0.4))
     yield sphere(finish=dataclasses.replace(f0, kd=0.0, ks=0.0))    # its shadow rays are no longer cast
     yield dataclasses.replace(scene, lights=(dataclasses.replace(l0, P=(0.0, 0.0, 200.0)),) + scene.lights[1:])
     yield scene.with_density(scene.camera.density + 1)
@@ -105,6 +109,24 @@ def test_edits_that_change_a_ray_are_not_shading_only(k):
     edited = list(edits_that_change_rays(scene))[k]
     assert not shading_only(pack(scene), pack(edited))
     assert shading_only(pack(scene), pack(shading_edit(scene, np.random.default_rng(k))))
+
+
+def test_a_weight_crossing_adc_bailout_is_traced_then_recorded_again():
+    """The lecture's tree is 3 rays deep (primary, inside, leaving) with weights 1, kt, kt²: at
+    kt = 0.05 the third falls under adc_bailout (1/255), so the recorded tree is not the scene's."""
+    scene = lecture(30)
+    with_kt = lambda kt: pack(dataclasses.replace(scene, spheres=(dataclasses.replace(
+        scene.spheres[0], finish=dataclasses.replace(scene.spheres[0].finish, kt=kt)),)))
+    relight = Relight()
+    full_image(relight, with_kt(0.9))
+    assert full_image(relight, with_kt(0.8))[0] > 0                 # recorded
+    cast, image = full_image(relight, with_kt(0.5))
+    assert cast == 0 and np.array_equal(image, rendered(with_kt(0.5)))
+    assert full_image(relight, with_kt(0.05))[0] is None            # the third ray is not traced now
+    assert full_image(relight, with_kt(0.04))[0] > 0                # recorded again, without it
+    cast, image = full_image(relight, with_kt(0.03))
+    assert cast == 0 and np.array_equal(image, rendered(with_kt(0.03)))
+    assert full_image(relight, with_kt(0.5))[0] is None             # and back over it: traced
 
 
 def test_trees_larger_than_the_record_are_rendered_as_usual():

@@ -1,43 +1,48 @@
 """A slider on shading alone, shown without tracing a ray.
 
 ka, kd, ks, n, the objects' and the lights' colors, Ia and the background change the sums of
-the lighting formula, not its rays: every hit, N, L, R, V, shadow and weight stays as it was.
-While such a slider is dragged, the window records the rays of the scene once (the first edit's
-full image, traced with the inspector's recorder) and from then on shades the record again for
-each edit (kernels/relight.py), in a few milliseconds where the render takes tens; the image is
-the render's, bit for bit. Any other edit (a position, kt, eta, kr, the camera, a sphere more)
-renders as usual and drops the record.
+the lighting formula, not its rays: every hit, N, L, R, V and shadow stays as it was. kt and kr
+change only the weights of the rays they spawn, as long as no child's verdict changes (a weight
+crossing adc_bailout, a factor becoming or leaving 0: the kernel checks). While such a slider
+is dragged, the window records the rays of the scene once (the first edit's full image, traced
+with the inspector's recorder) and from then on shades the record again for each edit
+(kernels/relight.py), in a few milliseconds where the render takes tens; the image is the
+render's, bit for bit. Any other edit (a position, eta, the camera, a sphere more) renders as
+usual and drops the record.
 """
 import numpy as np
 
-from rayscope.core.render.kernels.layout import IR, KA, KD, KS, LIGHT_W, N, OR, SPHERE_W
+from rayscope.core.render.kernels.layout import IR, KA, KD, KR, KS, KT, LIGHT_W, N, OR, SPHERE_W
 from rayscope.core.render.kernels.relight import OVERFLOW, kept, record_rows, shade_rows
 from rayscope.core.render.renderer import KERNEL_LOCK, options
 
 RAYS_PER_PIXEL = 8        # a pixel's tree is recorded up to this many rays (the lecture's has 3)
 MAX_BYTES = 64 << 20      # the largest record kept: the window's classroom sizes (300 x 300: 20 MB)
 SPHERE_SHADING = np.zeros(SPHERE_W, bool)
-SPHERE_SHADING[[OR, OR + 1, OR + 2, KA, KD, KS, N]] = True
+SPHERE_SHADING[[OR, OR + 1, OR + 2, KA, KD, KS, N, KT, KR]] = True
 LIGHT_SHADING = np.zeros(LIGHT_W, bool)
 LIGHT_SHADING[[IR, IR + 1, IR + 2]] = True
 
 
 def shading_only(a, b):
-    """Whether packed scenes a and b cast the same rays: they differ at most in what
-    SPHERE_SHADING and LIGHT_SHADING name, Ia and the background, and a sphere with kd = ks = 0
-    in one (no shadow rays cast from it) has them in the other."""
+    """Whether packed scenes a and b cast the same rays, but for their weights: they differ at
+    most in what SPHERE_SHADING and LIGHT_SHADING name, Ia and the background; a sphere with
+    kd = ks = 0 in one (no shadow rays cast from it) has them in the other, and one with kt or kr
+    0 (no such child) has it 0 in the other. (Whether a weight crosses adc_bailout, only the
+    record tells: shade_rows checks.)"""
     if (a.density, a.s, a.max_level, a.bailout) != (b.density, b.s, b.max_level, b.bailout) \
             or a.spheres.shape != b.spheres.shape or a.lights.shape != b.lights.shape \
             or not np.array_equal(a.E, b.E) or not np.array_equal(a.nodes, b.nodes):
         return False
     unlit = lambda p: (p.spheres[:, KD] == 0) & (p.spheres[:, KS] == 0)
+    spawns = lambda p: p.spheres[:, [KT, KR]] > 0
     return np.array_equal(a.spheres[:, ~SPHERE_SHADING], b.spheres[:, ~SPHERE_SHADING]) \
         and np.array_equal(a.lights[:, ~LIGHT_SHADING], b.lights[:, ~LIGHT_SHADING]) \
-        and np.array_equal(unlit(a), unlit(b))
+        and np.array_equal(unlit(a), unlit(b)) and np.array_equal(spawns(a), spawns(b))
 
 
 def record_bytes(packed):
-    return packed.density ** 2 * RAYS_PER_PIXEL * (8 + 4 + 16 * packed.lights.shape[0])
+    return packed.density ** 2 * RAYS_PER_PIXEL * (4 + 4 + 16 * packed.lights.shape[0])
 
 
 class Relight:
@@ -45,7 +50,7 @@ class Relight:
     thread holds one)."""
 
     def __init__(self):
-        self._record = None        # (packed, method, node_w, node_k, reach)
+        self._record = None        # (packed, method, node_k, node_tree, reach)
         self._last = None          # (packed, method) of the last full image asked for
         self._refused = None       # (packed, method) whose trees did not fit the record
 
@@ -57,25 +62,29 @@ class Relight:
         last, self._last = self._last, (packed, method)
         held = self._record
         if self._same_rays(held, packed, method):
+            changed = np.zeros(packed.density, np.int64)
             with KERNEL_LOCK:
-                shade_rows(packed.spheres, packed.lights, packed.Ia, packed.bg, *held[2:5], 0, packed.density, out)
-            return 0
+                shade_rows(packed.spheres, packed.lights, packed.Ia, packed.bg, packed.max_level, packed.bailout,
+                           *held[2:5], 0, packed.density, out, changed)
+            if not changed.any():
+                return 0
+            last = None             # a weight crossed adc_bailout: traced, and recorded at the next edit
         self._record = None
         if not (record and self._same_rays(last, packed, method) and record_bytes(packed) <= MAX_BYTES
                 and not self._same_rays(self._refused, packed, method)):
             return None
         d = packed.density
-        node_w = np.empty((d, d, RAYS_PER_PIXEL))
         node_k = np.empty((d, d, RAYS_PER_PIXEL), np.int32)
+        node_tree = np.empty((d, d, RAYS_PER_PIXEL, 4), np.int8)
         reach = np.empty((d, d, RAYS_PER_PIXEL, packed.lights.shape[0], 2))
         rays_per_row = np.zeros(d, np.int64)
         with KERNEL_LOCK:
-            record_rows(*packed, *options(*method), 0, d, node_w, node_k, reach, out, rays_per_row)
+            record_rows(*packed, *options(*method), 0, d, node_k, node_tree, reach, out, rays_per_row)
         if (rays_per_row == OVERFLOW).any():
             self._refused = (packed, method)
             return None
         rays = int(rays_per_row.sum())
-        self._record = (packed, method, *kept(node_w, node_k, reach))
+        self._record = (packed, method, *kept(node_k, node_tree, reach))
         return rays
 
     @staticmethod

@@ -1,22 +1,25 @@
 """A scene's rays recorded once, then shaded again for each edit that changes only shading.
 
 A slider on ka, kd, ks, n, a color or a light's color changes no ray: every hit, normal, shadow
-ray and weight stays what it was, and only the sums of Phong's terms change. record_rows traces
-one centre sample per pixel with the inspector's recorder (inspect_sample_in) and keeps, for each
-ray of a pixel's tree in the order it was taken: its weight w, the sphere hit (-1: the
-background), and for each light N·L and R·V where the light reaches the hit (-1 where it
-does not). shade_rows then sums ambient + Σ (diffuse + specular) at each hit, and w times that
-into the pixel, in trace_sample's order, operation for operation: the image is the render's,
-bit for bit (tests/test_relight.py).
+ray and verdict stays what it was, and only the sums of Phong's terms change. A slider on kt or
+kr changes only the weights of the rays below (w = the product of the kt and kr factors on the
+path), as long as no child's verdict changes (a weight crossing adc_bailout, a factor becoming
+0). record_rows traces one centre sample per pixel with the inspector's recorder
+(inspect_sample_in) and keeps, for each ray of a pixel's tree in the order it was taken: the
+sphere hit (-1: the background), its parent ray and kind, the verdicts on its two children, and
+for each light N·L and R·V where the light reaches the hit (-1 where it does not). shade_rows
+then computes each ray's weight again, checks its children's verdicts, and sums ambient +
+Σ (diffuse + specular) at each hit, w times that into the pixel, in trace_sample's order,
+operation for operation: the image is the render's, bit for bit (tests/test_relight.py).
 """
 import numpy as np
 from numba import njit, prange
 
-from .layout import IR, KA, KD, KS, L_LIGHT, L_NDOTL, L_RAY, L_RDOTV, L_STATUS, LREC_W, N, OR, R_SPHERE, R_W, \
-    RAY_W, REACHES
+from .layout import IR, KA, KD, KR, KS, KT, L_LIGHT, L_NDOTL, L_RAY, L_RDOTV, L_STATUS, LREC_W, MIRROR, N, \
+    NOT_NEEDED, OR, PRIMARY, R_KIND, R_M_STOP, R_PARENT, R_SPHERE, R_T_STOP, RAY_W, REACHES
 from .borrow import borrowed, keep_alive
 from .render import clamp01, inspect_sample_in, inspect_scratch, to_8bit
-from .trace import phong_adds_nothing
+from .trace import child_verdict, phong_adds_nothing
 
 END = -2              # node_k past a pixel's last ray
 OVERFLOW = -3         # rays_per_row[j] of a row with a tree larger than the record holds
@@ -24,11 +27,12 @@ OVERFLOW = -3         # rays_per_row[j] of a row with a tree larger than the rec
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
 def record_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                j0, j1, node_w, node_k, reach, out, rays_per_row):
+                j0, j1, node_k, node_tree, reach, out, rays_per_row):
     """Rows j0 <= j < j1, one centre sample per pixel: the image into out (as render_rows at
-    step 1, aa 1), each pixel's rays into node_w, node_k (density x density x cap) and reach
-    (density x density x cap x lights x 2: N·L, R·V). rays_per_row[j]: the rays cast, or
-    OVERFLOW where a tree had more than cap rays."""
+    step 1, aa 1), each pixel's rays into node_k (density x density x cap), node_tree (the same
+    x 4: parent, kind, the verdicts on the refracted and the mirror child) and reach (the same x
+    lights x 2: N·L, R·V). rays_per_row[j]: the rays cast, or OVERFLOW where a tree had more
+    than cap rays."""
     cap = node_k.shape[2]
     m_lights = lights.shape[0]
     for j in prange(j0, j1):
@@ -50,7 +54,10 @@ def record_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
             rays += nr
             for m in range(cap):
                 node_k[j, i, m] = int(rec[m, R_SPHERE]) if m < n_rec else END
-                node_w[j, i, m] = rec[m, R_W] if m < n_rec else 0.0
+                node_tree[j, i, m, 0] = int(rec[m, R_PARENT]) if m < n_rec else -1
+                node_tree[j, i, m, 1] = int(rec[m, R_KIND]) if m < n_rec else PRIMARY
+                node_tree[j, i, m, 2] = int(rec[m, R_T_STOP]) if m < n_rec else NOT_NEEDED
+                node_tree[j, i, m, 3] = int(rec[m, R_M_STOP]) if m < n_rec else NOT_NEEDED
                 for li in range(m_lights):
                     reach[j, i, m, li, 0] = -1.0
                     reach[j, i, m, li, 1] = 0.0
@@ -67,23 +74,39 @@ def record_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
-def shade_rows(spheres, lights, Ia, bg, node_w, node_k, reach, j0, j1, out):
+def shade_rows(spheres, lights, Ia, bg, max_level, bailout, node_k, node_tree, reach, j0, j1, out, changed):
     """Rows j0 <= j < j1 of out from a record (record_rows) and the scene's shading now:
-    trace_sample's sums, in its order (a miss adds w·bg; a hit w·(ambient + Σ diffuse + specular))."""
+    trace_sample's weights (w·kt, w·kr) and sums, in its order (a miss adds w·bg; a hit
+    w·(ambient + Σ diffuse + specular)). changed[j] = 1 where a child's verdict is no longer the
+    recorded one (its weight crossed adc_bailout, its factor became or left 0): the row's tree
+    is not this scene's, and out is not its image."""
     density, cap = node_k.shape[1], node_k.shape[2]
     for j in prange(j0, j1):
+        ws = np.empty(cap)                 # each ray's weight and depth, as trace_sample carries them
+        depths = np.empty(cap, np.int64)
+        changed[j] = 0
         for i in range(density):
             cr = cg = cb = 0.0
             for m in range(cap):
                 k = node_k[j, i, m]
                 if k == END:
                     break
-                w = node_w[j, i, m]
+                up, kind = node_tree[j, i, m, 0], node_tree[j, i, m, 1]
+                if kind == PRIMARY:
+                    w, depth = 1.0, 1
+                else:
+                    w = ws[up] * (spheres[node_k[j, i, up], KR] if kind == MIRROR else spheres[node_k[j, i, up], KT])
+                    depth = depths[up] + 1
+                ws[m], depths[m] = w, depth
                 if k < 0:
                     cr += w * bg[0]
                     cg += w * bg[1]
                     cb += w * bg[2]
                     continue
+                kt, kr = spheres[k, KT], spheres[k, KR]
+                if (child_verdict(w * kt, depth + 1, max_level, bailout) if kt > 0 else NOT_NEEDED) != node_tree[j, i, m, 2] \
+                        or (child_verdict(w * kr, depth + 1, max_level, bailout) if kr > 0 else NOT_NEEDED) != node_tree[j, i, m, 3]:
+                    changed[j] = 1
                 O = (spheres[k, OR], spheres[k, OR + 1], spheres[k, OR + 2])
                 ka, kd, ks, n = spheres[k, KA], spheres[k, KD], spheres[k, KS], spheres[k, N]
                 lr, lg, lb = ka * Ia[0] * O[0], ka * Ia[1] * O[1], ka * Ia[2] * O[2]
@@ -109,7 +132,7 @@ def shade_rows(spheres, lights, Ia, bg, node_w, node_k, reach, j0, j1, out):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def kept(node_w, node_k, reach):
+def kept(node_k, node_tree, reach):
     """The record cut to as many rays a pixel as its largest tree has: shading reads no more.
     (Here and not in numpy: the copy takes milliseconds, which would hold the GIL from the window.)"""
     used = 1
@@ -119,4 +142,4 @@ def kept(node_w, node_k, reach):
             while m < node_k.shape[2] and node_k[j, i, m] != END:
                 m += 1
             used = max(used, m)
-    return node_w[:, :, :used].copy(), node_k[:, :, :used].copy(), reach[:, :, :used].copy()
+    return node_k[:, :, :used].copy(), node_tree[:, :, :used].copy(), reach[:, :, :used].copy()
