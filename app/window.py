@@ -1,5 +1,6 @@
 """The main window: the image in the middle, the objects and their properties on the left,
 the scene text on the right; menus, shortcuts, status bar, drag and drop, saved layout."""
+import gc
 import os
 import time
 
@@ -201,6 +202,11 @@ class MainWindow(QMainWindow):
         self.view.set_message("Rendering…" if self.document.scene is not None else
                               "The scene does not read yet: the error is shown under the scene text.")
         self.progress.hide()
+        # What exists now (Qt's wrappers, numba's kernels, the modules: some 170 000 objects) lives
+        # as long as the window: frozen out of the collector, whose full passes over it took 42-61 ms
+        # each, and one in a drag blocked the event loop for as long.
+        gc.collect()
+        gc.freeze()
 
     def _error_status(self, error):
         self.properties.setEnabled(error is None)        # controls edit only a scene that reads
@@ -301,4 +307,5 @@ class MainWindow(QMainWindow):
         self.settings.setValue("state", self.saveState())
         self.render.stop()
         self.teaching.tradeoff.stop()
+        gc.unfreeze()                         # (see _ready) this window's objects can go
         event.accept()

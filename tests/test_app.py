@@ -49,6 +49,17 @@ def window(qtbot, tmp_path):
     w.close()
 
 
+def test_the_windows_objects_are_kept_out_of_the_collectors_full_passes(qtbot, tmp_path):
+    """A full collection over the window's 170 000 objects takes about 110 ms; once the renderer is
+    ready they are frozen (gc.freeze), so that one in a slider drag does not block the loop."""
+    import gc
+    w = make_window(qtbot, tmp_path)
+    wait_final(qtbot, w)
+    assert gc.get_freeze_count() > 10_000
+    w.close()
+    assert gc.get_freeze_count() == 0
+
+
 def test_first_image_is_the_scene_rendered(window):
     from rayscope.core.scene.reader import read_scene
     from rayscope.core.render.renderer import render
