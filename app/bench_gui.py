@@ -3,8 +3,8 @@
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
 60 events per second, three times: on n (shading only: the window shades recorded rays again,
-core/render/relight.py), on kt (the rays' weights change: shaded again too) and on eta (the
-rays change: every image is traced), (4) the longest
+core/render/relight.py, from rays recorded at the slider's press), on kt (the rays' weights
+change: shaded again too) and on eta (the rays change: every image is traced), (4) the longest
 the event loop was blocked meanwhile; and where the time goes: the window's traced
 full-resolution pass against `rayscope render --default --stats` run in
 the same run (a process of its own, one kernel call, as the issue's check takes it) and against
@@ -87,7 +87,9 @@ def drag(w, probe, row, seconds=3.0):
     events, start = [], time.perf_counter()
     timer = QTimer()
     timer.setInterval(16)
-    row.slider.setSliderDown(True)
+    relight = w.render.worker.relight
+    relight.record_seconds = None
+    row.slider.setSliderDown(True)              # (a slider on shading: its rays are recorded now)
 
     def move():
         row.slider.setValue(200 + len(events) % 600)
@@ -112,6 +114,7 @@ def drag(w, probe, row, seconds=3.0):
             "shown": len(full_frames & set(events)) / max(1, len(events)), "gap": probe.max_gap,
             "traced": [info.seconds for info in full_passes if not info.relight],
             "recorded": [info.seconds for info in full_passes if info.relight == "recorded"],
+            "record": relight.record_seconds,
             "shaded": [info.seconds for info in full_passes if info.shaded], "cpu": cpu, "seconds": took}
 
 
@@ -259,6 +262,8 @@ def report(coarse, full, drags, convert, paint, alone, stats):
     row("slider events shown at full resolution", lambda d: f"{100 * d['shown']:.0f} %", "95 %")
     row("longest event-loop block while rendering", lambda d: f"{d['gap'] * 1000:.1f} ms", "12 ms")
     row("full passes shaded again from recorded rays (relight.py)", lambda d: passes(d["shaded"]))
+    row("the rays recorded (relight.py: at the slider's press; none: the record held served)",
+        lambda d: f"{d['record'] * 1000:.1f} ms" if d["record"] else "none")
     row("full passes traced, their rays recorded", lambda d: passes(d["recorded"]))
     row("full passes traced", lambda d: passes(d["traced"]))
     first = lambda measure, value: print(f"| {measure} | {value} |{blank} |")         # under the first drag

@@ -82,6 +82,14 @@ class Document(QObject):
         self.set_text(text, "control", key or ("control", path), f"Change {path}")
         return True
 
+    def scene_with(self, path, value):
+        """The scene set_value(path, value) would make, the document left as it is (None where the
+        text does not read, or the edit is not one statement's)."""
+        if self.parsed is None or self.error is not None:
+            return None
+        parsed = reread(self.parsed, set_value(self.parsed, path, value), path.split(".")[0], self.name)
+        return parsed.scene if parsed else None
+
     def load(self, text, name, path):
         self.undo_stack.clear()
         self.path, self.name = path, name

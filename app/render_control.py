@@ -7,6 +7,7 @@ from PySide6.QtCore import QObject, Signal
 from rayscope.core.errors import RayscopeError
 from rayscope.core.render.limits import check_image_fits
 from rayscope.core.render.pack import pack
+from rayscope.core.render.relight import shading_only
 from rayscope.core.render.renderer import REFERENCE
 
 from rayscope.app.render_worker import RenderWorker
@@ -68,6 +69,14 @@ class RenderControl(QObject):
         self.requested_at = time.perf_counter()
         # before the kernels are ready the worker answers with numpy previews
         self.worker.request(self.generation, pack(scene), self.want_terms, self.want_difference, self.dragging())
+
+    def record_ahead(self, moved):
+        """A slider was pressed; `moved`: the scene after its first step. Where that step changes
+        shading only, the worker records the rays now (once the render in hand is done), so that
+        the drag's first move is shaded at once instead of waiting for the record."""
+        if self.is_ready and self.scene is not None and moved is not None \
+                and shading_only(packed := pack(self.scene), pack(moved)):
+            self.worker.record_ahead(packed)
 
     def set_want_terms(self, on):
         if on != self.want_terms:

@@ -23,7 +23,8 @@ from rayscope.core.render import numpy_renderer, prepare
 from rayscope.core.render import renderer as R
 from rayscope.core.render.relight import Relight
 from rayscope.core.explain.term_views import packed_terms
-from rayscope.core.render.passes import Schedule, progressive
+from rayscope.core.render.pack import PackedScene
+from rayscope.core.render.passes import RECORD_FULL_SECONDS, Schedule, progressive
 
 KERNELS = (prepare.RENDER, prepare.TERMS, prepare.INSPECT, prepare.RECORD, prepare.SHADE)
 POLL_SECONDS = 0.25          # how often the compiling children are looked at while idle
@@ -41,6 +42,7 @@ class RenderWorker(QThread):
         super().__init__(parent)
         self._cv = threading.Condition()
         self._pending = None                 # (generation, packed, want_terms, want_difference, dragging)
+        self._ahead = None                   # a scene to record the rays of while no render waits (record_ahead)
         self._stop = False
         self._stop_pass = np.zeros(1, np.int64)   # set with each request: the kernel drops the rest of its pass
         self._children = []
@@ -60,6 +62,13 @@ class RenderWorker(QThread):
         with self._cv:
             self._pending = (generation, packed, want_terms, want_difference, dragging)
             self._stop_pass[0] = 1
+            self._cv.notify()
+
+    def record_ahead(self, packed):
+        """A slider on shading was pressed: record packed's rays (relight.py) as soon as no render
+        waits, so that the drag's first move is shaded from them."""
+        with self._cv:
+            self._ahead = packed
             self._cv.notify()
 
     def stop(self):
@@ -99,8 +108,11 @@ class RenderWorker(QThread):
         # thread: on two cores they would otherwise slow every paint and slider event.
         _lower_priority((_threads() - before) | {threading.get_native_id()})
         self._send(self.ready, time.perf_counter() - start)
-        while (job := self._next_job()) is not None:
-            self._render(*job)
+        while (job := self._next_job(ahead=True)) is not None:
+            if not isinstance(job, PackedScene):
+                self._render(*job)
+            elif self.schedule.full_seconds(job.density) < RECORD_FULL_SECONDS:
+                self.relight.record_ahead(job, self.method)
 
     def _prepare(self):
         """Compile the missing kernels in two children (the render kernel in one, the others in
@@ -125,13 +137,17 @@ class RenderWorker(QThread):
             if job is not None:
                 self._render(*job, preview=True)
 
-    def _next_job(self, timeout=None):
-        """The latest request (None at stop, or when `timeout` passes with none)."""
+    def _next_job(self, timeout=None, ahead=False):
+        """The latest request (None at stop, or when `timeout` passes with none); with `ahead`
+        (the kernels ready), a scene to record ahead where no request waits."""
         with self._cv:
-            if self._pending is None and not self._stop:
+            if self._pending is None and not (ahead and self._ahead) and not self._stop:
                 self._cv.wait(timeout)
             if self._stop:
                 return None
+            if ahead and self._pending is None and self._ahead is not None:
+                job, self._ahead = self._ahead, None
+                return job
             job, self._pending = self._pending, None
             self._stop_pass[0] = 0
             return job

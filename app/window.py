@@ -57,6 +57,9 @@ class MainWindow(QMainWindow):
         self.file_watch = FileWatch(self)
         self.render = RenderControl(document, self)
         self.render.dragging = self.properties.dragging
+        # a slider pressed: its drag's rays recorded before the first move, where it shades only
+        self.properties.sliderPressed.connect(lambda path, value: self.render.record_ahead(
+            self.document.scene_with(path, value)))
         self._docks()
         self._status_bar()
         self._menus()

@@ -194,6 +194,26 @@ def test_a_drag_on_a_shading_slider_shows_the_render_shaded_from_recorded_rays(q
     assert np.array_equal(image, render(window.document.scene).image)
 
 
+def test_pressing_a_shading_slider_records_its_rays_before_the_first_move(qtbot, window):
+    shown = []
+    window.render.imageReady.connect(lambda image, info: shown.append(info))
+    relight = window.render.worker.relight
+    eta = window.properties.rows["sphere[0].finish.index"]
+    eta.slider.setSliderDown(True)                         # eta moves rays: nothing recorded ahead
+    eta.slider.setSliderDown(False)
+    qtbot.wait(200)
+    assert relight._record is None
+    row = window.properties.rows["sphere[0].finish.specular"]
+    row.slider.setSliderDown(True)
+    qtbot.waitUntil(lambda: relight._record is not None, timeout=WAIT_MS)
+    row.slider.setValue(row.slider.value() + 40)
+    generation = window.render.generation
+    qtbot.waitUntil(lambda: any(i.generation == generation and i.step == 1 for i in shown), timeout=WAIT_MS)
+    row.slider.setSliderDown(False)
+    first = [i for i in shown if i.generation == generation and (i.step, i.aa) == (1, 1)]
+    assert first[0].relight == "shaded"                    # the first move, shaded at once
+
+
 def test_open_and_save_round_trip(qtbot, window, tmp_path):
     source = tmp_path / "in.pov"
     source.write_text(SMALL.replace("density 40", "density 32"))

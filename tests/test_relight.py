@@ -111,6 +111,18 @@ def test_edits_that_change_a_ray_are_not_shading_only(k):
     assert shading_only(pack(scene), pack(shading_edit(scene, np.random.default_rng(k))))
 
 
+def test_a_record_made_ahead_shades_the_first_edit():
+    scene = random_scene(8)
+    relight = Relight()
+    relight.record_ahead(pack(scene))                           # a slider pressed, not yet moved
+    held = relight._record
+    relight.record_ahead(pack(shading_edit(scene, np.random.default_rng(1))))
+    assert relight._record is held                              # it serves that scene too: kept
+    edited = pack(shading_edit(scene, np.random.default_rng(2)))
+    cast, image = full_image(relight, edited)
+    assert cast == 0 and np.array_equal(image, rendered(edited))
+
+
 def test_a_weight_crossing_adc_bailout_is_traced_then_recorded_again():
     """The lecture's tree is 3 rays deep (primary, inside, leaving) with weights 1, kt, kt²: at
     kt = 0.05 the third falls under adc_bailout (1/255), so the recorded tree is not the scene's."""

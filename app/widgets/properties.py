@@ -52,8 +52,11 @@ class NumberField(QDoubleSpinBox):
 
 
 class NumberRow(QWidget):
-    """A slider and a number field for one value; emits edited(value, merge_key)."""
+    """A slider and a number field for one value; emits edited(value, merge_key), and pressed(value)
+    when the slider is pressed, with the value one step from where it stands (the drag's first move
+    could be that)."""
     edited = Signal(float, object)
+    pressed = Signal(float)
 
     def __init__(self, param, parent=None):
         super().__init__(parent)
@@ -130,6 +133,8 @@ class NumberRow(QWidget):
 
     def _pressed(self):
         self._drag = ("drag", next(_drags))
+        position = self.slider.value()
+        self.pressed.emit(self.to_value(position + 1 if position < SLIDER_STEPS else position - 1))
 
     def _released(self):
         self._drag = None
@@ -181,6 +186,8 @@ class ColorButton(QPushButton):
 
 
 class Properties(QScrollArea):
+    sliderPressed = Signal(str, float)   # path, the value one step away (NumberRow.pressed)
+
     def __init__(self, document, parent=None):
         super().__init__(parent)
         self.document = document
@@ -217,6 +224,7 @@ class Properties(QScrollArea):
                     widget.picked.connect(lambda rgb, path=path: self.document.set_value(path, rgb))
                 else:
                     widget.edited.connect(lambda v, drag, path=path: self._edit(path, v, drag))
+                    widget.pressed.connect(lambda v, path=path: self.sliderPressed.emit(path, v))
                 label = QLabel(param.label)
                 label.setToolTip(param.tip)
                 form.addRow(label, widget)

@@ -10,6 +10,8 @@ with the inspector's recorder) and from then on shades the record again for each
 render's, bit for bit. Any other edit (a position, eta, the camera, a sphere more) renders as
 usual and drops the record.
 """
+import time
+
 import numpy as np
 
 from rayscope.core.render.kernels.layout import IR, KA, KD, KR, KS, KT, LIGHT_W, N, OR, SPHERE_W
@@ -53,6 +55,7 @@ class Relight:
         self._record = None        # (packed, method, node_k, node_tree, reach)
         self._last = None          # (packed, method) of the last full image asked for
         self._refused = None       # (packed, method) whose trees did not fit the record
+        self.record_seconds = None  # how long the last record took (for app/bench_gui.py)
 
     def full_image(self, packed, out, record=True, method=("robust", "float64")):
         """The full image (one sample a pixel) of `packed` into `out`, shaded from the record where
@@ -70,14 +73,28 @@ class Relight:
                 return 0
             last = None             # a weight crossed adc_bailout: traced, and recorded at the next edit
         self._record = None
-        if not (record and self._same_rays(last, packed, method) and record_bytes(packed) <= MAX_BYTES
-                and not self._same_rays(self._refused, packed, method)):
+        if not (record and self._same_rays(last, packed, method)):
+            return None
+        return self._recorded(packed, out, method)
+
+    def record_ahead(self, packed, method=("robust", "float64")):
+        """Record packed's rays now, unless the record held serves it already: a slider on shading
+        was pressed, and its first move comes next."""
+        if not self._same_rays(self._record, packed, method):
+            d = packed.density
+            self._recorded(packed, np.empty((d, d, 3), np.uint8), method)
+
+    def _recorded(self, packed, out, method):
+        """packed's full image into out, traced and its rays recorded: the rays cast, or None where
+        the record would not fit (no image then)."""
+        if record_bytes(packed) > MAX_BYTES or self._same_rays(self._refused, packed, method):
             return None
         d = packed.density
         node_k = np.empty((d, d, RAYS_PER_PIXEL), np.int32)
         node_tree = np.empty((d, d, RAYS_PER_PIXEL, 4), np.int8)
         reach = np.empty((d, d, RAYS_PER_PIXEL, packed.lights.shape[0], 2))
         rays_per_row = np.zeros(d, np.int64)
+        t0 = time.perf_counter()
         with KERNEL_LOCK:
             record_rows(*packed, *options(*method), 0, d, node_k, node_tree, reach, out, rays_per_row)
         if (rays_per_row == OVERFLOW).any():
@@ -85,6 +102,7 @@ class Relight:
             return None
         rays = int(rays_per_row.sum())
         self._record = (packed, method, *kept(node_k, node_tree, reach))
+        self.record_seconds = time.perf_counter() - t0
         return rays
 
     @staticmethod
