@@ -282,5 +282,6 @@ def report(coarse, full, drags, convert, paint, alone, stats):
     first("numpy -> QImage", f"{statistics.median(convert):.3f} ms (median)")
     first("painting the image view", f"{statistics.median(paint):.2f} ms (median), {max(paint):.1f} ms (max)")
 
+
 if __name__ == "__main__":
     sys.exit(main())

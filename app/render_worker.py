@@ -141,7 +141,7 @@ class RenderWorker(QThread):
         """The latest request (None at stop, or when `timeout` passes with none); with `ahead`
         (the kernels ready), a scene to record ahead where no request waits."""
         with self._cv:
-            if self._pending is None and not (ahead and self._ahead) and not self._stop:
+            if self._pending is None and not (ahead and self._ahead is not None) and not self._stop:
                 self._cv.wait(timeout)
             if self._stop:
                 return None
