@@ -9,7 +9,8 @@ the event loop was blocked meanwhile; and where the time goes: the window's trac
 full-resolution pass against `rayscope render --default --stats` run in
 the same run (a process of its own, one kernel call, as the issue's check takes it) and against
 the same kernel call repeated back to back in this process (the machine's best pace),
-conversion to QImage, painting, and the CPU time of each thread during the drag. Prints the
+conversion to QImage, painting, and the CPU time of each thread during the drag (and of the X
+server's process, where it is found). Prints the
 machine and a Markdown table.
 """
 import os
@@ -97,7 +98,7 @@ def drag(w, probe, row, seconds=3.0):
     timer.timeout.connect(move)
     timer.start()
     probe.watch_loop(True)
-    before = thread_seconds()
+    before, x_before = thread_seconds(), x_server_seconds()
     probe.wait(lambda: time.perf_counter() - start > seconds, timeout=10)
     timer.stop()
     probe.watch_loop(False)
@@ -106,6 +107,8 @@ def drag(w, probe, row, seconds=3.0):
         used = cpu.setdefault(name, [0.0, 0])
         used[0] += used_seconds - before.get(tid, (name, 0.0))[1]
         used[1] += 1
+    if x_before is not None:                          # the display's own work, in its own process
+        cpu["the X server"] = [x_server_seconds() - x_before, 1]
     row.slider.setSliderDown(False)
     took = time.perf_counter() - start
     full_frames = {g for g, step, aa in probe.paints if step == 1}
@@ -170,6 +173,26 @@ def thread_seconds():
             continue
         out[tid] = (name, (int(fields[11]) + int(fields[12])) / tick)
     return out
+
+
+def x_server_seconds():
+    """The CPU seconds of the X server's process (Xvfb or Xorg; Linux), or None where none is found."""
+    tick, total = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100, None
+    try:
+        pids = [p for p in os.listdir("/proc") if p.isdigit()]
+    except OSError:
+        return None
+    for pid in pids:
+        try:
+            with open(f"/proc/{pid}/comm") as f:
+                if f.read().strip() not in ("Xvfb", "Xorg"):
+                    continue
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        total = (total or 0.0) + (int(fields[11]) + int(fields[12])) / tick
+    return total
 
 
 class Probe:
