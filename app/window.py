@@ -206,8 +206,8 @@ class MainWindow(QMainWindow):
                               "The scene does not read yet: the error is shown under the scene text.")
         self.progress.hide()
         # What exists now (Qt's wrappers, numba's kernels, the modules: some 170 000 objects) lives
-        # as long as the window: frozen out of the collector, whose full passes over it took 42-61 ms
-        # each, and one in a drag blocked the event loop for as long.
+        # as long as the window: frozen out of the collector, whose full passes over it took 110-123
+        # ms each, and one in a drag would block the event loop for as long.
         gc.collect()
         gc.freeze()
 

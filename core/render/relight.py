@@ -4,8 +4,9 @@ ka, kd, ks, n, the objects' and the lights' colors, Ia and the background change
 the lighting formula, not its rays: every hit, N, L, R, V and shadow stays as it was. kt and kr
 change only the weights of the rays they spawn, as long as no child's verdict changes (a weight
 crossing adc_bailout, a factor becoming or leaving 0: the kernel checks). While such a slider
-is dragged, the window records the rays of the scene once (the first edit's full image, traced
-with the inspector's recorder) and from then on shades the record again for each edit
+is dragged, the window records the rays of the scene once (at the slider's press, or with the
+first edit's full image; traced with the inspector's recorder) and from then on shades the
+record again for each edit
 (kernels/relight.py), in a few milliseconds where the render takes tens; the image is the
 render's, bit for bit. Any other edit (a position, eta, the camera, a sphere more) renders as
 usual and drops the record.
