@@ -6,9 +6,8 @@ change only the weights of the rays they spawn, as long as no child's verdict ch
 crossing adc_bailout, a factor becoming or leaving 0: the kernel checks). While such a slider
 is dragged, the window records the rays of the scene once (at the slider's press, or with the
 first edit's full image; traced with the inspector's recorder) and from then on shades the
-record again for each edit
-(kernels/relight.py), in a few milliseconds where the render takes tens; the image is the
-render's, bit for bit. Any other edit (a position, eta, the camera, a sphere more) renders as
+record again for each edit (kernels/relight.py), in a few milliseconds where the render takes
+tens; the image is the render's, bit for bit. Any other edit (a position, eta, the camera, a sphere more) renders as
 usual and drops the record.
 """
 import time
