@@ -11,6 +11,7 @@ import json
 import os
 import time
 import uuid
+from concurrent.futures import ThreadPoolExecutor
 
 from PySide6.QtCore import QLockFile, QObject, QStandardPaths, QTimer, Signal
 from PySide6.QtWidgets import QMessageBox
@@ -32,19 +33,24 @@ def _lock(base):
 
 
 class Recovery(QObject):
-    """This window's recovery copy."""
+    """This window's recovery copy. The disk is written by a thread of its own, in the order asked:
+    a write (two fsyncs a file) took 1-3 ms on an idle disk and up to 14 ms during a slider drag
+    (bench_gui on the classroom VM), and more on a slow or network disk, which the event loop
+    would wait for every AUTOSAVE_MS."""
     failed = Signal(str)            # one line: the copy could not be written
 
     def __init__(self, document, folder=None, parent=None):
         super().__init__(parent)
         self.document, self.folder = document, folder or default_folder()
         self.base = os.path.join(self.folder, uuid.uuid4().hex[:12])
-        self.lock = _lock(self.base)
-        self.written = None                 # the text of the copy on disk, None when there is none
+        self.lock = _lock(self.base)         # used by the writer thread only
+        self.written = None                  # the text of the copy on disk, None when there is none
+        self._sent = None                    # the text last handed to the writer
+        self._writer = ThreadPoolExecutor(max_workers=1, thread_name_prefix="RecoveryWriter")
         self.timer = QTimer(self)
         self.timer.setSingleShot(True)
         self.timer.setInterval(AUTOSAVE_MS)
-        self.timer.timeout.connect(self.autosave)
+        self.timer.timeout.connect(lambda: self.autosave(wait=False))
         document.textChanged.connect(self._edited)
         document.undo_stack.cleanChanged.connect(lambda clean: clean and self.discard())
         document.fileChanged.connect(lambda path: self.document.is_modified() or self.discard())
@@ -53,30 +59,60 @@ class Recovery(QObject):
         if not self.timer.isActive():       # not restarted per keystroke: typing saves every AUTOSAVE_MS
             self.timer.start()
 
-    def autosave(self):
-        """Write the copy now (the timer calls this; so do a recovery and the tests)."""
+    def autosave(self, wait=True):
+        """Write the copy (the timer calls this without waiting; a recovery and the tests wait
+        until it is on the disk)."""
         self.timer.stop()
         if not self.document.is_modified():
             self.discard()
             return
         text = self.document.text
-        if text == self.written:
+        if text != self._sent:
+            self._sent = text
+            info = {"path": self.document.path, "name": self.document.name, "saved": time.time(), "pid": os.getpid()}
+            self._do(self._write, text, info, wait=wait)
+        elif wait:
+            self.flush()
+
+    def discard(self):
+        """Remove the copy; when this returns it is gone (a write still queued goes first)."""
+        self.timer.stop()
+        self._sent = None
+        self._do(self._remove_copy, wait=True)
+
+    def close(self):
+        """The window is closing cleanly: the copy goes, and so does the writer."""
+        self.discard()
+        self._writer.shutdown()
+
+    def flush(self):
+        """Wait until what was asked of the writer is done."""
+        self._do(lambda: None, wait=True)
+
+    def _do(self, job, *args, wait):
+        try:
+            done = self._writer.submit(job, *args)
+        except RuntimeError:                 # closed already (an edit after the window's close)
+            job(*args)
             return
+        if wait:
+            done.result()
+
+    # -- the writer thread ------------------------------------------------------------
+    def _write(self, text, info):
         try:
             os.makedirs(self.folder, exist_ok=True)
             if not self.lock.isLocked() and not self.lock.tryLock(0):
                 raise RayscopeError(f"{self.base}.lock: cannot lock the recovery copy")
             write_whole(self.base + ".pov", text, "the recovery copy")
-            info = {"path": self.document.path, "name": self.document.name, "saved": time.time(),
-                    "pid": os.getpid()}
             write_whole(self.base + ".json", json.dumps(info, indent=1), "the recovery copy")
         except (OSError, RayscopeError) as e:
+            self._sent = None                # tried again at the next autosave
             self.failed.emit(f"Autosave failed: {e}")
             return
         self.written = text
 
-    def discard(self):
-        self.timer.stop()
+    def _remove_copy(self):
         if self.written is not None:
             for ext in (".pov", ".json"):
                 _remove(self.base + ext)

@@ -305,7 +305,7 @@ class MainWindow(QMainWindow):
         if not self.files.maybe_save():
             event.ignore()
             return
-        self.recovery.discard()               # saved or discarded on purpose: nothing to recover
+        self.recovery.close()                 # saved or discarded on purpose: nothing to recover
         self.settings.setValue("geometry", self.saveGeometry())
         self.settings.setValue("state", self.saveState())
         self.render.stop()

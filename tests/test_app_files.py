@@ -5,6 +5,7 @@ import os
 import subprocess
 import sys
 import textwrap
+import threading
 import time
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
@@ -147,6 +148,47 @@ def test_two_windows_keep_two_copies_and_neither_is_offered_while_they_run(qtbot
     second.recovery.autosave()
     assert len(copies(folder)) == 2
     assert recovery.leftovers(str(folder)) == []            # both owners are alive
+
+
+def test_the_timer_writes_the_copy_off_the_gui_thread_and_a_discard_waits_for_it(qtbot, tmp_path, scene_file,
+                                                                                  monkeypatch):
+    folder = tmp_path / "recovery"
+    monkeypatch.setattr(recovery, "AUTOSAVE_MS", 50)
+    window = make_window(qtbot, tmp_path, scene_file, folder)
+    gate, writers, write_whole = threading.Event(), [], recovery.write_whole
+
+    def slow_disk(path, data, what):
+        writers.append(threading.get_ident())
+        gate.wait(10)
+        write_whole(path, data, what)
+    monkeypatch.setattr(recovery, "write_whole", slow_disk)
+    type_in(window, TYPED)
+    qtbot.waitUntil(lambda: bool(writers), timeout=5000)        # the event loop runs while the disk is slow
+    assert writers[0] != threading.get_ident() and copies(folder) == []
+    threading.Timer(0.2, gate.set).start()
+    window.document.undo_stack.undo()                       # back to the file's text: the copy goes,
+    assert copies(folder) == [] and os.listdir(folder) == []   # after the write in flight, not before it
+    assert window.recovery.written is None and not window.recovery.lock.isLocked()
+
+
+def test_a_failed_autosave_is_said_in_the_status_bar_and_tried_again(qtbot, tmp_path, scene_file, monkeypatch):
+    folder = tmp_path / "recovery"
+    window = make_window(qtbot, tmp_path, scene_file, folder)
+    write_whole, failures = recovery.write_whole, iter([True])
+
+    def full_once(path, data, what):
+        if next(failures, False):
+            raise files.RayscopeError(f"{path}: cannot write {what}: no space left on device")
+        write_whole(path, data, what)
+    monkeypatch.setattr(recovery, "write_whole", full_once)
+    said = []
+    window.statusBar().messageChanged.connect(said.append)
+    type_in(window, TYPED)
+    window.recovery.autosave()
+    qtbot.waitUntil(lambda: any(line.startswith("Autosave failed") for line in said), timeout=2000)
+    assert any("no space left on device" in line for line in said) and copies(folder) == []
+    window.recovery.autosave()
+    assert len(copies(folder)) == 1 and (folder / copies(folder)[0]).read_text() == TYPED
 
 
 # -- recovery after a crash -------------------------------------------------------------
