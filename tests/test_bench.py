@@ -60,3 +60,12 @@ def test_numpy_reference_renders_our_image():
         scene = bench.random_scene(10, 24, seed)
         diff = np.abs(render_numpy(scene).astype(int) - render(scene).image.astype(int)).max(axis=2)
         assert diff.max() <= 1 and np.mean(diff > 0) < 0.01
+
+
+def test_ray_kinds_give_no_time_to_secondary_rays_where_none_is_cast():
+    from dataclasses import replace
+    scene = bench.random_scene(6, 24, 3)
+    scene = replace(scene, spheres=tuple(replace(s, finish=replace(s.finish, kr=0.0, kt=0.0)) for s in scene.spheres))
+    kinds = bench.ray_kinds(scene, repeats=2)
+    assert kinds["secondary_rays"] == 0 and kinds["secondary_ms"] == 0.0
+    assert kinds["primary_ms"] > 0 and kinds["primary_rays"] == 24 * 24 and kinds["shadow_rays"] > 0

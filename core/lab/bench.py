@@ -88,6 +88,8 @@ def ray_kinds(scene, repeats=REPEATS):
     base = dict(REFERENCE, aa=1, max_level=None, bailout=None)
     dark = replace(scene, lights=())
     whole, primary, unlit = fastest_in_turn((scene, replace(dark, max_trace_level=1), dark), base, repeats)
+    if unlit[1] == primary[1]:          # no ray spawned: the two are the same work, and their
+        primary = unlit = min(primary, unlit)   # difference only the machine's noise (it printed -0.1 ms)
     return dict(primary_ms=primary[0] * 1e3, primary_rays=primary[1],
                 secondary_ms=(unlit[0] - primary[0]) * 1e3, secondary_rays=unlit[1] - primary[1],
                 shadow_ms=(whole[0] - unlit[0]) * 1e3, shadow_rays=whole[1] - unlit[1])
