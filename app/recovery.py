@@ -2,9 +2,10 @@
 
 While the document has unsaved changes its text is written, within AUTOSAVE_MS of an edit (and
 so at most that often while typing), to `<folder>/<id>.pov` beside `<id>.json` (the file it
-belongs to), never over the user's own file. Each window has its own id and holds `<id>.lock`
-(a QLockFile: process id and host inside) while its copy exists. A clean save, undoing back to
-the saved text, or a clean close removes the copy. On the next start a copy whose lock no
+belongs to), never over the user's own file, by a thread that keeps the disk's waits out of the
+event loop. Each window has its own id and holds `<id>.lock` (a QLockFile: process id and host
+inside) while its copy exists. A clean save, undoing back to the saved text, or a clean close
+removes the copy. On the next start a copy whose lock no
 living process holds is a leftover of a crash, and the window offers it.
 """
 import json
@@ -35,8 +36,8 @@ def _lock(base):
 class Recovery(QObject):
     """This window's recovery copy. The disk is written by a thread of its own, in the order asked:
     a write (two fsyncs a file) took 1-3 ms on an idle disk and up to 14 ms during a slider drag
-    (bench_gui on the classroom VM), and more on a slow or network disk, which the event loop
-    would wait for every AUTOSAVE_MS."""
+    (bench_gui, on this project's 2-core VM), more on a slow or network disk, and the event loop
+    would wait for it every AUTOSAVE_MS."""
     failed = Signal(str)            # one line: the copy could not be written
 
     def __init__(self, document, folder=None, parent=None):
