@@ -12,7 +12,7 @@ import numpy as np
 from rayscope.core.errors import RayscopeError
 from rayscope.core.render.kernels import layout as K
 from rayscope.core.render.kernels.intersect import sphere_roots
-from rayscope.core.render.kernels.render import inspect_sample
+from rayscope.core.render.inspect_now import inspect_sample
 from rayscope.core.render.pack import pack
 from rayscope.core.render.renderer import check_aa, options
 
