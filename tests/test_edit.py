@@ -67,8 +67,17 @@ def test_absent_statements_are_created():
 
 
 def test_unknown_object_is_a_user_error():
-    with pytest.raises(RayscopeError):
+    with pytest.raises(RayscopeError, match=r"^no sphere\[3\] in the scene .*'sphere\[0\]\.finish\.ambient'"):
         set_value(read_scene(LECTURE_TEXT), "sphere[3].finish.ambient", 0.1)
+    with pytest.raises(RayscopeError, match="did you mean 'sphere\\[0\\].finish.phong_size'"):
+        set_value(read_scene(LECTURE_TEXT), "sphere[0].finish.phong", 3)
+
+
+def test_a_block_or_an_object_is_not_a_value_and_its_text_stays():
+    parsed = read_scene(LECTURE_TEXT)
+    for path in ("sphere[0].finish", "sphere[0].color", "sphere[0]", "camera"):
+        with pytest.raises(RayscopeError, match="is not a value"):
+            set_value(parsed, path, 1.0)
 
 
 def test_the_model_side_of_the_app_never_imports_qt():
@@ -133,18 +142,19 @@ def test_a_statement_read_again_alone_is_the_whole_text_read():
     from rayscope.core.scene.reader import reread
     rng = random.Random(5)
     parsed = read_scene(MIXED)
-    paths = [p for p in parsed.spans if "." in p] + [      # absent fields, inserted into their block
+    from rayscope.core.scene import paths as P
+    paths = [p for p in parsed.spans if P.parse(p).type != P.BLOCK and "." in p] + [  # absent ones: inserted
         "sphere[1].finish.phong_size", "sphere[1].color.rgb", "sphere[2].finish.diffuse", "camera.screen_size"]
     alone = refused = 0
     for path in paths * 3:
         v = rng.choice([0.5, 2.0, 37.25, 1e-3, 0.0, -1.0])   # some out of range: the reader refuses them
-        vector = path.endswith(("center", "location", "position", "rgb"))
+        vector = P.parse(path).type == P.VECTOR
         text = set_value(parsed, path, (v, v, v) if vector else v)
         try:
             whole = read_scene(text)
         except SceneError:
             whole = None
-        quick = reread(parsed, text, path.split(".")[0])
+        quick = reread(parsed, text, P.parse(path).key)
         if whole is None:
             assert quick is None, path                        # an error is left to the whole read
             refused += 1

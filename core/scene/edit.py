@@ -1,22 +1,18 @@
 """Change one value of a scene's text and leave everything else as the person wrote it.
 
-`set_value(parsed, path, value)` returns the new text. `path` is a parameter path as the
-reader's spans name them ("sphere[0].finish.phong_size", "sphere[0].center[1]",
-"camera.density", "light_source[1].rgb"); `value` is a number, or a 3-tuple for a vector.
+`set_value(parsed, path, value)` returns the new text. `path` is a parameter path (core/scene/paths.py:
+"sphere[0].finish.phong_size", "sphere[0].center[1]", "camera.density", "light_source[1].rgb");
+`value` is a number, or a 3-tuple for a vector.
 A number present in the text is replaced in place; a field that is absent is inserted where
 a person would write it (into its block before the '}', creating the block if need be).
 """
-import re
-
-from rayscope.core.scene import keywords as kw
 from rayscope.core.errors import RayscopeError
+from rayscope.core.scene import paths
 from rayscope.core.scene.reader import read_scene
 from rayscope.core.scene.writer import number, vector
 
-_INDEXED = re.compile(r"^(.*)\[(\d)\]$")
-
-# statements that may be created when absent, with the field keyword their value sits under
-_SINGLE = {"light_ambient": "rgb", "background": "rgb"}
+# statements that may be created when absent (a sphere's or light's fields are always present)
+_CREATED = ("camera", "light_ambient", "background", "global_settings")
 
 
 def format_value(value, integer=False):
@@ -25,69 +21,51 @@ def format_value(value, integer=False):
     return str(int(round(value))) if integer else number(float(value))
 
 
-def _is_integer(path):
-    last = path.rsplit(".", 1)[-1]
-    return last in ("density", "max_trace_level")
-
-
 def set_value(parsed, path, value):
-    """The text of `parsed` with the value at `path` set to `value`."""
-    text, spans = parsed.text, parsed.spans
-    m = _INDEXED.match(path)
-    if isinstance(value, (tuple, list)) and f"{path}[0]" in spans:
+    """The text of `parsed` with the value at `path` (a text or paths.Path) set to `value`; a
+    path the scene has no value at is a PathError (a RayscopeError) naming the nearest one."""
+    p = paths.check(parsed.scene, path)
+    if p.type in (paths.OBJECT, paths.BLOCK):
+        raise paths.PathError(f"{p} is not a value: name one of its fields (as in '{_first_field(p)}')")
+    text, spans, name = parsed.text, parsed.spans, str(p)
+    if isinstance(value, (tuple, list)) and str(p.component_path(0)) in spans:
         for k in (2, 1, 0):               # from the back, so earlier offsets stay valid
-            start, end = spans[f"{path}[{k}]"]
+            start, end = spans[str(p.component_path(k))]
             text = text[:start] + number(float(value[k])) + text[end:]
         return text
-    if path in spans:
-        start, end = spans[path]
-        return text[:start] + format_value(value, _is_integer(path)) + text[end:]
-    if m:                                 # one component of an absent vector: write the vector
-        vec_path, k = m.group(1), int(m.group(2))
-        current = list(current_vector(parsed.scene, vec_path))
-        current[k] = float(value)
-        return set_value(parsed, vec_path, tuple(current))
-    return _insert(parsed, path, format_value(value, _is_integer(path)))
+    if name in spans:
+        start, end = spans[name]
+        return text[:start] + format_value(value, p.type == paths.INTEGER) + text[end:]
+    if p.component is not None:           # one component of an absent vector: write the vector
+        current = list(paths.value(parsed.scene, p.vector))
+        current[p.component] = float(value)
+        return set_value(parsed, p.vector, tuple(current))
+    return _insert(parsed, p, format_value(value, p.type == paths.INTEGER))
 
 
-def current_vector(scene, path):
-    """The model's vector at `path` (for an absent field, its default)."""
-    head, _, field = path.partition(".")
-    if head == "camera":
-        return scene.camera.location
-    if head == "light_ambient":
-        return scene.Ia
-    if head == "background":
-        return scene.background
-    index = int(head[head.index("[") + 1:-1])
-    if head.startswith("light_source"):
-        light = scene.lights[index]
-        return light.P if field == "position" else light.Ip
-    sphere = scene.spheres[index]
-    return sphere.center if field == "center" else sphere.O
+def _first_field(p):
+    """The path of the first value below the object or block `p`."""
+    return next(f"{p.key}.{field}" for field, (_, type_) in paths.FIELDS[p.kind].items()
+                if type_ != paths.BLOCK and (p.field is None or field.startswith(p.field + ".")))
 
 
-def _insert(parsed, path, value_text):
-    text, spans = parsed.text, parsed.spans
-    head, _, rest = path.partition(".")
-    if head.startswith("sphere["):
-        if head not in spans:
-            raise RayscopeError(f"no {head} in the scene")
-        part, _, field = rest.partition(".")
-        if part == "color":               # "color.rgb"
-            return _into_block(text, spans[head], f"color {{ rgb {value_text} }}", own_line=True)
-        if part == "finish" and field in kw.FINISH_FIELDS:
-            entry = f"{field} {value_text}"
-            if f"{head}.finish" in spans:
-                return _into_block(text, spans[f"{head}.finish"], entry)
-            return _into_block(text, spans[head], f"finish {{ {entry} }}", own_line=True)
-        raise RayscopeError(f"cannot add {path!r}")
-    if head in _SINGLE or head in ("camera", "global_settings"):
-        entry = f"{rest} {value_text}"
+def _insert(parsed, p, value_text):
+    """The text with the absent field `p` written into its block (the block, or the statement,
+    created where it is absent too)."""
+    text, spans, head = parsed.text, parsed.spans, p.key
+    if p.kind == "sphere" and p.block == "color":      # "color.rgb"
+        return _into_block(text, spans[head], f"color {{ rgb {value_text} }}", own_line=True)
+    if p.kind == "sphere" and p.block == "finish":
+        entry = f"{p.keyword} {value_text}"
+        if f"{head}.finish" in spans:
+            return _into_block(text, spans[f"{head}.finish"], entry)
+        return _into_block(text, spans[head], f"finish {{ {entry} }}", own_line=True)
+    if p.kind in _CREATED:
+        entry = f"{p.field} {value_text}"
         if head in spans:
             return _into_block(text, spans[head], entry)
         return _new_statement(parsed, f"{head} {{ {entry} }}", head)
-    raise RayscopeError(f"cannot add {path!r}")
+    raise RayscopeError(f"cannot add {str(p)!r}")
 
 
 def _into_block(text, span, entry, own_line=False):
@@ -152,7 +130,8 @@ def duplicate_object(parsed, key):
     text = parsed.text
     at = _line_after(text, end)
     copy = text[start:end]
-    kind, k = key.split("[")[0], int(key[key.index("[") + 1:-1])
+    p = paths.parse(key)
+    kind, k = p.kind, p.index
     new_text = text[:at] + "\n" + copy + text[at:]
     new_key = f"{kind}[{k + 1}]"
     again = read_scene(new_text, "<duplicate>")

@@ -1,7 +1,7 @@
 """Read scene text into a Scene, enforcing SPEC section 1, and keep where every number stands.
 
 `read_scene(text, filename)` returns a `Parsed`: the Scene and `spans`, a map from a
-parameter path ("sphere[0].finish.ambient", "camera.location[2]", "sphere[0]") to the
+parameter path (core/scene/paths.py: "sphere[0].finish.ambient", "camera.location[2]", "sphere[0]") to the
 (start, end) offsets of its text, so an editor can change one number and leave the rest.
 A block's span ends just after its closing brace.
 """
@@ -9,7 +9,7 @@ import difflib
 import math
 from dataclasses import dataclass, replace
 
-from rayscope.core.scene import keywords as kw
+from rayscope.core.scene import keywords as kw, paths
 from rayscope.core.errors import SceneError
 from rayscope.core.scene.lexer import END, NUMBER, PUNCT, WORD, Source, tokenize
 from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere
@@ -41,7 +41,10 @@ def reread(parsed, text, key, filename="<text>"):
     edits a second; this reads that statement's tokens instead of the whole scene. None where the edit
     is not of that kind or the statement no longer reads on its own (a typo, a brace): the
     caller then reads the whole text, which also gives the error as it would be given."""
-    kind = key.split("[")[0]
+    try:
+        kind = paths.parse(key).kind
+    except paths.PathError:
+        return None
     if kind not in _ALONE or key not in parsed.spans:
         return None
     start, end = parsed.spans[key]
@@ -66,7 +69,7 @@ def reread(parsed, text, key, filename="<text>"):
     spans.update(reader.spans)
     if indexed:
         items = list(getattr(parsed.scene, field))
-        items[int(key[len(kind) + 1:-1])] = value
+        items[paths.parse(key).index] = value
         value = tuple(items)
     return Parsed(replace(parsed.scene, **{field: value}), spans, text)
 
@@ -230,7 +233,7 @@ class _Reader:
         values = {}
         if self.peek().text == "rgb":
             values["rgb"] = self.color(f"{path}.rgb")
-        return values.get("rgb", (0.0, 0.0, 0.0)), self.close(path.split("[")[0])
+        return values.get("rgb", (0.0, 0.0, 0.0)), self.close(path)
 
     def light_source(self, path):
         P, _ = self.vector(f"{path}.position")
