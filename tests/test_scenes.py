@@ -41,13 +41,14 @@ def test_each_scene_agrees_with_the_independent_tracer(path):
 def test_the_total_internal_reflection_scene_reflects_totally_at_the_rim():
     """Its rim (grazing incidence into the bubble, past the critical angle) totally reflects a ball
     outside the view; nearer the middle the same ray is refracted through the bubble."""
+    from rayscope.core.explain.pixel_tree import RayKind
     from rayscope.core.explain.ray_tree import inspect_pixel
     scene = read_file(os.path.join(HERE, "..", "scenes", "total_internal_reflection.pov")).scene
     d = scene.camera.density
-    kinds = [[c["kind"] for c in inspect_pixel(scene, i, d // 2)["ray"]["children"]] for i in range(0, d, 6)]
-    tir = [i for i, k in enumerate(kinds) if "total internal reflection" in k]
-    assert len(tir) >= 6 and any("refracted" in k for k in kinds)
-    rim = inspect_pixel(scene, d * 40 // 300, d // 2)["ray"]
-    assert rim["transmission"]["tir"] and rim["transmission"]["k"] < 0
-    reflected = rim["children"][0]
-    assert reflected["kind"] == "total internal reflection" and reflected["hit"]["sphere"] == 1
+    kinds = [[c.kind for c in inspect_pixel(scene, i, d // 2).ray.children] for i in range(0, d, 6)]
+    tir = [i for i, k in enumerate(kinds) if RayKind.TOTAL_INTERNAL_REFLECTION in k]
+    assert len(tir) >= 6 and any(RayKind.REFRACTED in k for k in kinds)
+    rim = inspect_pixel(scene, d * 40 // 300, d // 2).ray
+    assert rim.transmission.tir and rim.transmission.k < 0
+    reflected = rim.children[0]
+    assert reflected.kind is RayKind.TOTAL_INTERNAL_REFLECTION and reflected.hit.sphere == 1

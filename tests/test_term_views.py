@@ -2,6 +2,7 @@
 term views can be normalized with the factor shown, and the other views have legends."""
 import numpy as np
 
+from rayscope.core.explain.pixel_tree import LightStatus
 from rayscope.core.explain.ray_tree import inspect_pixel
 from rayscope.core.explain.term_views import (BLOCKED, FACES_AWAY, LIT, legend, normalizing_factor, to_8bit,
                                               view, view_names)
@@ -29,19 +30,19 @@ def terms_of(scene):
 def test_the_shadow_mask_tells_blocked_from_facing_away_as_the_inspector_does():
     scene = read_scene(SHADOW).scene
     mask = view(terms_of(scene), "shadow mask")
-    colors = {"reaches": to_8bit(np.array(LIT)), "blocked": to_8bit(np.array(BLOCKED)),
-              "faces away": to_8bit(np.array(FACES_AWAY))}
+    colors = {LightStatus.REACHES: to_8bit(np.array(LIT)), LightStatus.BLOCKED: to_8bit(np.array(BLOCKED)),
+              LightStatus.FACES_AWAY: to_8bit(np.array(FACES_AWAY))}
     seen = set()
     for j in range(0, 40, 3):
         for i in range(0, 40, 3):
             tree = inspect_pixel(scene, i, j)
-            if tree["ray"]["hit"] is None:
+            if tree.ray.hit is None:
                 assert mask[j, i].tolist() == [0, 0, 0]
                 continue
-            status = tree["ray"]["lights"][0]["status"]
+            status = tree.ray.lights[0].status
             assert mask[j, i].tolist() == colors[status].tolist(), (i, j, status)
             seen.add(status)
-    assert seen == {"reaches", "blocked", "faces away"}
+    assert seen == {LightStatus.REACHES, LightStatus.BLOCKED, LightStatus.FACES_AWAY}
 
 
 def test_a_dim_term_is_normalized_with_its_factor_shown():

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from rayscope.core.explain.projection import canvas_point
-from rayscope.core.explain.ray_tree import num, vec
+from rayscope.core.explain.board import num, vec
 from rayscope.core.explain.term_views import TERMS
 
 
@@ -20,13 +20,13 @@ def _dot(a, b):
 def construction(tree):
     """The drawing in plane coordinates (x across N, y along N), from the first hit and the first
     light with a direction, or None: {'N', 'L', "N'", 'S', 'R', 'V', 'theta', 'alpha', 'n', ...}."""
-    hit = tree["ray"]["hit"]
-    lights = [lt for lt in tree["ray"]["lights"] if lt["L"] is not None] if hit else []
+    hit = tree.ray.hit
+    lights = [lt for lt in tree.ray.lights if lt.L is not None] if hit else []
     if not lights:
         return None
     light = lights[0]
-    N, L, V, R = hit["N"], light["L"], hit["V"], light["R"]
-    NdotL = light["NdotL"]
+    N, L, V, R = hit.N, light.L, hit.V, light.R
+    NdotL = light.NdotL
     across = [L[k] - NdotL * N[k] for k in range(3)]          # L's part perpendicular to N
     size = math.sqrt(_dot(across, across))
     if size < 1e-12:                                          # L along N: any direction across will do
@@ -37,9 +37,9 @@ def construction(tree):
 
     def flat(v):
         return (_dot(v, e), _dot(v, N))
-    n = hit["finish"]["n"]
-    RdotV = light["RdotV"]
-    return {"light": light["light"], "N": (0.0, 1.0), "L": flat(L), "N'": (0.0, NdotL),
+    n = hit.finish.n
+    RdotV = light.RdotV
+    return {"light": light.light, "N": (0.0, 1.0), "L": flat(L), "N'": (0.0, NdotL),
             "S": (-flat(L)[0], 0.0), "R": flat(R), "V": flat(V), "NdotL": NdotL, "RdotV": RdotV,
             "theta": math.degrees(math.acos(max(-1.0, min(1.0, NdotL)))),
             "alpha": math.degrees(math.acos(max(-1.0, min(1.0, RdotV)))), "n": n,
@@ -59,35 +59,35 @@ CODE = ["For each pixel P in the canvas:",
 
 def steps(scene, tree):
     """[(line of CODE, what the step says, arrow names to draw)] for the clicked pixel."""
-    i, j = tree["pixel"]
-    ray = tree["ray"]
+    i, j = tree.pixel
+    ray = tree.ray
     P = canvas_point(scene.camera, i, j)
     out = [(0, f"P({i}, {j}) = {vec(P)}: the centre of the pixel on the canvas", set()),
-           (1, f"from E = {vec(ray['origin'])} along d = normalize(P - E) = {vec(ray['direction'])}", {"ray"})]
-    hit = ray["hit"]
+           (1, f"from E = {vec(ray.origin)} along d = normalize(P - E) = {vec(ray.direction)}", {"ray"})]
+    hit = ray.hit
     if hit is None:
         out.append((2, "it meets no sphere: the background's color", set()))
     else:
-        t0, t1 = hit["roots"]
-        out.append((2, f"sphere {hit['sphere']}: roots t0 = {num(t0)}, t1 = {num(t1)}, takes {hit['root_taken']}; "
-                       f"Q = E + t·d = {vec(hit['Q'])}", {"Q"}))
-        out.append((3, f"N = (Q - C) / r = {vec(hit['N'])}", {"N"}))
-        for light in ray["lights"]:
-            k = light["light"]
-            if light["L"] is None:
+        t0, t1 = hit.roots
+        out.append((2, f"sphere {hit.sphere}: roots t0 = {num(t0)}, t1 = {num(t1)}, takes {hit.root_taken}; "
+                       f"Q = E + t·d = {vec(hit.Q)}", {"Q"}))
+        out.append((3, f"N = (Q - C) / r = {vec(hit.N)}", {"N"}))
+        for light in ray.lights:
+            k = light.light
+            if light.L is None:
                 out.append((4, f"light {k} sits on Q: no direction", set()))
                 continue
-            seen = "is visible from Q" if light["reaches"] else f"is not counted: {light['status']}" + \
-                (f" (sphere {light['blocked_by']})" if light["blocked_by"] is not None else "")
+            seen = "is visible from Q" if light.reaches else f"is not counted: {light.status.value}" + \
+                (f" (sphere {light.blocked_by})" if light.blocked_by is not None else "")
             out.append((4, f"light {k} {seen}", {f"shadow{k}"}))
-            out.append((5, f"L = {vec(light['L'])}, R = 2N(N·L) - L = {vec(light['R'])}, V = -d = {vec(hit['V'])}",
+            out.append((5, f"L = {vec(light.L)}, R = 2N(N·L) - L = {vec(light.R)}, V = -d = {vec(hit.V)}",
                         {f"L{k}", f"R{k}", "V"}))
-            out.append((6, f"I{k} = diffuse {vec(light['diffuse'])} + specular {vec(light['specular'])}",
+            out.append((6, f"I{k} = diffuse {vec(light.diffuse)} + specular {vec(light.specular)}",
                         {f"L{k}", f"R{k}", "V", "N"}))
-        secondary = ", ".join(f"{c['kind']} ray (weight {num(c['weight'])})" for c in ray["children"]) or "none"
-        out.append((7, f"Itotal = ambient {vec(ray['ambient'])} + Σ IS + secondary rays [{secondary}] "
-                       f"= {vec(ray['total'])}", {"children"}))
-    out.append((8, f"clamped {vec(tree['clamped'])} = 8-bit {tuple(tree['rgb8'])}", set()))
+        secondary = ", ".join(f"{c.kind.value} ray (weight {num(c.weight)})" for c in ray.children) or "none"
+        out.append((7, f"Itotal = ambient {vec(ray.ambient)} + Σ IS + secondary rays [{secondary}] "
+                       f"= {vec(ray.total)}", {"children"}))
+    out.append((8, f"clamped {vec(tree.clamped)} = 8-bit {tuple(tree.rgb8)}", set()))
     return out
 
 
