@@ -8,6 +8,7 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QListWidget, QPushButton, QVB
 
 from rayscope.app.widgets.overlay import COLORS, arrows
 from rayscope.core.explain.constructions import CODE, steps
+from rayscope.core.explain.pixel_tree import RayKind
 from rayscope.core.explain.projection import to_pixel
 
 class StepOverlay:
@@ -17,17 +18,17 @@ class StepOverlay:
         self.scene, self.tree, self.names = scene, tree, names
 
     def paint(self, p, view):
-        i, j = self.tree["pixel"]
+        i, j = self.tree.pixel
         p.setPen(QPen(QColor(255, 255, 255), 2))
         p.drawRect(QRectF(view.to_widget(i, j), view.to_widget(i + 1, j + 1)))
         font = QFont(p.font())
         font.setPointSize(max(12, view.window().font().pointSize()))
         font.setBold(True)
         p.setFont(font)
-        cam, ray = self.scene.camera, self.tree["ray"]
-        hit = ray["hit"]
+        cam, ray = self.scene.camera, self.tree.ray
+        hit = ray.hit
         if hit is not None and ({"Q", "children"} & self.names or any(n.startswith("shadow") for n in self.names)):
-            Q = to_pixel(cam, hit["Q"])
+            Q = to_pixel(cam, hit.Q)
             if Q is not None:
                 p.setBrush(QColor(255, 255, 255))
                 p.drawEllipse(view.to_widget(*Q), 5, 5)
@@ -39,20 +40,20 @@ class StepOverlay:
                 p.setPen(QPen(color, 3))
                 p.drawLine(view.to_widget(*a), view.to_widget(*b))
                 p.drawText(view.to_widget(*b) + QPointF(4, -4), name)
-        for light in (ray["lights"] if hit else []):
-            if f"shadow{light['light']}" in self.names:
-                end = light["blocked_at"] if light["blocked_at"] is not None else light["P"]
-                a, b = to_pixel(cam, hit["Q"]), to_pixel(cam, end)
+        for light in (ray.lights if hit else []):
+            if f"shadow{light.light}" in self.names:
+                end = light.blocked_at if light.blocked_at is not None else light.P
+                a, b = to_pixel(cam, hit.Q), to_pixel(cam, end)
                 if a is not None and b is not None:
-                    p.setPen(QPen(COLORS["blocked" if not light["reaches"] else "shadow"], 2.5, Qt.DashLine))
+                    p.setPen(QPen(COLORS["blocked" if not light.reaches else "shadow"], 2.5, Qt.DashLine))
                     p.drawLine(view.to_widget(*a), view.to_widget(*b))
         if "children" in self.names:
-            for child in ray["children"]:
-                end = child["hit"]["Q"] if child["hit"] else [child["origin"][k] + cam.screen_size * child["direction"][k]
-                                                              for k in range(3)]
-                a, b = to_pixel(cam, child["origin"]), to_pixel(cam, end)
+            for child in ray.children:
+                end = child.hit.Q if child.hit else [child.origin[k] + cam.screen_size * child.direction[k]
+                                                     for k in range(3)]
+                a, b = to_pixel(cam, child.origin), to_pixel(cam, end)
                 if a is not None and b is not None:
-                    p.setPen(QPen(COLORS["mirror" if child["kind"] == "mirror" else "refracted"], 2.5))
+                    p.setPen(QPen(COLORS["mirror" if child.kind is RayKind.MIRROR else "refracted"], 2.5))
                     p.drawLine(view.to_widget(*a), view.to_widget(*b))
 
 
@@ -91,7 +92,7 @@ class Algorithm(QWidget):
 
     def show_tree(self, scene, tree):
         """A new pixel starts again at step 0; the same pixel after an edit keeps its step."""
-        same = self.tree is not None and self.tree["pixel"] == tree["pixel"]
+        same = self.tree is not None and self.tree.pixel == tree.pixel
         self.scene, self.tree, self.steps = scene, tree, steps(scene, tree)
         self.go(min(self.step, len(self.steps) - 1) if same else 0)
 

@@ -1,6 +1,6 @@
 """The ray tree of the clicked pixel as a tree a class can read: the board's lines (core's
-format_tree, the one text of the numbers) nested as the board indents them, one row per ray and per
-term, each ray collapsible, a term's row with a swatch of its color; lines wrap at the panel's
+board.format_tree, the one text of the numbers) nested as the board indents them, one row per ray
+and per term, each ray collapsible, a term's row with a swatch of its color; lines wrap at the panel's
 width, so nothing needs a horizontal scroll bar. The unclamped and displayed color above; Copy as
 text copies the board."""
 import re
@@ -11,7 +11,7 @@ from PySide6.QtGui import QColor, QGuiApplication, QPixmap
 from PySide6.QtWidgets import (QHBoxLayout, QHeaderView, QLabel, QPushButton, QTreeWidget, QTreeWidgetItem,
                                QVBoxLayout, QWidget)
 
-from rayscope.core.explain.ray_tree import format_tree, vec
+from rayscope.core.explain.board import format_tree, vec
 
 # a term's line ends in "= (r, g, b)": its row gets a swatch of that color
 TERM = re.compile(r"^(?:ambient|diffuse|specular|I)\b.* = (\([^()]*\))$")
@@ -57,13 +57,13 @@ class Inspector(QWidget):
 
     def show_tree(self, tree):
         self.tree = tree
-        i, j = tree["pixel"]
-        hit = tree["ray"]["hit"]
-        what = f"sphere {hit['sphere']}" if hit else "no sphere (the background)"
+        i, j = tree.pixel
+        hit = tree.ray.hit
+        what = f"sphere {hit.sphere}" if hit else "no sphere (the background)"
         self.heading.setText(f"<b>pixel ({i}, {j})</b> sees {what}<br>"
-                             f"unclamped {vec(tree['unclamped'])} → displayed {vec(tree['clamped'])} "
-                             f"= 8-bit {tuple(tree['rgb8'])}")
-        c = QColor(*tree["rgb8"])
+                             f"unclamped {vec(tree.unclamped)} → displayed {vec(tree.clamped)} "
+                             f"= 8-bit {tuple(tree.rgb8)}")
+        c = QColor(*tree.rgb8)
         self.swatch.setStyleSheet(f"background: {c.name()}; border: 1px solid #888;")
         scroll = self.text.verticalScrollBar().value()
         collapsed = {self.text.topLevelItem(k).data(0, Qt.UserRole) for k in range(self.text.topLevelItemCount())

@@ -5,6 +5,7 @@ are the scene's vectors projected through the eye onto the canvas (app.projectio
 from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QFont, QPainterPath, QPen, QPolygonF
 
+from rayscope.core.explain.pixel_tree import LightStatus, RayKind
 from rayscope.core.explain.projection import sphere_outline, to_pixel
 
 COLORS = {"N": QColor(80, 160, 255), "V": QColor(255, 255, 255), "L": QColor(255, 220, 0),
@@ -19,11 +20,7 @@ ARROW_FRACTION = 0.18      # an arrow is this fraction of the canvas side long i
 
 def hit_rays(ray, whole):
     """The rays whose hits get vectors: the primary ray, or with `whole` every ray of the tree."""
-    out = [ray] if ray["hit"] is not None else []
-    if whole:
-        for child in ray["children"]:
-            out += hit_rays(child, True)
-    return out
+    return [r for r in (ray.walk() if whole else [ray]) if r.hit is not None]
 
 
 def arrows(scene, tree, whole=False):
@@ -32,26 +29,26 @@ def arrows(scene, tree, whole=False):
     cam = scene.camera
     length = ARROW_FRACTION * cam.screen_size
     out = []
-    for ray in hit_rays(tree["ray"], whole):
-        hit = ray["hit"]
-        Q = hit["Q"]
+    for ray in hit_rays(tree.ray, whole):
+        hit = ray.hit
+        Q = hit.Q
         start = to_pixel(cam, Q)
         if start is None:
             continue
-        depth = f"·{ray['depth']}" if whole else ""
+        depth = f"·{ray.depth}" if whole else ""
 
         def add(name, v):
             end = to_pixel(cam, [Q[k] + length * v[k] for k in range(3)])
             if end is not None:
                 out.append((name + depth, start, end))
-        add("N", hit["N"])
-        add("V", hit["V"])
-        for light in ray["lights"]:
-            if light["L"] is None or light["status"].startswith("not needed"):
+        add("N", hit.N)
+        add("V", hit.V)
+        for light in ray.lights:
+            if light.status in (LightStatus.LIGHT_AT_Q, LightStatus.NOT_NEEDED):     # no L, or no shadow ray
                 continue
-            add(f"L{light['light']}", light["L"])
-            if light["NdotL"] > 0:
-                add(f"R{light['light']}", light["R"])
+            add(f"L{light.light}", light.L)
+            if light.NdotL > 0:
+                add(f"R{light.light}", light.R)
     return out
 
 
@@ -83,18 +80,18 @@ class Overlay:
         self.scene, self.tree, self.whole = scene, tree, whole
 
     def paint(self, p, view):
-        ray = self.tree["ray"]
+        ray = self.tree.ray
         font = QFont(p.font())
         points = view.window().font().pointSize()     # the window's: presentation mode is larger
         font.setPointSize(max(12, points))
         font.setBold(True)
         p.setFont(font)
         self.pen = 3 * max(1.0, points / 12)
-        i, j = self.tree["pixel"]
+        i, j = self.tree.pixel
         p.setPen(QPen(QColor(255, 255, 255), 1))
         p.setBrush(Qt.NoBrush)
         p.drawRect(QRectF(view.to_widget(i, j), view.to_widget(i + 1, j + 1)))
-        if ray["hit"] is None:
+        if ray.hit is None:
             at = view.to_widget(i + 1, j + 1) + QPointF(6, 18)
             if at.x() > view.image_rect().center().x():      # keep the label inside the image
                 at -= QPointF(p.fontMetrics().horizontalAdvance("miss: the background") + 18, 0)
@@ -104,9 +101,9 @@ class Overlay:
             self._legend(p, view)
             return
         self._secondary(p, view, ray)
-        Q = ray["hit"]["Q"]
-        for light in ray["lights"]:
-            if light["reaches"]:
+        Q = ray.hit.Q
+        for light in ray.lights:
+            if light.reaches:
                 self._shadow(p, view, Q, light)
         for name, a, b in arrows(self.scene, self.tree, self.whole):
             color = COLORS[name[0]]
@@ -118,8 +115,8 @@ class Overlay:
                 self._label(p, c + QPointF(9, -9), name, color, view)
                 continue
             self._arrow(p, view.to_widget(*a), view.to_widget(*b), color, name, view)
-        for light in ray["lights"]:              # over the L arrow it shares a direction with
-            if not light["reaches"]:
+        for light in ray.lights:              # over the L arrow it shares a direction with
+            if not light.reaches:
                 self._shadow(p, view, Q, light)
         self._legend(p, view)
 
@@ -128,11 +125,11 @@ class Overlay:
         the light is behind the eye). A blocked one in its own style: red, dashed, from Q to the
         point where it meets the blocker, marked with a cross, the blocker outlined."""
         cam = self.scene.camera
-        if light["status"] not in ("reaches", "blocked"):
+        if light.status not in (LightStatus.REACHES, LightStatus.BLOCKED):
             return
         a = to_pixel(cam, Q)
-        blocked = not light["reaches"] and light["blocked_at"] is not None
-        end = light["blocked_at"] if blocked else light["P"]
+        blocked = not light.reaches and light.blocked_at is not None
+        end = light.blocked_at if blocked else light.P
         b = _toward(cam, Q, end)
         if a is None or b is None:
             return
@@ -146,25 +143,25 @@ class Overlay:
         p.setPen(QPen(COLORS["blocked"], 3))
         for dx, dy in ((7, 7), (7, -7)):
             p.drawLine(b + QPointF(-dx, -dy), b + QPointF(dx, dy))
-        outline = sphere_outline(cam, self.scene.spheres[light["blocked_by"]])
+        outline = sphere_outline(cam, self.scene.spheres[light.blocked_by])
         if outline:
             path = QPainterPath(view.to_widget(*outline[0]))
             for x, y in outline[1:]:
                 path.lineTo(view.to_widget(x, y))
             p.setPen(QPen(COLORS["blocked"], 2, Qt.DotLine))
             p.drawPath(path)
-        self._label(p, b + QPointF(10, -10), f"shadow ray to light {light['light']} blocked by sphere {light['blocked_by']}",
+        self._label(p, b + QPointF(10, -10), f"shadow ray to light {light.light} blocked by sphere {light.blocked_by}",
                     COLORS["blocked"], view)
 
     def _secondary(self, p, view, ray):
         cam = self.scene.camera
-        for child in ray["children"]:
-            color = COLORS["mirror" if child["kind"] == "mirror" else "refracted"]
-            O, d = child["origin"], child["direction"]
-            end = child["hit"]["Q"] if child["hit"] else [O[k] + cam.screen_size * d[k] for k in range(3)]
+        for child in ray.children:
+            color = COLORS["mirror" if child.kind is RayKind.MIRROR else "refracted"]
+            O, d = child.origin, child.direction
+            end = child.hit.Q if child.hit else [O[k] + cam.screen_size * d[k] for k in range(3)]
             a, b = to_pixel(cam, O), to_pixel(cam, end)
             if a is not None and b is not None:
-                p.setPen(QPen(color, 2, Qt.SolidLine if child["hit"] else Qt.DashDotLine))
+                p.setPen(QPen(color, 2, Qt.SolidLine if child.hit else Qt.DashDotLine))
                 p.drawLine(view.to_widget(*a), view.to_widget(*b))
                 p.setBrush(color)
                 p.drawEllipse(view.to_widget(*b), 3, 3)
@@ -203,17 +200,12 @@ class Overlay:
 
     def _drawn(self):
         """The legend's keys of what this overlay draws."""
-        ray = self.tree["ray"]
-        if ray["hit"] is None:
+        ray = self.tree.ray
+        if ray.hit is None:
             return []
         keys = {"N", "V"} | {name[0] for name, _, _ in arrows(self.scene, self.tree)}
-        keys |= {"blocked" for light in ray["lights"] if not light["reaches"] and light["blocked_at"] is not None}
-
-        def walk(r):
-            for child in r["children"]:
-                keys.add("mirror" if child["kind"] == "mirror" else "refracted")
-                walk(child)
-        walk(ray)
+        keys |= {"blocked" for light in ray.lights if not light.reaches and light.blocked_at is not None}
+        keys |= {"mirror" if r.kind is RayKind.MIRROR else "refracted" for r in ray.walk() if r is not ray}
         return [key for key, _ in LEGEND if key in keys]
 
     def _legend(self, p, view):

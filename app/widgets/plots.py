@@ -77,13 +77,13 @@ class Lobe(_Plot):
         self.marks = None
 
     def show_tree(self, tree):
-        hit = tree["ray"]["hit"]
+        hit = tree.ray.hit
         if hit is None:
             return
-        n = hit["finish"]["n"]
+        n = hit.finish.n
         size = self.scale()
-        self.marks = [(light["light"], math.degrees(math.acos(max(-1.0, min(1.0, light["RdotV"])))))
-                      for light in tree["ray"]["lights"] if light["RdotV"] is not None]
+        self.marks = [(light.light, math.degrees(math.acos(max(-1.0, min(1.0, light.RdotV)))))
+                      for light in tree.ray.lights if light.RdotV is not None]
         self.figure.clear()
         ax = self.figure.subplots()
         alphas = np.linspace(0, 90, 361)
@@ -103,5 +103,5 @@ class Lobe(_Plot):
         ax.set_ylabel("max(cos α, 0)^n", fontsize=8 * size)
         ax.tick_params(labelsize=7 * size)
         ax.legend(fontsize=7 * size)
-        self.note.setText(f"The Phong lobe of sphere {hit['sphere']} (n = {n:g}); the clicked pixel's α per light")
+        self.note.setText(f"The Phong lobe of sphere {hit.sphere} (n = {n:g}); the clicked pixel's α per light")
         self.canvas.draw_idle()

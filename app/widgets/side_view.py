@@ -13,6 +13,7 @@ from PySide6.QtGui import QColor, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import QWidget
 
 from rayscope.app.widgets.overlay import COLORS
+from rayscope.core.explain.pixel_tree import LightStatus, RayKind
 
 FAR_LIGHT = 0.3          # a light more than this many frame spans outside is drawn as an arrow
 VECTOR_FRACTION = 0.12   # N, L, R are this fraction of the view's smaller side long
@@ -33,7 +34,7 @@ def plane_axes(d):
 def side_geometry(scene, tree):
     """Everything to draw, in plane coordinates (a, b), the eye at (0, 0)."""
     E, s = scene.camera.location, scene.camera.screen_size
-    u, w = plane_axes(tree["ray"]["direction"])
+    u, w = plane_axes(tree.ray.direction)
     n = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
 
     def rel(X):
@@ -52,43 +53,40 @@ def side_geometry(scene, tree):
     canvas = _canvas(E, s, w)
     segments = []
 
-    def walk(ray):
-        O = ray["origin"]
-        end = ray["hit"]["Q"] if ray["hit"] else [O[k] + 0.6 * s * ray["direction"][k] for k in range(3)]
-        segments.append((ray["kind"], to2(O), to2(end), ray["hit"] is not None))
-        for child in ray["children"]:
-            walk(child)
-    walk(tree["ray"])
+    for ray in tree.ray.walk():
+        O = ray.origin
+        end = ray.hit.Q if ray.hit else [O[k] + 0.6 * s * ray.direction[k] for k in range(3)]
+        segments.append((ray.kind, to2(O), to2(end), ray.hit is not None))
     vectors, shadows = [], []
-    hit = tree["ray"]["hit"]
+    hit = tree.ray.hit
     if hit:
-        Q = hit["Q"]
-        vectors.append(("N", to2(Q), (_dot(hit["N"], u), _dot(hit["N"], w))))
-        for light in tree["ray"]["lights"]:
-            i = light["light"]
-            if light["status"] in ("reaches", "blocked", "faces away"):
-                vectors.append((f"L{i}", to2(Q), (_dot(light["L"], u), _dot(light["L"], w))))
-            if light["reaches"]:
-                vectors.append((f"R{i}", to2(Q), (_dot(light["R"], u), _dot(light["R"], w))))
-                shadows.append((i, to2(Q), to2(light["P"]), False))
-            elif light["blocked_at"] is not None:
-                shadows.append((i, to2(Q), to2(light["blocked_at"]), True))
+        Q = hit.Q
+        vectors.append(("N", to2(Q), (_dot(hit.N, u), _dot(hit.N, w))))
+        for light in tree.ray.lights:
+            i = light.light
+            if light.status in (LightStatus.REACHES, LightStatus.BLOCKED, LightStatus.FACES_AWAY):
+                vectors.append((f"L{i}", to2(Q), (_dot(light.L, u), _dot(light.L, w))))
+            if light.reaches:
+                vectors.append((f"R{i}", to2(Q), (_dot(light.R, u), _dot(light.R, w))))
+                shadows.append((i, to2(Q), to2(light.P), False))
+            elif light.blocked_at is not None:
+                shadows.append((i, to2(Q), to2(light.blocked_at), True))
     return {"eye": (0.0, 0.0), "circles": circles, "lights": lights, "canvas": canvas,
             "segments": segments, "vectors": vectors, "shadows": shadows,
-            "quadratic": _quadratic(scene, tree["ray"], to2)}
+            "quadratic": _quadratic(scene, tree.ray, to2)}
 
 
 def _quadratic(scene, ray, to2):
     """Slide 22 on the primary ray: its two roots as points with their t, the discriminant and
     the root taken; for a miss, the sphere it passes nearest and how far from its centre."""
-    O, d = ray["origin"], ray["direction"]
+    O, d = ray.origin, ray.direction
     at = lambda t: to2([O[k] + t * d[k] for k in range(3)])
-    hit = ray["hit"]
+    hit = ray.hit
     if hit is not None:
-        t0, t1 = hit["roots"]
-        why = "the nearer root, in front" if hit["root_taken"] == "t0" else "t0 <= 0: the ray starts inside"
+        t0, t1 = hit.roots
+        why = "the nearer root, in front" if hit.root_taken == "t0" else "t0 <= 0: the ray starts inside"
         return {"roots": [("t0", at(t0), t0), ("t1", at(t1), t1)],
-                "text": f"discriminant {hit['discriminant']:.4g}: takes {hit['root_taken']}, {why}"}
+                "text": f"discriminant {hit.discriminant:.4g}: takes {hit.root_taken}, {why}"}
     best = None
     for k, sp in enumerate(scene.spheres):                 # where the ray passes each centre nearest
         f = [O[i] - sp.center[i] for i in range(3)]
@@ -188,7 +186,7 @@ class SideView(QWidget):
             else:
                 self._toward(p, QPointF(self.width() / 2, self.height() / 2), P(a, b), box, label)
         p.setBrush(Qt.NoBrush)
-        kinds = {"primary": QColor(0, 0, 0), "mirror": COLORS["mirror"]}
+        kinds = {RayKind.PRIMARY: QColor(0, 0, 0), RayKind.MIRROR: COLORS["mirror"]}
         for kind, a, b, hit in g["segments"]:
             p.setPen(QPen(kinds.get(kind, COLORS["refracted"]), 2, Qt.SolidLine if hit else Qt.DashLine))
             p.drawLine(P(*a), P(*b))
