@@ -3,6 +3,7 @@ import csv
 import os
 
 import numpy as np
+import pytest
 
 from rayscope.core.lab import bench
 from rayscope.core.scene import povray
@@ -33,8 +34,12 @@ def test_methods_cover_every_setting():
 
 
 def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
-    monkeypatch.setattr(povray, "povray_path", lambda: None)
+    def no_povray(*args):
+        raise AssertionError("--quick ran POV-Ray")
+    monkeypatch.setattr(povray, "povray_path", lambda: "/usr/bin/povray")    # as if installed
+    monkeypatch.setattr(povray, "run_povray", no_povray)
     bench.run(str(tmp_path), quick=True)
+    assert not (tmp_path / "povray").exists()
     with open(tmp_path / "bench.csv") as f:
         rows = list(csv.DictReader(f))
     assert len(rows) == len(bench.QUICK["sweep"]) * len(bench.methods())
@@ -51,6 +56,57 @@ def test_run_writes_table_csv_and_chart(tmp_path, monkeypatch):
     machine_line = text.splitlines()[0]       # the figures name the machine and its load
     assert machine_line.startswith("Machine: ") and f"{os.cpu_count()} CPUs" in machine_line
     assert "load average" in machine_line and "load average when done" in text
+    assert "--quick: tiny images" in text
+
+
+def test_quick_is_tiny_and_the_full_run_is_not():
+    sizes = [d for _, _, d in bench.QUICK["sweep"]] + [d for _, _, d, _ in bench.QUICK["targets"]]
+    assert max(sizes) <= 32 and bench.QUICK["crossover"]["density"] <= 32 and bench.QUICK["repeats"] == 1
+    assert not bench.QUICK["povray"] and bench.FULL["povray"]
+    assert min(d for _, _, d, _ in bench.FULL["targets"]) >= 300
+
+
+@pytest.mark.parametrize("out, reason", [
+    ("afile", "a file has that name, not a folder"),
+    ("afile/bench", "afile is a file, not a folder"),
+    ("/proc/nope", "a folder cannot be made there"),
+])
+def test_an_output_that_cannot_be_made_is_one_line_before_any_work(tmp_path, monkeypatch, out, reason):
+    from rayscope.core.errors import RayscopeError
+    from rayscope.core.lab import accuracy_charts
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("a file")
+    monkeypatch.setattr(bench, "warm_up", lambda *a: pytest.fail("work began before the folder was checked"))
+    monkeypatch.setattr(accuracy_charts, "CHARTS", ())
+    for run, what in ((bench.run, "the benchmark"), (accuracy_charts.run, "the accuracy charts")):
+        with pytest.raises(RayscopeError) as info:
+            run(out, quick=True)
+        message = str(info.value)
+        assert message.startswith(f"{out}: cannot write {what}: ") and message.endswith(reason)
+        assert "\n" not in message
+    assert (tmp_path / "afile").read_text() == "a file"
+
+
+def test_the_cli_prints_one_line_and_exits_2_for_an_output_it_cannot_make(tmp_path):
+    import subprocess
+    import sys
+    (tmp_path / "afile").write_text("")
+    for args in (["accuracy", "afile/acc", "--quick"], ["bench", "--out", "afile", "--quick"],
+                 ["bench", "--out", "/proc/nope", "--quick"]):
+        done = subprocess.run([sys.executable, "-m", "rayscope.core.cli", *args], cwd=tmp_path,
+                              capture_output=True, text=True, timeout=120)
+        assert done.returncode == 2, (args, done.stderr)
+        assert done.stderr.startswith("rayscope: ") and done.stderr.count("\n") == 1, done.stderr
+
+
+def test_the_lab_has_no_import_circle():
+    import grimp
+    graph = grimp.build_graph("rayscope")
+    lab = sorted(m for m in graph.modules if m.startswith("rayscope.core.lab."))
+    for a in lab:
+        for b in lab:
+            if a < b and graph.find_shortest_chain(a, b) and graph.find_shortest_chain(b, a):
+                pytest.fail(f"{a} and {b} import each other")
 
 
 def test_numpy_reference_renders_our_image():
@@ -69,3 +125,12 @@ def test_ray_kinds_give_no_time_to_secondary_rays_where_none_is_cast():
     kinds = bench.ray_kinds(scene, repeats=2)
     assert kinds["secondary_rays"] == 0 and kinds["secondary_ms"] == 0.0
     assert kinds["primary_ms"] > 0 and kinds["primary_rays"] == 24 * 24 and kinds["shadow_rays"] > 0
+
+
+def test_bench_inspect_times_a_grid_of_pixels_of_each_scene(capsys):
+    from rayscope.core.lab import bench_inspect
+    median, slowest, pixels, rays = bench_inspect.measure("refraction", density=20)
+    assert pixels == 25 and 0 < median <= slowest and rays >= 2          # a refracting sphere: more than one ray
+    bench_inspect.main(["lecture"])
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith("machine: ") and lines[1].startswith("lecture ") and "rays per tree" in lines[1]

@@ -7,7 +7,8 @@ pixels with a channel off by more than one level (1/255). At one sample a pixel 
 error hides the smaller ones, so each method's error against the default render (float64,
 robust, 1 sample, the scene's depth and bailout) is given too: the error of the method alone. Writes bench.txt, bench.csv,
 targets.csv, crossover.csv and bench.png into the output folder, and POV-Ray's scenes and
-images, where it is installed, into its povray/ folder.
+images, where it is installed, into its povray/ folder. `--quick` runs every step once on tiny
+images of the lecture scene, without POV-Ray: it checks that the bench runs, in seconds.
 """
 import csv
 import os
@@ -18,11 +19,13 @@ from dataclasses import replace
 import numpy as np
 
 from rayscope.core.lab import machine
+from rayscope.core.lab.bench_report import chart, table
+from rayscope.core.lab.output import output_folder
 from rayscope.core.render.pack import pack
-from rayscope.core.scene.reader import read_file
 from rayscope.core.render.renderer import options, render, render_part, warm_up
-
 from rayscope.core.scene.examples import SCENES as SCENES_DIR
+from rayscope.core.scene.reader import read_file
+
 # (name, file, density of the method sweep): small, so that the default run takes minutes
 SWEEP = [("lecture", "lecture.pov", 200), ("bench_20", "bench_20.pov", 200), ("cover_500", "cover_500.pov", 160)]
 # (name, file, density, target ms): the issues' numbers, 1 sample per pixel
@@ -32,10 +35,11 @@ TARGETS = [("lecture", "lecture.pov", 300, 10), ("lecture", "lecture.pov", 1000,
 POVRAY_GOAL = 0.20       # at most this share of POV-Ray's trace time, on every target scene
 POVRAY_RUNS = 3          # POV-Ray's time is the median of this many runs, as Rayscope's is a median
 REPEATS = 5
-# --quick: the same steps on tiny images, one run each (the test that every command runs)
-QUICK = dict(sweep=[(n, f, 24) for n, f, _ in SWEEP], targets=[(n, f, 32, g) for n, f, _, g in TARGETS],
-             repeats=1, crossover=dict(density=32, counts=(1, 24)))
-FULL = dict(sweep=SWEEP, targets=TARGETS, repeats=REPEATS, crossover={})
+# --quick: every step once, on tiny images of one scene, without POV-Ray (the test that every
+# command runs): its figures say only that the bench works, nothing of the targets
+QUICK = dict(sweep=[("lecture", "lecture.pov", 16)], targets=[("lecture", "lecture.pov", 24, "")],
+             repeats=1, crossover=dict(density=24, counts=(1, 24)), povray=False)
+FULL = dict(sweep=SWEEP, targets=TARGETS, repeats=REPEATS, crossover={}, povray=True)
 NUMPY_DENSITY = 150      # the plain numpy renderer is slow: its ratio is taken at this size
 REFERENCE = dict(precision="float64", method="robust", aa=8, step=1, max_level=8, bailout=0.0)
 
@@ -157,10 +161,13 @@ def sweep(log, scenes=SWEEP, repeats=REPEATS):
     return rows
 
 
-def targets(out_dir, log, goals=TARGETS, repeats=REPEATS):
+def targets(out_dir, log, goals=TARGETS, repeats=REPEATS, povray=True):
+    """One row per goal: float64 and float32 kernel times, the ray kinds, numpy's and (where
+    `povray` and the povray command is installed) POV-Ray's time."""
     from rayscope.core.render.numpy_renderer import render_numpy
     from rayscope.core.scene.povray import export, povray_path, run_povray
     rows, numpy_s = [], {}
+    povray = povray and povray_path() is not None
     for name, file, density, goal in goals:
         scene = load(file, density)
         t64, img64, best64 = timed(scene, dict(REFERENCE, aa=1, max_level=None, bailout=None), repeats)
@@ -171,7 +178,7 @@ def targets(out_dir, log, goals=TARGETS, repeats=REPEATS):
                    float64_min_ms=best64 * 1e3, float32_min_ms=best32 * 1e3,
                    float32_rmse=rmse32, float32_share_off=off32, povray_s="", povray_ratio="",
                    numpy_s="", numpy_ratio="")
-        if povray_path():
+        if povray:
             os.makedirs(os.path.join(out_dir, "povray"), exist_ok=True)
             pov = os.path.join(out_dir, "povray", f"{name}_{density}.pov")
             export(scene, pov)
@@ -191,7 +198,7 @@ def targets(out_dir, log, goals=TARGETS, repeats=REPEATS):
         pov = f"POV-Ray {row['povray_s']:.3f} s, ratio {row['povray_ratio']:.3f} (goal {POVRAY_GOAL})" \
             if row["povray_s"] else "no POV-Ray"
         npy = f"numpy ratio {row['numpy_ratio']:.4f}"
-        log(f"  {name:10s} {density:5d}  float64 {t64 * 1e3:8.1f} ms (min {best64 * 1e3:.1f}; target {goal} ms)  float32 {t32 * 1e3:8.1f} ms"
+        log(f"  {name:10s} {density:5d}  float64 {t64 * 1e3:8.1f} ms (min {best64 * 1e3:.1f}{f'; target {goal} ms' if goal != '' else ''})  float32 {t32 * 1e3:8.1f} ms"
             f"  (rmse {rmse32:.1e})  {pov}  {npy}")
         log(f"  {'':10s} {'':5s}  primary {row['primary_ms']:.1f} ms ({row['primary_rays'] / 1e6:.2f} M rays), "
             f"secondary {row['secondary_ms']:.1f} ms ({row['secondary_rays'] / 1e6:.2f} M), "
@@ -234,38 +241,38 @@ def write_csv(path, rows):
 
 
 def run(out_dir, quick=False):
-    from rayscope.core.lab.bench_report import chart, table
     from rayscope.core.scene.povray import povray_path
     size = QUICK if quick else FULL
-    os.makedirs(out_dir, exist_ok=True)
-    lines = []
+    output_folder(out_dir, "the benchmark")
 
     def log(text):
         print(text, flush=True)
-        lines.append(text)
 
     for m in ("robust", "naive"):
         for p in ("float64", "float32"):
             options(m, p)
             warm_up(m, p)
-    if not povray_path():
+    if size["povray"] and not povray_path():
         print("rayscope: POV-Ray (the povray command) is not installed: the POV-Ray column is left out "
               "(apt-get install povray adds it)", flush=True)
     before = machine.describe()
     log(f"machine: {before}")
+    note = "--quick: tiny images, one run each, no POV-Ray: these figures show that the bench runs, not its speed\n"
+    if quick:
+        log(note.rstrip())
     log(f"kernel time: median of {size['repeats']} runs after compilation")
     log("reference: float64, robust, 8x8 antialiasing, max_trace_level 8, adc_bailout 0")
     log("method sweep:")
     rows = sweep(log, size["sweep"], size["repeats"])
     log("targets (1 sample per pixel):")
-    goals = targets(out_dir, log, size["targets"], size["repeats"])
+    goals = targets(out_dir, log, size["targets"], size["repeats"], size["povray"])
     log("BVH crossover:")
     cross = crossover(log, repeats=size["repeats"], **size["crossover"])
     write_csv(os.path.join(out_dir, "bench.csv"), rows)
     write_csv(os.path.join(out_dir, "targets.csv"), goals)
     write_csv(os.path.join(out_dir, "crossover.csv"), cross)
     with open(os.path.join(out_dir, "bench.txt"), "w") as f:
-        f.write(f"Machine: {before}\n  load average when done: {machine.load()}\n\n")
-        f.write(table(rows, goals, cross))
+        f.write(f"Machine: {before}\n  load average when done: {machine.load()}\n\n" + (note + "\n" if quick else ""))
+        f.write(table(rows, goals, cross, POVRAY_RUNS))
     chart(rows, os.path.join(out_dir, "bench.png"))
     print(f"wrote {out_dir}/bench.txt, bench.csv, targets.csv, crossover.csv, bench.png")

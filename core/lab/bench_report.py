@@ -1,5 +1,5 @@
-"""The benchmark's table (text) and chart (PNG: log time against log error, the Pareto front)."""
-from rayscope.core.lab.bench import POVRAY_RUNS
+"""The benchmark's table (text) and chart (PNG: log time against log error, the Pareto front).
+core/lab/bench.py measures and imports this module; this one imports no other part of the lab."""
 
 ERROR_FLOOR = 1e-5       # an error of 0 (the point equals the reference) is drawn here
 
@@ -28,7 +28,9 @@ def label_groups(points, key, near=1.5):
     return [(xy, sorted(names, key=rank.get)) for xy, names in groups]
 
 
-def table(rows, goals, cross):
+def table(rows, goals, cross, povray_runs):
+    """The text of bench.txt: the method sweep, the targets, the ray kinds and the BVH crossover
+    (`povray_runs`: how many POV-Ray runs each POV-Ray time is the median of)."""
     out = ["Method sweep (time: median kernel ms; error against the float64 robust 8x8 reference at depth 8,",
            "bailout 0; off: share of pixels with a channel more than 1/255 off; * on the Pareto front)", ""]
     for scene in dict.fromkeys(r["scene"] for r in rows):
@@ -47,11 +49,12 @@ def table(rows, goals, cross):
     for g in goals:
         pov = f"{g['povray_s']:9.3f} {g['povray_ratio']:6.3f}" if g["povray_s"] != "" else f"{'-':>9s} {'-':>6s}"
         npx = f"{1 / g['numpy_ratio']:8.0f}"
-        out.append(f"  {g['scene']:10s} {g['density']:7d} {g['target_ms']:7d} {g['float64_ms']:9.1f} "
+        target = f"{g['target_ms']:7d}" if g["target_ms"] != "" else f"{'-':>7s}"
+        out.append(f"  {g['scene']:10s} {g['density']:7d} {target} {g['float64_ms']:9.1f} "
                    f"{g['float64_min_ms']:7.1f} "
                    f"{g['float32_ms']:9.1f} {g['float32_rmse']:9.2e} {g['float32_share_off']:8.3%} {pov} {npx}")
     out.append("  (ms: median, min: fastest run; ratio: Rayscope's median kernel time over the median of POV-Ray's")
-    out.append(f"   printed trace time in {POVRAY_RUNS} runs; numpy x: how many times faster than")
+    out.append(f"   printed trace time in {povray_runs} runs; numpy x: how many times faster than")
     out.append("   core/render/numpy_renderer.py, whose time is measured at a small density and scaled by the pixel count)")
     out.append("")
     out.append("Where the float64 time goes, by ray kind (ms, and millions of rays cast):")
