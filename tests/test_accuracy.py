@@ -1,11 +1,11 @@
 """Accuracy where methods fail (SPEC section 5, ../shared/ACCURACY-NOTES.md, issue 6).
 
-The kernels against the mpmath oracle (core/oracle.py), fed with the same rounded inputs:
+The kernels against the mpmath oracle (core/lab/oracle.py), fed with the same rounded inputs:
 hypothesis sweeps of radius 1e-4..1e6, distance 1e-2..1e9 and incidence up to grazing for
 the robust intersection in both precisions; the textbook float32 quadratic failing where
 the notes say; pbrt's re-intersection test; and the other failure points one by one
 (refraction, Phong, normalization, the reader). Images: tests/test_accuracy_render.py.
-The exhaustive sweeps are in `rayscope accuracy OUTDIR` (core/accuracy_charts.py).
+The exhaustive sweeps are in `rayscope accuracy OUTDIR` (core/lab/accuracy_charts.py).
 """
 import math
 
@@ -354,6 +354,10 @@ def test_accuracy_command_draws_every_chart(tmp_path):
     figures = run(str(tmp_path), quick=True)
     for name in ("t_error", "misclassified", "huge_sphere", "self_hits", "offset_size", "refraction", "phong"):
         assert (tmp_path / f"{name}.png").stat().st_size > 5000, name
+    for name in ("ground_acne", "ground_fixed"):
+        assert (tmp_path / f"{name}.png").stat().st_size > 2000, name
+    acne = figures["acne"]["acne"]           # the ground's acne without an offset, none with the error bound
+    assert acne["none, float64"] > 0.1 and acne["none, float32"] > 0.1 and acne["error bound (ours), float32"] == 0
     assert (tmp_path / "measurements.json").exists()
     wrong = figures["t_error"]["wrong"][str((NAIVE, FLOAT32))]
     assert max(wrong) > 0.01                  # the chart shows a real failure, not a flat line

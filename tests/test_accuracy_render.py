@@ -2,7 +2,7 @@
 kernels against an independent slow float64 ray tracer written here from SPEC section 3
 (plain Python, recursive, calling no kernel), no NaN reaching any image in any method and
 precision, the textbook float32 quadratic breaking up the far sphere, and the failure
-points of the shading one by one against the mpmath oracle (core/oracle.py).
+points of the shading one by one against the mpmath oracle (core/lab/oracle.py).
 """
 import glob
 import math

@@ -1,4 +1,4 @@
-"""core.edit: one value changes in the text, everything else stays as written."""
+"""core.scene.edit: one value changes in the text, everything else stays as written."""
 import pytest
 
 from rayscope.core.scene.edit import set_value

@@ -1,7 +1,7 @@
 """`rayscope accuracy OUTDIR`: the exhaustive accuracy sweeps, drawn as PNG charts.
 
-The kernels are measured as they are (core/kernels/intersect.py, hit.py, trace.py) against
-the mpmath oracle (core/oracle.py) fed with the same rounded inputs. The batch helpers here
+The kernels are measured as they are (core/render/kernels/intersect.py, hit.py, trace.py) against
+the mpmath oracle (core/lab/oracle.py) fed with the same rounded inputs. The batch helpers here
 (numba, over arrays of rays) are shared with tests/test_accuracy*.py, which run small
 samples of the same sweeps in CI.
 
@@ -12,6 +12,7 @@ Charts (see docs/accuracy.md):
     self_hits.png          spawned rays re-hitting their sphere against |centre|, per offset strategy
     refraction.png         relative error of the refracted cosine against the distance k to the critical angle
     phong.png              highlight overshoot of unclamped (R·V)^n, and the levels a highlight can take, against n
+    ground_acne.png, ground_fixed.png   stress_ground.pov with shadow rays spawned by each offset strategy
 """
 import math
 import os
@@ -19,6 +20,7 @@ import os
 import numpy as np
 from numba import njit
 
+from rayscope.core.lab.output import output_folder
 from rayscope.core.render.kernels.hit import U32, U64, interaction, offset_origin
 from rayscope.core.render.kernels.intersect import sphere_roots
 from rayscope.core.render.kernels.layout import (CX, CY, CZ, FLOAT32, FLOAT64, IR, KA, KD, NAIVE, OR, PX, PY, PZ,
@@ -612,18 +614,34 @@ def chart_phong(outdir, quick=False):
     return {"n": ns.tolist(), "overshoot32": over32, "overshoot64": over64, "levels32": lev32, "levels64": lev64}
 
 
-def acne_renders(scene_path, density=200):
-    """The acne figure's panels: shadow rays spawned with each offset strategy, in each
-    precision (demo_render: ambient + diffuse + shadows, the kernels' own intersection)."""
+def chart_acne(outdir, quick=False):
+    """ground_acne.png and ground_fixed.png: scenes/stress_ground.pov by the renderer beside
+    demo_render's images, whose shadow rays start with each offset strategy (docs/accuracy.md,
+    section 5). Returns each strategy's acne: the share of pixels darker by more than 1/255 than
+    with the error bound in float64."""
     from rayscope.core.render.pack import pack
+    from rayscope.core.render.renderer import render
+    from rayscope.core.scene.examples import SCENES
     from rayscope.core.scene.reader import read_file
-    pk = pack(read_file(scene_path).scene.with_density(density))
-    panels = {}
-    for sname, st in STRATEGIES:
-        for pname, p in PRECISIONS:
-            im = demo_render(pk.spheres, pk.lights, pk.E, pk.s, pk.density, pk.Ia, pk.bg, ROBUST, p, st)
-            panels[(sname, pname)] = np.floor(255.0 * np.clip(im, 0.0, 1.0) + 0.5).astype(np.uint8)
-    return panels
+    scene = read_file(SCENES / "stress_ground.pov").scene.with_density(40 if quick else 200)
+    pk = pack(scene)
+
+    def demo(strategy, precision):
+        im = demo_render(pk.spheres, pk.lights, pk.E, pk.s, pk.density, pk.Ia, pk.bg, ROBUST, precision, strategy)
+        return np.floor(255.0 * np.clip(im, 0.0, 1.0) + 0.5).astype(np.uint8)
+
+    panels = {"ground_acne.png": [(render(scene).image, "robust float64 (renderer)"),
+                                  (demo(NONE, FLOAT64), "no offset, float64"), (demo(NONE, FLOAT32), "no offset, float32"),
+                                  (demo(FIXED, FLOAT32), "fixed 1e-4, float32")],
+              "ground_fixed.png": [(render(scene, method="naive", precision="float32").image, "textbook float32 (renderer)"),
+                                   (demo(INT_ULP, FLOAT32), "integer ulp, float32"),
+                                   (demo(ERROR_BOUND, FLOAT32), "error bound, float32")]}
+    for name, images in panels.items():
+        side_by_side([im for im, _ in images], [label for _, label in images], os.path.join(outdir, name))
+    clean = demo(ERROR_BOUND, FLOAT64).astype(int)
+    acne = {f"{sname}, {pname}": float(np.mean((demo(st, p).astype(int) < clean - 1).any(axis=2)))
+            for sname, st in STRATEGIES for pname, p in PRECISIONS}
+    return {"density": scene.camera.density, "acne": acne}
 
 
 def side_by_side(images, labels, path):
@@ -645,7 +663,7 @@ def side_by_side(images, labels, path):
     pil.save(path)
 
 
-CHARTS = (chart_t_error, chart_huge_sphere, chart_self_hits, chart_refraction, chart_phong)
+CHARTS = (chart_t_error, chart_huge_sphere, chart_self_hits, chart_refraction, chart_phong, chart_acne)
 
 
 def run(outdir, quick=False):
@@ -653,7 +671,7 @@ def run(outdir, quick=False):
     as measurements.json. quick=True draws coarse sweeps (for the tests)."""
     import json
     import time
-    os.makedirs(outdir, exist_ok=True)
+    output_folder(outdir, "the accuracy charts")
     figures = {}
     for chart in CHARTS:
         start = time.perf_counter()
