@@ -10,8 +10,7 @@ from rayscope.core.render import kernel_cache
 
 if "NUMBA_CACHE_DIR" not in os.environ:
     _dir = kernel_cache.cache_dir()
-    if not _dir.is_dir():                 # new kernel sources: older caches are dead weight
-        kernel_cache.prune_stale(keep=_dir)
+    kernel_cache.prune_once()             # new kernel sources: this install's older entries are dead weight
     os.environ["NUMBA_CACHE_DIR"] = str(_dir)
     if "numba" in sys.modules:            # numba read its settings when imported, before this line: without
         # this, the kernels' cache would go to __pycache__ beside their sources, keyed by each file's own
