@@ -7,6 +7,7 @@
     rayscope bench [--out DIR]                speed against accuracy, every method
     rayscope export-pov SCENE OUT.pov         the scene in POV-Ray's language
     rayscope examples                         the bundled scenes, and what each teaches
+    rayscope prepare                          compile every kernel now (once, before a class)
 
 Every failure is one line on stderr and a non-zero exit; never a traceback.
 """
@@ -16,15 +17,24 @@ import sys
 
 from rayscope.core.errors import RayscopeError, SceneError
 
-COMMANDS = ("render", "inspect", "accuracy", "bench", "export-pov", "examples")
-# A first render of a scene this small (pixels x (spheres + 1) x (lights + 1)) comes from the
-# numpy renderer while the kernels compile in the background: about 3 s at most, against 45 s.
-NUMPY_FIRST_RUN_WORK = 4e6
+COMMANDS = ("render", "inspect", "accuracy", "bench", "export-pov", "examples", "prepare")
+# A first render whose work (samples x (spheres + 1) x (lights + 1)) is at most this comes from the
+# numpy renderer while the kernels compile in the background: about 10 s at most, against the
+# compile's minutes; a larger one waits for the render kernel.
+NUMPY_FIRST_RUN_WORK = 1.2e7
 WINDOW_USAGE = """\
 the window:
-  rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--presentation]
-      opens the app on SCENE (a file, or an example's name; default: the lecture scene);
-      --screenshot saves a picture of the window after the final pass and exits
+  rayscope [SCENE] [options]
+      opens the app on SCENE (a file, or an example's name; default: the lecture scene)
+  --screenshot OUT.png     save a picture of the window once its final pass is shown, and exit
+  --inspect I J            click pixel (I, J) first (column, row; 0, 0 at the top left)
+  --view PANEL             raise one panel: inspector, side, algorithm, derivation, profile,
+                           lobe or speed (with --inspect for the pixel's ones)
+  --step K                 with --view algorithm: show step K (from 1)
+  --show VIEW              start on one view: diffuse, specular, 'light 0', shadow, normals, ...
+  --method M               ray-sphere intersection: robust (default) or naive (the textbook one)
+  --precision P            geometry precision: float64 (default) or float32
+  --presentation           start in presentation mode (large, full screen)
 """
 
 
@@ -51,26 +61,47 @@ def density_override(scene, density):
     return scene.with_density(density)
 
 
-def check_writable(path):
-    folder = os.path.dirname(os.path.abspath(path))
+def check_writable(path, what="the image"):
+    """Refuse, before any rendering, an output that cannot be written: say why."""
+    full = os.path.abspath(path)
+    folder = os.path.dirname(full)
+    if os.path.isdir(full):
+        raise RayscopeError(f"{path}: cannot write {what}: it is a folder")
     if not os.path.isdir(folder):
-        raise RayscopeError(f"{path}: cannot write the image: no such folder {folder}")
-    if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
-        raise RayscopeError(f"{path}: cannot write the image: permission denied")
+        up = folder
+        while up and not os.path.exists(up):
+            up = os.path.dirname(up)
+        if up and not os.path.isdir(up):
+            raise RayscopeError(f"{path}: cannot write {what}: {up} is a file, not a folder")
+        raise RayscopeError(f"{path}: cannot write {what}: no such folder {folder}")
+    if not os.access(folder, os.W_OK) or (os.path.exists(full) and not os.access(full, os.W_OK)):
+        raise RayscopeError(f"{path}: cannot write {what}: permission denied")
 
 
-def say_if_compiling(kernel):
-    from rayscope.core.render.kernel_cache import is_cached
-    if not is_cached(kernel):
-        print("rayscope: compiling the render kernels (first run only, about 45 s)...", file=sys.stderr, flush=True)
+def wait_for_kernels(kernels):
+    """Make `kernels` ready (compiled in the background children, or loaded), saying how far the
+    compile is while it lasts."""
+    from rayscope.core.render import prepare
+    if prepare.missing(kernels):
+        prepare.wait_for(kernels)
+
+
+def say_preview(what):
+    """A first run's line: what answers instead of the compiled kernels, and the compile's state."""
+    from rayscope.core.render import prepare
+    prepare.start_missing()
+    ready = len(prepare.KERNELS) - len(prepare.missing())
+    print(f"rayscope: first run: {what}; {prepare.progress_line(ready)} (they compile in the background, "
+          f"{prepare.FIRST_COMPILE}; `rayscope prepare` waits for them)", file=sys.stderr, flush=True)
 
 
 def numpy_first_run(scene, args):
     """Whether this render is better served by the numpy renderer: the kernel is not compiled
-    yet, and the scene is small enough that numpy takes seconds where the compile takes 45."""
+    yet, the method is the reference (numpy has no other) and the scene is small enough that
+    numpy takes seconds where the compile takes minutes."""
     from rayscope.core.render.kernel_cache import is_cached
-    work = scene.camera.density ** 2 * (len(scene.spheres) + 1) * (len(scene.lights) + 1)
-    return (not is_cached("render_rows") and args.aa == 1 and (args.method, args.precision) == ("robust", "float64")
+    work = scene.camera.density ** 2 * args.aa ** 2 * (len(scene.spheres) + 1) * (len(scene.lights) + 1)
+    return (not is_cached("render_rows") and (args.method, args.precision) == ("robust", "float64")
             and work <= NUMPY_FIRST_RUN_WORK)
 
 
@@ -87,7 +118,7 @@ def cmd_render(args):
         return show_view(scene, args)
     if numpy_first_run(scene, args):
         return numpy_render(scene, args)
-    say_if_compiling("render_rows")
+    wait_for_kernels(["render_rows"])
     R.warm_up(args.method, args.precision)          # compile (or load) before the clock starts
     result = R.render(scene, args.aa, args.method, args.precision)
     save_png(result.image, args.output)
@@ -107,7 +138,7 @@ def show_view(scene, args):
     from rayscope.core.render import renderer as R
     from rayscope.core.render.png import save_png
     name = resolve_view(args.show, len(scene.lights))
-    say_if_compiling("render_rows" if name == DIFFERENCE else "render_terms")
+    wait_for_kernels(["render_rows"] if name == DIFFERENCE else ["render_terms"])
     if name != DIFFERENCE:
         save_png(view(terms_of(scene, args.method, args.precision), name, scene.max_trace_level), args.output)
         return
@@ -123,31 +154,37 @@ def show_view(scene, args):
 def numpy_render(scene, args):
     import time
 
-    from rayscope.core.render import prepare
     from rayscope.core.render.numpy_renderer import render_numpy
     from rayscope.core.render.png import save_png
-    print("rayscope: first run: the kernels compile in the background for the next run (about 45 s); "
-          "this image comes from the numpy renderer (the same model in float64, within 1/255)",
-          file=sys.stderr, flush=True)
-    prepare.start_once_in_background([prepare.RENDER])
+    say_preview("this image comes from the numpy renderer (the same model in float64, within 1/255 of the kernels)")
     start = time.perf_counter()
-    image = render_numpy(scene)
+    image = render_numpy(scene, args.aa)
     seconds = time.perf_counter() - start
     save_png(image, args.output)
     if args.stats:
         d = scene.camera.density
-        print(f"{d}x{d} pixels, 1 samples/pixel, {seconds * 1000:.1f} ms with the numpy renderer "
+        print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {seconds * 1000:.1f} ms with the numpy renderer "
               f"(the kernels were not compiled yet)")
 
 
 def cmd_examples(args):
-    from rayscope.core.scene.examples import examples
+    """Name and what it teaches on one line, wrapped to the terminal; the paths below each group:
+    they are long, and all in one folder."""
+    import shutil
+    import textwrap
+    from rayscope.core.scene.examples import SCENES, examples
+    width = max(60, min(120, shutil.get_terminal_size((100, 24)).columns))
+    print("The bundled scenes: `rayscope NAME` opens one, `rayscope render NAME -o OUT.png` renders it.\n"
+          f"Each is the file NAME.pov in\n  {SCENES}")
     group = None
     for g, name, path, what in examples():
         if g != group:
-            print(f"{g}:")
+            print(f"\n{g}:")
             group = g
-        print(f"  {name:26s} {str(path):60s} {what}")
+        lines = textwrap.wrap(what, width - 30) or [""]
+        print(f"  {name:26s}  {lines[0]}")
+        for more in lines[1:]:
+            print(f"  {'':26s}  {more}")
 
 
 def pixel_args(args):
@@ -173,7 +210,9 @@ def cmd_inspect(args):
     check_pixel(scene, args.i, args.j)
     check_aa(args.aa)
     options(args.method, args.precision)
-    say_if_compiling("inspect_sample")
+    from rayscope.core.render.inspect_now import compiled_ready
+    if not compiled_ready():
+        say_preview("this answer is the inspector kernel's own code run uncompiled (the same numbers)")
     tree = inspect_pixel(scene, args.i, args.j, aa=args.aa, sample=None,
                          method=args.method, precision=args.precision)
     print(tree_to_json(tree) if args.json else format_tree(tree))
@@ -187,6 +226,11 @@ def cmd_accuracy(args):
 def cmd_bench(args):
     from rayscope.core.lab.bench import run
     run(args.out)
+
+
+def cmd_prepare(args):
+    from rayscope.core.render import prepare
+    prepare.run()
 
 
 def cmd_export_pov(args):
@@ -212,8 +256,8 @@ class _Parser(argparse.ArgumentParser):
 def parser():
     from rayscope import __version__
     p = _Parser(prog="rayscope", description="A ray tracer for teaching photorealistic shading.",
-                usage="rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--presentation]\n"
-                      "       rayscope {render,inspect,accuracy,bench,export-pov,examples} ...",
+                usage="rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--view PANEL] [--show VIEW] ...\n"
+                      "       rayscope {render,inspect,accuracy,bench,export-pov,examples,prepare} ...",
                 epilog=WINDOW_USAGE, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"rayscope {__version__}")
     sub = p.add_subparsers(dest="command", parser_class=_Parser, title="commands")
@@ -245,6 +289,8 @@ def parser():
     e.set_defaults(run=cmd_export_pov)
     x = sub.add_parser("examples", help="list the bundled scenes: name, installed path, what it teaches")
     x.set_defaults(run=cmd_examples)
+    c = sub.add_parser("prepare", help="compile every kernel now, with a progress line (once, before a class)")
+    c.set_defaults(run=cmd_prepare)
     return p
 
 

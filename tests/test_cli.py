@@ -49,8 +49,13 @@ def test_a_bad_scene_is_one_line_with_its_place(tmp_path, capsys, content, where
 
 
 @pytest.mark.parametrize("args, message", [
-    (["render", "nothere.pov", "-o", "x.png"], "nothere.pov:1:1: no such file"),
+    (["render", "nothere.pov", "-o", "x.png"], "rayscope: nothere.pov: not a file nor an example ("),
+    (["render", "lectur", "-o", "x.png"], "rayscope: lectur: not a file nor an example (did you mean 'lecture'? "
+                                          "`rayscope examples` lists the examples)"),
+    (["inspect", "mirorr", "1", "1"], "rayscope: mirorr: not a file nor an example (did you mean 'mirror'?"),
     (["render", "--default", "-o", "/nonexistent-dir/x.png"], "rayscope: /nonexistent-dir/x.png: cannot write the image: no such folder /nonexistent-dir"),
+    (["render", "--default", "-o", "afile/x.png"], "rayscope: afile/x.png: cannot write the image: "),
+    (["render", "--default", "-o", "."], "rayscope: .: cannot write the image: it is a folder"),
     (["render", "--default", "-o", "x.png", "--density", "0"], "rayscope: --density must be an integer from 1 to 16384, found 0"),
     (["render", "--default", "-o", "x.png", "--aa", "0"], "rayscope: antialiasing must be from 1 to 16"),
     (["render", "--default", "-o", "x.png", "--method", "quick"], "rayscope: unknown method 'quick'"),
@@ -60,9 +65,47 @@ def test_a_bad_scene_is_one_line_with_its_place(tmp_path, capsys, content, where
 ])
 def test_other_errors_are_one_line_and_non_zero(tmp_path, monkeypatch, capsys, args, message):
     monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("not a folder")
     assert main(args) != 0
     err = capsys.readouterr().err
     assert err.startswith(message) and err.count("\n") == 1 and "Traceback" not in err
+    assert not list(tmp_path.glob("*.png"))
+
+
+def test_an_output_under_a_file_says_that_file_is_not_a_folder(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("")
+    assert main(["render", "--default", "-o", "afile/x.png"]) == 2
+    assert capsys.readouterr().err.rstrip().endswith(f"{tmp_path / 'afile'} is a file, not a folder")
+
+
+def test_help_lists_the_windows_options_and_prepare(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    for option in ("--show", "--view", "--step", "--method", "--precision", "--presentation", "--inspect",
+                   "--screenshot", "prepare"):
+        assert option in out, option
+
+
+def test_examples_keeps_each_line_short_and_names_the_folder_once(capsys):
+    from rayscope.core.scene.examples import SCENES, examples
+    assert main(["examples"]) == 0
+    out = capsys.readouterr().out
+    lines = out.splitlines()
+    assert max(len(line) for line in lines if str(SCENES) not in line) <= 120
+    assert out.count(str(SCENES)) == 1
+    for _, name, _, _ in examples():
+        assert any(line.split()[:1] == [name] for line in lines), name
+
+
+def test_prepare_says_where_the_kernels_are_when_they_are_compiled(capsys):
+    from rayscope.core.render import kernel_cache, prepare
+    for kernel in prepare.KERNELS:
+        prepare.compile_kernel(kernel)                    # (loads them, mostly)
+    assert main(["prepare"]) == 0
+    err = capsys.readouterr().err
+    assert "every kernel is compiled already" in err and str(kernel_cache.own_dir()) in err
 
 
 def test_a_huge_density_is_refused_with_the_figure(tmp_path, monkeypatch, capsys):

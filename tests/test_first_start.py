@@ -39,13 +39,23 @@ def test_a_numpy_mosaic_band_fills_the_blocks_the_kernel_fills(step):
     assert off_by(ours, theirs) <= 1
 
 
-def test_the_preview_plan_refines_only_while_a_pass_stays_short():
+def test_the_preview_plan_always_ends_on_the_full_image():
+    """Mosaics finer than 8 x 8 only while they stay short; the full pass always (it stops at a
+    newer edit): after a drag, whose passes were slow, the preview must still reach it."""
     schedule = Schedule(preview=True)
     assert schedule.plan(300) == [(8, 1), (4, 1), (2, 1), (1, 1)]      # no antialiasing, ever
     schedule.sample_seconds = PREVIEW_PASS_SECONDS / (300 / 4) ** 2     # the 4 x 4 mosaic just fits
-    assert schedule.plan(300) == [(8, 1), (4, 1)]
-    schedule.sample_seconds = 1.0                                       # nothing fits: the coarsest
-    assert schedule.plan(300) == [(8, 1)]
+    assert schedule.plan(300) == [(8, 1), (4, 1), (1, 1)]
+    schedule.sample_seconds = 1.0                                       # nothing fits
+    assert schedule.plan(300) == [(8, 1), (1, 1)]
+
+
+def test_after_a_slow_mosaic_the_preview_still_renders_the_full_image():
+    packed = pack(read_file(EXAMPLES[0][1]).scene.with_density(32))
+    schedule = Schedule(preview=True)
+    schedule.sample_seconds = 10.0                       # as measured during a drag on busy cores
+    shown = list(progressive(packed, schedule, numpy_renderer.render_part, 1, lambda: False))
+    assert shown[-1][1].final and shown[-1][1].step == 1
 
 
 def test_progressive_passes_end_on_the_full_image_and_stop_when_cancelled():
@@ -64,19 +74,22 @@ def cold_env(tmp_path):
     return env
 
 
-def test_a_cold_render_comes_from_numpy_and_prepares_the_kernels_in_the_background(tmp_path):
+def test_a_cold_render_comes_from_numpy_and_prepares_the_kernels_in_the_background(tmp_path, monkeypatch):
     out = tmp_path / "lecture.png"
     env = cold_env(tmp_path)
+    monkeypatch.setenv("NUMBA_CACHE_DIR", env["NUMBA_CACHE_DIR"])         # (for prepare.lock_file)
     result = subprocess.run([sys.executable, "-m", "rayscope", "render", "--default", "-o", str(out), "--stats",
                              "--density", "64"], env=env, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert "numpy renderer" in result.stderr and "with the numpy renderer" in result.stdout
-    lock = tmp_path / "numba" / "prepare-render_rows.lock"
-    pid = int(lock.read_text())
+    assert "compiling: 0 of 5 kernels ready" in result.stderr
+    pids = [int(prepare.lock_file(g).read_text()) for g in prepare.GROUPS]
     try:
-        os.kill(pid, 0)                                       # the compile is under way
+        for pid in pids:
+            os.kill(pid, 0)                                   # the compile is under way
     finally:
-        os.kill(pid, 9)
+        for pid in pids:
+            os.kill(pid, 9)
     lecture = read_file(EXAMPLES[0][1]).scene.with_density(64)
     assert off_by(np.asarray(Image.open(out)), render(lecture).image) <= 1
 
@@ -89,7 +102,15 @@ def test_a_cold_render_of_a_large_scene_compiles_instead(tmp_path, monkeypatch):
     assert not cli.numpy_first_run(scene, args)               # numpy would take minutes here
     assert cli.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)
     args = cli.parser().parse_args(["render", "x.pov", "-o", "x.png", "--aa", "2"])
-    assert not cli.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)
+    assert cli.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)      # numpy antialiases too
+    args = cli.parser().parse_args(["render", "x.pov", "-o", "x.png", "--method", "naive"])
+    assert not cli.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)  # numpy has only float64 robust
+
+
+@pytest.mark.parametrize("aa", [2, 3])
+def test_the_numpy_renderer_antialiases_as_the_kernels_do(aa):
+    scene = read_file(EXAMPLES[0][1]).scene.with_density(30)
+    assert off_by(numpy_renderer.render_numpy(scene, aa), render(scene, aa).image) <= 1
 
 
 def test_prepare_compiles_a_kernel_into_the_cache_in_a_child(tmp_path, monkeypatch):

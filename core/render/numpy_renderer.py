@@ -119,22 +119,44 @@ def shade(P, o, d, w, depth):
     return color
 
 
-def colors(P, x, y):
-    """The uint8 colors of the primary rays through the canvas points (x, y, 0), 1 sample each."""
+def clamped(P, x, y):
+    """The colors, clamped to [0, 1], of the primary rays through the canvas points (x, y, 0)."""
     E = P.E
     d, _ = unit(np.stack([x - E[0], y - E[1], np.full_like(x, -E[2])], axis=1))
     out = np.empty((len(x), 3))
     for a in range(0, len(x), CHUNK):
         dd = d[a:a + CHUNK]
         out[a:a + CHUNK] = shade(P, np.broadcast_to(E, dd.shape).copy(), dd, np.ones(len(dd)), 1)
-    return np.floor(255.0 * np.clip(out, 0.0, 1.0) + 0.5).astype(np.uint8)
+    return np.clip(out, 0.0, 1.0)
 
 
-def render_numpy(scene):
-    """The uint8 image of `scene` at 1 sample per pixel."""
+def to_8bit(v):
+    return np.floor(255.0 * v + 0.5).astype(np.uint8)
+
+
+def colors(P, x, y):
+    """The uint8 colors of the primary rays through the canvas points (x, y, 0), 1 sample each."""
+    return to_8bit(clamped(P, x, y))
+
+
+def render_numpy(scene, aa=1):
+    """The uint8 image of `scene`, each pixel the mean of aa x aa clamped samples at the kernels'
+    sub-sample centres (SPEC section 4)."""
     P = pack(scene, bvh=False)
     image = np.zeros((P.density, P.density, 3), np.uint8)
-    render_part(P, image, 0, P.density)
+    if aa == 1:
+        render_part(P, image, 0, P.density)
+        return image
+    n, s = P.density, P.s
+    rows = max(1, CHUNK // (n * aa * aa))
+    sub = (np.arange(aa) + 0.5) / aa
+    for j0 in range(0, n, rows):
+        j1 = min(n, j0 + rows)
+        j, q, i, p = np.meshgrid(np.arange(j0, j1), sub, np.arange(n), sub, indexing="ij")
+        x = -s / 2 + (i.ravel() + p.ravel()) * s / n
+        y = s / 2 - (j.ravel() + q.ravel()) * s / n
+        samples = clamped(P, x, y).reshape(j1 - j0, aa, n, aa, 3)
+        image[j0:j1] = to_8bit(samples.sum(axis=(1, 3)) / (aa * aa))
     return image
 
 

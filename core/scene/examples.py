@@ -49,8 +49,25 @@ def example_path(name):
     return next((path for _, n, path, _ in examples() if n == name), None)
 
 
+def nearest_example(name):
+    """The example whose name is nearest to `name` (a misspelling's likely meaning), or None."""
+    import difflib
+    stem = Path(name).name
+    stem = stem[:-4] if stem.endswith(".pov") else stem
+    names = [n for _, n, _, _ in examples()]
+    close = difflib.get_close_matches(stem, names, n=1, cutoff=0.5)
+    return close[0] if close else None
+
+
 def scene_path(name):
-    """A scene file, or the name of a bundled example where no such file is (`rayscope mirror`)."""
+    """A scene file, or the name of a bundled example where no such file is (`rayscope mirror`).
+    Neither: a one-line error with the nearest example's name."""
     if Path(name).exists():
         return name
-    return str(example_path(name) or name)
+    path = example_path(name)
+    if path is not None:
+        return str(path)
+    from rayscope.core.errors import RayscopeError
+    near = nearest_example(name)
+    hint = f"did you mean {near!r}? " if near else ""
+    raise RayscopeError(f"{name}: not a file nor an example ({hint}`rayscope examples` lists the examples)")
