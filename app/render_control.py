@@ -13,6 +13,11 @@ from rayscope.core.render.renderer import REFERENCE
 from rayscope.app.render_worker import RenderWorker
 
 
+def prepare_figure():
+    from rayscope.core.render.prepare import FIRST_COMPILE
+    return f"{FIRST_COMPILE} on a first start; the inspector answers meanwhile"
+
+
 class RenderControl(QObject):
     imageReady = Signal(object, object)       # uint8 array, PassInfo (of the current request)
     termsReady = Signal(object)               # float32 terms of the current scene
@@ -20,6 +25,9 @@ class RenderControl(QObject):
     finished = Signal()                       # the last planned pass of the current scene is shown
     status = Signal(str)                      # a sentence for the status bar
     readyChanged = Signal(bool)
+    # "compiling: k of N kernels ready" while the first start's kernels compile, "" once they are
+    # ready: for a permanent widget of the status bar, which no other message replaces
+    compileProgress = Signal(str)
 
     def __init__(self, document, parent=None):
         super().__init__(parent)
@@ -30,8 +38,8 @@ class RenderControl(QObject):
         self.worker.termsDone.connect(self._terms_done)
         self.worker.differenceDone.connect(self._difference_done)
         self.worker.failed.connect(self.status.emit)
-        self.worker.preparing.connect(lambda k, n, what: self.status.emit(
-            f"Renderer: {k} of {n} kernels ready, {what}"))
+        self.worker.preparing.connect(self._preparing)
+        self.compile_text = ""
         self.generation = 0
         self.shown_generation = 0
         self.is_ready = False
@@ -45,6 +53,18 @@ class RenderControl(QObject):
         self.scene = None
         self.dragging = lambda: False  # whether a slider is held down (the window sets it)
         document.sceneChanged.connect(self.request)
+
+    def can_inspect(self):
+        """Whether a click on a pixel can be answered now: always while there is a scene (before
+        the inspector's kernel is compiled, its own code runs uncompiled: core/render/inspect_now.py)."""
+        return self.document.scene is not None
+
+    def _preparing(self, k, n, what):
+        from rayscope.core.render.prepare import progress_line
+        compiling = what.startswith("compiling") and k < n
+        self.compile_text = f"{progress_line(k, n)} ({prepare_figure()})" if compiling else ""
+        self.compileProgress.emit(self.compile_text)
+        self.status.emit(f"Renderer: {self.compile_text}" if compiling else f"Renderer: {k} of {n} kernels ready, {what}")
 
     def start(self):
         self.status.emit("Preparing the renderer…")
@@ -103,6 +123,8 @@ class RenderControl(QObject):
 
     def _ready(self, seconds):
         self.is_ready = True
+        self.compile_text = ""
+        self.compileProgress.emit("")
         self.readyChanged.emit(True)
         self.status.emit(f"Renderer ready ({seconds:.1f} s to prepare)")
         # the kernels' image replaces a numpy preview on screen (a request still waiting is

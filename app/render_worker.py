@@ -115,24 +115,26 @@ class RenderWorker(QThread):
                 self.relight.record_ahead(job, self.method)
 
     def _prepare(self):
-        """Compile the missing kernels in two children (the render kernel in one, the others in
-        the other), unless a window opened before is compiling them still; until they are done,
-        answer requests with numpy previews."""
-        todo = prepare.missing(KERNELS)
-        if not todo:
-            return
-        groups = [g for g in ([k for k in todo if k == prepare.RENDER], [k for k in todo if k != prepare.RENDER]) if g]
-        self._children = [c for c in map(prepare.start_once_in_background, groups) if c is not None]
-        said = None
+        """Compile the missing kernels in two children (prepare.GROUPS), unless a window or a
+        command started before is compiling them still; until they are in the cache, answer
+        requests with numpy previews. Children that end without the kernels (killed) are started
+        again, twice at most; after that the kernels are compiled here."""
+        said, starts = None, 0
         while not self._stop:
-            running = [c for c in self._children if c.poll() is None] or [g for g in groups if prepare.compiling(g)]
             left = prepare.missing(KERNELS)
             if left != said:
                 said = left
                 self._send(self.preparing, len(KERNELS) - len(left), len(KERNELS),
-                                    "compiling (first start only, about a minute)" if left else "loading them")
-            if not running:
+                           f"compiling ({prepare.FIRST_COMPILE} on a first start)" if left else "loading them")
+            if not left:
                 return
+            running = [c for c in self._children if c.poll() is None] or \
+                [g for g in prepare.groups_of(left) if prepare.compiling(g)]
+            if not running:
+                if starts == 3:
+                    return
+                starts += 1
+                self._children += prepare.start_missing()
             job = self._next_job(timeout=POLL_SECONDS)
             if job is not None:
                 self._render(*job, preview=True)

@@ -15,12 +15,13 @@ import numpy as np
 BAND_SECONDS = 0.1          # a band takes about this long: the rows done are shown this often
 PREVIEW_BAND_SECONDS = 0.025   # the numpy preview has no stop flag: a newer edit waits for its band
 MIN_BAND_ROWS = 32          # fewer, larger kernel calls: each parallel launch costs a little
+PREVIEW_MIN_BAND_ROWS = 4   # the numpy preview's bands may be short: it has no stop flag
 FAST_FULL_SECONDS = 0.040   # a full pass this fast follows the mosaic at once (no 4, 2 steps)
 PARTIAL_EMIT_SECONDS = 0.1  # during a long pass, show the rows done so far at most this often
 AA_BUDGET_SECONDS = 2.0     # antialiasing passes are added while they stay within this
 FINISH_FULL_SECONDS = 0.15  # a full-resolution pass this short is finished before a newer request
                             # is taken, so a drag shows full images instead of only mosaics
-PREVIEW_PASS_SECONDS = 4.0  # the numpy preview refines while its next pass is predicted this short
+PREVIEW_PASS_SECONDS = 4.0  # the numpy preview's mosaics finer than 8 x 8 while predicted this short
 RECORD_FULL_SECONDS = 0.05  # while a slider is dragged, the rays of a scene whose full pass takes less
                             # may be recorded (4-7 times the pass, once, not stopped) and shaded
                             # again for each edit of shading alone (relight.py)
@@ -82,12 +83,16 @@ class Schedule:
         return passes + self.aa_passes(density)
 
     def preview_plan(self, density):
-        """The mosaics and the full pass, while each is predicted short enough; no antialiasing."""
-        steps = [s for s in (8, 4, 2) if s < density] + [1]
-        if self.sample_seconds is None:
-            return [(s, 1) for s in steps]
-        fits = [s for s in steps if self.sample_seconds * (density / s) ** 2 <= PREVIEW_PASS_SECONDS]
-        return [(s, 1) for s in (fits or steps[:1])]
+        """The coarsest mosaic, the finer ones predicted short enough, and always the full pass
+        (in short bands, so that a newer edit stops it): every edit ends on the full image. No
+        antialiasing. (A mosaic's time per sample, its fixed costs spread over few samples, is
+        more than the full pass's: planned from it alone, the full pass was left out after a
+        drag, and never measured again.)"""
+        mosaics = [s for s in (8, 4, 2) if s < density]
+        if self.sample_seconds is not None:
+            mosaics = mosaics[:1] + [s for s in mosaics[1:]
+                                     if self.sample_seconds * (density / s) ** 2 <= PREVIEW_PASS_SECONDS]
+        return [(s, 1) for s in mosaics] + [(1, 1)]
 
     def aa_passes(self, density):
         if self.preview:
@@ -111,7 +116,7 @@ class Schedule:
         per_row = self.sample_seconds * density * aa * aa / step
         band = PREVIEW_BAND_SECONDS if self.preview else BAND_SECONDS
         rows = int(band / per_row) if per_row > 0 else density
-        rows = max(MIN_BAND_ROWS, rows)
+        rows = max(PREVIEW_MIN_BAND_ROWS if self.preview else MIN_BAND_ROWS, rows)
         return max(step, rows - rows % step)
 
     def measured(self, density, step, aa, seconds):
