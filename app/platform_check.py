@@ -49,4 +49,29 @@ def platform_problem():
         ctypes.CDLL(str(plugin))
     except OSError as e:
         return missing_library_message(e)
+    if os.environ.get("DISPLAY") and not platform.startswith("wayland"):
+        return x_server_problem(os.environ["DISPLAY"])
     return None
+
+
+def x_server_problem(display):
+    """None when an X server answers at `display`, else the line to print (Qt itself aborts
+    there, exit 134, with a message that blames a missing xcb-cursor library)."""
+    try:
+        xcb = ctypes.CDLL("libxcb.so.1")
+    except OSError:
+        return None                          # (the plugin loaded: it will say what it needs)
+    xcb.xcb_connect.restype = ctypes.c_void_p
+    xcb.xcb_connect.argtypes = [ctypes.c_char_p, ctypes.c_void_p]
+    xcb.xcb_connection_has_error.argtypes = [ctypes.c_void_p]
+    xcb.xcb_disconnect.argtypes = [ctypes.c_void_p]
+    connection = xcb.xcb_connect(display.encode(), None)
+    try:
+        failed = xcb.xcb_connection_has_error(connection) if connection else 1
+    finally:
+        if connection:
+            xcb.xcb_disconnect(connection)
+    if not failed:
+        return None
+    return (f"rayscope: no X server answers at DISPLAY={display} (none running there, or it refuses this "
+            "user); start one, or unset DISPLAY: `rayscope --screenshot OUT.png` works without one")
