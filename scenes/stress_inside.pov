@@ -1,6 +1,7 @@
 // Stress: the eye inside a sphere. The camera sits in a hollow sphere of radius 100 whose
-// inside faces the eye (shading normal flipped, SPEC 3), with a light inside it and two small
-// spheres, one transparent. Shows the inside test, shadows on the inner wall, refraction from inside.
+// inside faces the eye (the shading normal flipped: docs/scene-language.md, section 5), with a
+// light inside it and two small spheres, one transparent. Shows the inside test, shadows on the
+// inner wall, refraction from inside.
 camera { location <0, 0, 40>  screen_size 60  density 40 }
 light_ambient { rgb <0.2, 0.2, 0.2> }
 light_source { <20, 30, 30>, rgb <0.9, 0.9, 0.9> }

@@ -1,7 +1,9 @@
 // Stress: nested refraction. A glass sphere (index 1.5) holds a diamond sphere (2.42, total
 // internal reflection at 24 degrees) that holds an opaque red core; the outer glass also
-// mirrors a little. Shows speckles from refracted rays re-hitting the surface they left, total
-// internal reflection inside the diamond and entering/leaving with each surface's own index.
+// mirrors a little. Refracted rays must not re-hit the surface they leave (speckles where they
+// do), the diamond totally reflects inside, and each surface enters and leaves with its own
+// index. Every method holds at this density (0 of 1600 pixels off float64 robust); at density
+// 400 float32, either form, moves 7 of 160000 pixels.
 camera { location <0, 0, 60>  screen_size 30  density 40 }
 global_settings { max_trace_level 8 }
 light_ambient { rgb <0.2, 0.2, 0.2> }

@@ -1,4 +1,4 @@
-"""Accuracy where methods fail (SPEC section 5, ../shared/ACCURACY-NOTES.md, issue 6).
+"""Accuracy where methods fail (docs/accuracy.md).
 
 The kernels against the mpmath oracle (core/lab/oracle.py), fed with the same rounded inputs:
 hypothesis sweeps of radius 1e-4..1e6, distance 1e-2..1e9 and incidence up to grazing for

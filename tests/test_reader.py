@@ -1,4 +1,4 @@
-"""The scene language (SPEC section 1): what it accepts, every error with its exact message,
+"""The scene language (docs/scene-language.md): what it accepts, every error with its exact message,
 the spans the GUI edits through, and the writer's round trip."""
 import math
 

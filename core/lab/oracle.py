@@ -10,8 +10,8 @@ oracle on the same inputs) and the representation's (inputs rounded at all).
     nearest(o, d, C, r)          -> the smallest t > 0, or None
     ambiguity(o, d, C, r)        -> (r² - l²)/r², how far inside the tangent band a ray is
     hit_point / normal           -> Q = o + t·d and N0 = (Q - C)/r
-    refract(d, N, inside, eta)   -> (direction, tir, k) following SPEC section 3
-    shade_pixel(scene, i, j)     -> one sample's unclamped colour, SPEC section 3 in full
+    refract(d, N, inside, eta)   -> (direction, tir, k): docs/scene-language.md, section 5
+    shade_pixel(scene, i, j)     -> one sample's unclamped colour, the lighting model in full
 
 No offsets in the oracle: a secondary ray that leaves sphere k from its surface is known
 analytically (outward: it cannot see k again, sphere k being convex; inward: it meets k at the
@@ -131,7 +131,8 @@ def surface_residual(Q, C, r):
 
 
 def refract(d, N, inside, eta):
-    """SPEC section 3 with N facing the incoming ray. Returns (direction (unit), tir, k)."""
+    """Refraction as docs/scene-language.md (section 5) states it, N facing the incoming ray.
+    Returns (direction (unit), tir, k)."""
     with workprec():
         d, N = unit(vec(d))[0], unit(vec(N))[0]
         eta = _m(eta)
@@ -145,7 +146,7 @@ def refract(d, N, inside, eta):
 
 
 # ---------------------------------------------------------------------------------------
-# One whole sample, SPEC section 3 to the letter.
+# One whole sample, the lighting model of docs/scene-language.md (section 5) to the letter.
 
 def _first_hit(spheres, o, d, own=None, own_N0=None):
     """(k, t) of the nearest hit with t > 0. `own` is the sphere the ray leaves from its
@@ -174,7 +175,7 @@ def _geometry(scene):
 
 
 def trace(scene, o, d, depth=1, w=1, own=None, own_N0=None, geo=None):
-    """The unclamped colour (3 mpf) seen along o + t·d, recursively (SPEC section 3)."""
+    """The unclamped colour (3 mpf) seen along o + t·d, recursively (docs/scene-language.md, section 5)."""
     with workprec():
         geo = geo if geo is not None else _geometry(scene)
         o, d = vec(o), unit(vec(d))[0]

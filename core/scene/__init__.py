@@ -1,2 +1,3 @@
-"""The scene language (SPEC section 1): text to model (lexer, reader), model to text (writer,
-edit), the lecture's scene, the bundled examples and the export to POV-Ray's language."""
+"""The scene language (docs/scene-language.md): text to model (lexer, reader), model to text (writer,
+edit), the name of every value (paths), the lecture's scene, the bundled examples and the export to
+POV-Ray's language."""

@@ -4,7 +4,7 @@ Mapping, measured against POV-Ray 3.7.0.10: POV-Ray is left-handed, so every z i
 the canvas (side s in the plane z = 0, centred on the origin) becomes `direction` from the
 eye to the canvas centre with `up` and `right` of length s; Ia is `ambient_light`; ka, kd,
 ks and n are `ambient`, `diffuse`, `phong` and `phong_size`; kt is the pigment's `transmit`
-(unfiltered, as SPEC's kt·T), eta the interior's `ior`, kr `reflection`.
+(unfiltered, as Rayscope's kt·T), eta the interior's `ior`, kr `reflection`.
 """
 import re
 import shutil
@@ -14,7 +14,7 @@ from rayscope.core.files import write_whole
 from rayscope.core.scene.writer import number
 
 DIFFERENCES = """\
-// Where POV-Ray's model differs from Rayscope's (SPEC section 3):
+// Where POV-Ray's model differs from Rayscope's (docs/scene-language.md, section 5):
 // - POV-Ray dims ambient and diffuse by the transmitted share (1 - kt); Rayscope does not.
 // - POV-Ray lets light through transparent spheres to the surfaces behind them; Rayscope's
 //   shadow rays are blocked by every sphere, transparent ones included.

@@ -1,4 +1,4 @@
-"""Read scene text into a Scene, enforcing SPEC section 1, and keep where every number stands.
+"""Read scene text into a Scene, enforcing docs/scene-language.md, and keep where every number stands.
 
 `read_scene(text, filename)` returns a `Parsed`: the Scene and `spans`, a map from a
 parameter path (core/scene/paths.py: "sphere[0].finish.ambient", "camera.location[2]", "sphere[0]") to the
