@@ -1,6 +1,6 @@
 """Whole images where methods fail: the stress scenes (scenes/stress_*.pov) rendered by the
-kernels against an independent slow float64 ray tracer written here from SPEC section 3
-(plain Python, recursive, calling no kernel), no NaN reaching any image in any method and
+kernels against an independent slow float64 ray tracer written here from the lighting model
+(docs/scene-language.md, section 5; plain Python, recursive, calling no kernel), no NaN reaching any image in any method and
 precision, the textbook float32 quadratic breaking up the far sphere, and the failure
 points of the shading one by one against the mpmath oracle (core/lab/oracle.py).
 """
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from rayscope.core.lab import oracle
-from rayscope.core.explain.ray_tree import inspect_pixel
+from rayscope.core.explain.ray_tree import inspect_pixel as inspect_record
 from rayscope.core.render.kernels import layout
 from rayscope.core.render.kernels.layout import A_LIGHTS
 from rayscope.core.render.kernels.render import render_terms
@@ -90,6 +90,12 @@ def test_ground_sphere_robust_float32_has_no_acne():
 
 def scene_of(body, density=21, camera="location <0, 0, 80>  screen_size 4"):
     return read_scene(f"camera {{ {camera}  density {density} }}\n{body}").scene
+
+
+def inspect_pixel(scene, i, j):
+    """The pixel's ray tree as `rayscope inspect --json` prints it (docs/inspect-json.md)."""
+    tree = inspect_record(scene, i, j)
+    return tree.to_json_dict() if hasattr(tree, "to_json_dict") else tree
 
 
 def pixel_agrees(scene, i, j, tol=1e-9):
@@ -199,7 +205,7 @@ def test_tangent_rays_hit_or_miss_finite():
 
 @pytest.mark.parametrize("path", SCENES + [os.path.join(HERE, "..", "scenes", "lecture.pov")], ids=os.path.basename)
 def test_whole_pixel_shading_matches_the_oracle(path):
-    """SPEC section 3 in full (shadows, transmission, total internal reflection, mirror, depth
+    """The lighting model in full (shadows, transmission, total internal reflection, mirror, depth
     and weight rules): the kernel's unclamped sample equals the mpmath oracle's on the same
     rounded primary ray, for 30 pixels of each stress scene."""
     scene = load(path)
