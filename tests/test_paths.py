@@ -135,3 +135,19 @@ def test_whatever_parses_formats_back_to_the_same_text(text):
         assert "\n" not in str(e) and "did you mean" in str(e)
         return
     assert str(record) == text
+
+
+def test_every_control_of_the_window_names_a_path_and_reads_the_same_value():
+    from rayscope.app.widgets import params           # the controls' table (no Qt)
+    scene = read_scene("camera { density 30 }\nlight_source { <1, 2, 3>, rgb <0.5, 0.25, 1> }\n"
+                       "sphere { <1, 2, 3>, 4 color rgb <0.1, 0.2, 0.3> finish { diffuse 0.7 index 1.5 } }\n"
+                       "sphere { <5, 6, 7>, 8 }\n").scene
+    checked = 0
+    for key in paths.objects(scene):
+        for param in params.TABLE[paths.parse(key).kind]:
+            p = paths.parse(f"{key}.{param.field}")
+            assert p.type in (paths.NUMBER, paths.INTEGER, paths.VECTOR), p
+            assert (p.type == paths.INTEGER) == param.integer, p
+            assert paths.value(scene, p) == params.value_at(scene, str(p)), p
+            checked += 1
+    assert checked == 52          # camera 5, Ia 4, background 4, global 2, the light 7, two spheres 15 each
