@@ -94,8 +94,7 @@ def scene_of(body, density=21, camera="location <0, 0, 80>  screen_size 4"):
 
 def inspect_pixel(scene, i, j):
     """The pixel's ray tree as `rayscope inspect --json` prints it (docs/inspect-json.md)."""
-    tree = inspect_record(scene, i, j)
-    return tree.to_json_dict() if hasattr(tree, "to_json_dict") else tree
+    return inspect_record(scene, i, j).to_json_dict()
 
 
 def pixel_agrees(scene, i, j, tol=1e-9):

@@ -29,7 +29,7 @@ def measure(name, density=None):
             start = time.perf_counter()
             tree = inspect_pixel(scene, i, j)
             times.append(time.perf_counter() - start)
-            rays.append(tree.rays if hasattr(tree, "rays") else tree["rays"])    # a PixelTree, or its dict
+            rays.append(tree.rays)
     return statistics.median(times), max(times), len(times), max(rays)
 
 
