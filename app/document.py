@@ -5,6 +5,7 @@ import time
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QUndoCommand, QUndoStack
 
+from rayscope.core.scene import paths
 from rayscope.core.scene.edit import set_value
 from rayscope.core.errors import SceneError
 from rayscope.core.scene.reader import read_scene, reread
@@ -33,11 +34,11 @@ class TextCommand(QUndoCommand):
         return True
 
     def redo(self):
-        self.document._apply(self.new, self.source)
+        self.document.apply_text(self.new, self.source)
         self.source = "redo"
 
     def undo(self):
-        self.document._apply(self.old, "undo")
+        self.document.apply_text(self.old, "undo")
 
 
 class Document(QObject):
@@ -78,7 +79,7 @@ class Document(QObject):
             return False
         text = set_value(self.parsed, path, value)
         # the statement it changed, read again alone: the whole of a 500-sphere scene took 57 ms
-        self._edited = (text, reread(self.parsed, text, path.split(".")[0], self.name))
+        self._edited = (text, reread(self.parsed, text, paths.parse(path).key, self.name))
         self.set_text(text, "control", key or ("control", path), f"Change {path}")
         return True
 
@@ -87,7 +88,7 @@ class Document(QObject):
         text does not read, or the edit is not one statement's)."""
         if self.parsed is None or self.error is not None:
             return None
-        parsed = reread(self.parsed, set_value(self.parsed, path, value), path.split(".")[0], self.name)
+        parsed = reread(self.parsed, set_value(self.parsed, path, value), paths.parse(path).key, self.name)
         return parsed.scene if parsed else None
 
     def load(self, text, name, path):
@@ -95,7 +96,7 @@ class Document(QObject):
         self.path, self.name = path, name
         self.disk_text = text if path else None
         self.parsed = None
-        self._apply(text, "load")
+        self.apply_text(text, "load")
         self.undo_stack.setClean()
         self.fileChanged.emit(path)
 
@@ -118,7 +119,8 @@ class Document(QObject):
         self.fileChanged.emit(path)
 
     # -- internals ----------------------------------------------------------------
-    def _apply(self, text, source):
+    def apply_text(self, text, source):
+        """Put `text` in place (the undo commands call this; everyone else calls set_text)."""
         self.text = text
         self.textChanged.emit(text, source)
         self._reparse()

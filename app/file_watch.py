@@ -8,7 +8,7 @@ read or wrote (`Document.disk_text`): our own saves and mere touches ask nothing
 """
 import os
 
-from PySide6.QtCore import QFileSystemWatcher, QObject, QTimer
+from PySide6.QtCore import QFileSystemWatcher, QObject, QTimer, Signal
 from PySide6.QtWidgets import QMessageBox
 
 from rayscope.core.errors import SceneError
@@ -18,9 +18,11 @@ CHECK_DELAY_MS = 300
 
 
 class FileWatch(QObject):
-    def __init__(self, window):
-        super().__init__(window)
-        self.window, self.document = window, window.document
+    said = Signal(str, int)           # a sentence for the status bar, and how long (ms)
+
+    def __init__(self, document, parent):
+        super().__init__(parent)
+        self.document, self.parent_widget = document, parent
         self.watcher = QFileSystemWatcher(self)
         self.timer = QTimer(self)
         self.timer.setSingleShot(True)
@@ -53,7 +55,7 @@ class FileWatch(QObject):
         except SceneError:
             if not os.path.exists(path) and not self.gone_told:
                 self.gone_told = True
-                self.window.statusBar().showMessage(f"{path} was removed on disk; Save writes it again", 15000)
+                self.said.emit(f"{path} was removed on disk; Save writes it again", 15000)
             return
         self.gone_told = False
         if text == self.document.disk_text:
@@ -65,10 +67,10 @@ class FileWatch(QObject):
             self.asking = False
         if reload:
             self.document.load(text, os.path.basename(path), path)
-            self.window.statusBar().showMessage(f"Reloaded {path}: it changed on disk", 6000)
+            self.said.emit(f"Reloaded {path}: it changed on disk", 6000)
         else:
             self.document.disk_text = text      # asked once per change; Save overwrites it
-            self.window.statusBar().showMessage(f"{path} changed on disk; kept the text here", 6000)
+            self.said.emit(f"{path} changed on disk; kept the text here", 6000)
 
     def _ask_reload(self, path):
         name = os.path.basename(path)
@@ -79,6 +81,6 @@ class FileWatch(QObject):
         else:
             question = f"{name} changed on disk. Reload it?"
             default = QMessageBox.Yes
-        answer = self.ask(self.window, "The file changed on disk", question,
+        answer = self.ask(self.parent_widget, "The file changed on disk", question,
                           QMessageBox.Yes | QMessageBox.No, default)
         return answer == QMessageBox.Yes

@@ -1,7 +1,7 @@
 """Open, save, save as, recent files, export PNG, and asking about unsaved changes."""
 import os
 
-from PySide6.QtCore import QObject
+from PySide6.QtCore import QObject, QStandardPaths, Signal
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from rayscope.core.errors import RayscopeError, SceneError
@@ -13,16 +13,26 @@ MAX_RECENT = 8
 SCENE_FILTER = "Scenes (*.pov *.txt);;All files (*)"
 
 
+def documents_folder():
+    """Where a new file is proposed: the user's documents folder (never the installed examples'
+    folder nor wherever rayscope was started), or the home folder where there is none."""
+    folder = QStandardPaths.writableLocation(QStandardPaths.DocumentsLocation)
+    return folder if folder and os.path.isdir(folder) else os.path.expanduser("~")
+
+
 def with_suffix(path):
     """A name typed without an extension is a scene: 'lesson' saves as 'lesson.pov'."""
     return path if os.path.splitext(os.path.basename(path))[1] else path + ".pov"
 
 
 class Files(QObject):
-    def __init__(self, window, settings):
-        super().__init__(window)
-        self.window, self.settings = window, settings
-        self.document = window.document
+    """Open, save, export and the recent files; `image` gives the image on screen, `parent` is the
+    dialogs' parent; what it has done it says (said) for the status bar."""
+    said = Signal(str, int)           # a sentence and how long to show it (ms)
+
+    def __init__(self, document, settings, image, parent):
+        super().__init__(parent)
+        self.document, self.settings, self.image, self.parent_widget = document, settings, image, parent
         self.ask = QMessageBox.question       # replaceable, so tests never block on a dialog
         self.warn = QMessageBox.warning
 
@@ -41,8 +51,8 @@ class Files(QObject):
     def open(self):
         if not self.maybe_save():
             return
-        start = os.path.dirname(self.document.path) if self.document.path else os.getcwd()
-        path, _ = QFileDialog.getOpenFileName(self.window, "Open a scene", start, SCENE_FILTER)
+        start = os.path.dirname(self.document.path) if self.document.path else documents_folder()
+        path, _ = QFileDialog.getOpenFileName(self.parent_widget, "Open a scene", start, SCENE_FILTER)
         if path:
             self.open_path(path, ask=False)
 
@@ -54,15 +64,15 @@ class Files(QObject):
         try:
             text = read_text(path)
         except SceneError as e:
-            QMessageBox.warning(self.window, "Cannot open the scene", str(e))
+            QMessageBox.warning(self.parent_widget, "Cannot open the scene", str(e))
             return False
         name = os.path.basename(path)
         self.document.load(text, name, "" if as_copy else os.path.abspath(path))
         if as_copy:
-            self.window.statusBar().showMessage(f"Example {name}: Save As keeps your own copy", 6000)
+            self.said.emit(f"Example {name}: Save As keeps your own copy", 6000)
         else:
             self._remember(path)
-            self.window.statusBar().showMessage(f"Opened {path}", 4000)
+            self.said.emit(f"Opened {path}", 4000)
         return True
 
     def save(self):
@@ -71,8 +81,8 @@ class Files(QObject):
         return self._write(self.document.path)
 
     def save_as(self):
-        start = self.document.path or os.path.join(os.getcwd(), self.document.name)
-        path, _ = QFileDialog.getSaveFileName(self.window, "Save the scene as", start, SCENE_FILTER)
+        start = self.document.path or os.path.join(documents_folder(), self.document.name)
+        path, _ = QFileDialog.getSaveFileName(self.parent_widget, "Save the scene as", start, SCENE_FILTER)
         return self._write(with_suffix(path)) if path else False
 
     def _write(self, path):
@@ -85,16 +95,16 @@ class Files(QObject):
             return False
         self.document.saved_as(os.path.abspath(path), os.path.basename(path))
         self._remember(path)
-        self.window.statusBar().showMessage(f"Saved {path}", 4000)
+        self.said.emit(f"Saved {path}", 4000)
         return True
 
     def export_png(self, path=None):
-        image = self.window.view.array()
+        image = self.image()
         if image is None:
             return False
         if path is None:
-            base = os.path.splitext(self.document.path or os.path.join(os.getcwd(), self.document.name))[0]
-            path, _ = QFileDialog.getSaveFileName(self.window, "Export the image", base + ".png", "PNG (*.png)")
+            base = os.path.splitext(self.document.path or os.path.join(documents_folder(), self.document.name))[0]
+            path, _ = QFileDialog.getSaveFileName(self.parent_widget, "Export the image", base + ".png", "PNG (*.png)")
             if not path:
                 return False
         try:
@@ -102,18 +112,18 @@ class Files(QObject):
         except RayscopeError as e:
             self._failed("Cannot export the image", str(e))
             return False
-        self.window.statusBar().showMessage(f"Exported {path}", 4000)
+        self.said.emit(f"Exported {path}", 4000)
         return True
 
     def _failed(self, title, line):
-        self.window.statusBar().showMessage(line, 15000)
-        self.warn(self.window, title, line)
+        self.said.emit(line, 15000)
+        self.warn(self.parent_widget, title, line)
 
     def maybe_save(self):
         """True when it is fine to discard the document (saved, discarded or unchanged)."""
         if not self.document.is_modified():
             return True
-        answer = self.ask(self.window, "Unsaved changes", f"Save the changes to {self.document.name}?",
+        answer = self.ask(self.parent_widget, "Unsaved changes", f"Save the changes to {self.document.name}?",
                           QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel, QMessageBox.Save)
         if answer == QMessageBox.Save:
             return self.save()

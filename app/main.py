@@ -11,8 +11,8 @@ import tempfile
 from rayscope.core.errors import RayscopeError, SceneError
 
 SCREENSHOT_TIMEOUT_MS = 180_000
-VIEWS = {"inspector": "dock", "side": "side_dock", "algorithm": "algorithm_dock", "derivation": "derivation_dock",
-         "profile": "profile_dock", "lobe": "lobe_dock", "speed": "tradeoff_dock"}        # --view: the Teaching dock to raise
+# the panels --view can raise (app/panels.py's table; not imported here, so that --help needs no Qt)
+VIEWS = ("inspector", "side", "algorithm", "derivation", "profile", "lobe", "speed")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -33,6 +33,10 @@ def parse_args(argv):
                    "inspector, side, algorithm, derivation, profile, lobe or speed (with --inspect for the pixel's ones)")
     p.add_argument("--step", type=int, metavar="K", help="with --view algorithm: show step K (from 1)")
     p.add_argument("--show", metavar="VIEW", help="start on one view: diffuse, specular, 'light 0', shadow, normals, depth, ...")
+    p.add_argument("--whole-tree", action="store_true", help="draw the vectors at every hit of the clicked "
+                   "pixel's tree (the toolbar's Whole tree)")
+    p.add_argument("--labels", metavar="LABELS.json", help="with --screenshot: write every text label drawn, "
+                   "with its box in the screenshot's pixels, one entry per view drawn")
     return p.parse_args(argv)
 
 
@@ -58,9 +62,12 @@ def run_app(argv):
             from rayscope.core.scene.reader import read_scene
             scene = read_scene(text, args.scene or name).scene      # a broken scene cannot be shot
             if args.inspect:
-                _check_pixel(scene, *args.inspect)
+                from rayscope.core.explain.ray_tree import check_pixel
+                check_pixel(scene, *args.inspect)
             if not args.screenshot.lower().endswith(".png"):
                 raise RayscopeError(f"--screenshot needs a .png file name, found {args.screenshot!r}")
+        elif args.labels:
+            raise RayscopeError("--labels needs --screenshot")
     except (SceneError, RayscopeError) as e:
         print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
         return 2
@@ -88,29 +95,13 @@ def offscreen_screen():
     return f"offscreen:configfile={config}"
 
 
-def _check_pixel(scene, i, j):
-    d = scene.camera.density
-    if not (0 <= i < d and 0 <= j < d):
-        raise RayscopeError(f"pixel ({i}, {j}) is outside the {d} x {d} image "
-                            f"(columns and rows run from 0 to {d - 1})")
-
-
-def _view_drawn(window, view):
-    t = window.teaching
-    if view == "profile":
-        return t.profile.curves is not None
-    if view == "speed":
-        return t.tradeoff.rows is not None
-    return True
-
-
 def make_app():
     from PySide6.QtGui import QFont
     from PySide6.QtWidgets import QApplication
     sys.setswitchinterval(0.001)      # hand the GIL to the render thread within 1 ms, not 5
     # The kernel's OpenMP threads sleep between passes instead of spinning for the next: spinning
     # took 0.8 of the 2 cores' 6 CPU-seconds in a 3-second drag from the window's own thread
-    # (app/bench_gui.py: 61-62 against 52-54 images a second). Read when OpenMP starts: before the
+    # (app/lab/bench_gui.py: 61-62 against 52-54 images a second). Read when OpenMP starts: before the
     # first parallel kernel, which in the window comes after this.
     os.environ.setdefault("OMP_WAIT_POLICY", "passive")
     app = QApplication.instance() or QApplication(sys.argv[:1])
@@ -120,6 +111,39 @@ def make_app():
     font.setPointSize(max(font.pointSize(), 11))
     app.setFont(font)
     return app
+
+
+# the views that draw labels: (name in the JSON, how the window holds the widget)
+LABELLED = (("image", lambda w: w.view), ("side", lambda w: w.panels["side"]),
+            ("derivation", lambda w: w.panels["derivation"]))
+
+
+def drawn_labels(window):
+    """{"views": [{"name", "rect", "labels": [{"text", "box"}]}]}: what each view on screen drew at
+    its last paint, in the window's pixels (the screenshot's)."""
+    from PySide6.QtCore import QPoint
+    views = []
+    for name, widget_of in LABELLED:
+        widget = widget_of(window)
+        if not widget.isVisible() or widget.visibleRegion().isEmpty():
+            continue
+        at = widget.mapTo(window, QPoint(0, 0))
+        labels = [{"text": text, "box": [round(box.x() + at.x(), 2), round(box.y() + at.y(), 2),
+                                         round(box.width(), 2), round(box.height(), 2)]}
+                  for text, box in widget.drawn_labels]
+        views.append({"name": name, "rect": [at.x(), at.y(), widget.width(), widget.height()], "labels": labels})
+    return {"views": views}
+
+
+def write_labels(window, path):
+    import json
+    try:
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(drawn_labels(window), f, indent=1, ensure_ascii=False)
+        return True
+    except OSError as e:
+        print(f"rayscope: {path}: cannot write the labels ({e.strerror})", file=sys.stderr)
+        return False
 
 
 def _run(args, text, name, path):
@@ -136,32 +160,36 @@ def _run(args, text, name, path):
         from rayscope.app.window import DEFAULT_SIZE
         window.resize(*DEFAULT_SIZE)          # whatever the screen, a handout has the same size
     if args.presentation:
-        window.set_presentation(True)
+        window.presentation.setChecked(True)
     if (args.method, args.precision) != REFERENCE:
         window.methods.set(args.method, args.precision)
     if args.show:
-        window.teaching.views.setCurrentText(args.show)
+        window.display.show(args.show)
+    if args.whole_tree:
+        window.marks.whole.setChecked(True)
     window.show()
     if not args.screenshot:
         from rayscope.app.recovery import offer
-        QTimer.singleShot(0, lambda: offer(window))      # a crashed run's unsaved text, if any
+        QTimer.singleShot(0, lambda: offer(window.files, window.recovery))      # a crashed run's unsaved text, if any
         return app.exec()
     result = {"code": 1}
 
     def shoot():
         if args.inspect and not result.get("inspected"):
-            window.inspect_pixel(*args.inspect)
+            window.pixel.inspect(*args.inspect)
             result["inspected"] = True
         if args.view:
-            getattr(window.teaching, VIEWS[args.view]).raise_()
+            window.raise_panel(args.view)
         if args.step:
-            window.teaching.algorithm.go(args.step - 1)
+            window.panels["algorithm"].go(args.step - 1)
         app.processEvents()
-        if not _view_drawn(window, args.view):
+        if args.view and not window.panel_drawn(args.view):
             QTimer.singleShot(200, shoot)               # a plot waits for its data (the terms, a measurement)
             return
         if window.grab().save(args.screenshot, "PNG"):
             result["code"] = 0
+            if args.labels and not write_labels(window, args.labels):
+                result["code"] = 2
         else:
             print(f"rayscope: {args.screenshot}: cannot write the screenshot", file=sys.stderr)
             result["code"] = 2
@@ -178,7 +206,7 @@ def _run(args, text, name, path):
         preview's full-resolution image will do, unless a pixel is to be inspected (that needs
         the inspector's kernel)."""
         info = window.render.last_info
-        needs_kernels = args.inspect or window.teaching.showing_terms()     # numpy previews have neither
+        needs_kernels = args.inspect or window.display.showing_terms()     # numpy previews have neither
         if result.get("shot") or (needs_kernels and not window.render.is_ready) or info.step != 1:
             return
         result["shot"] = True

@@ -19,6 +19,7 @@ from PySide6.QtWidgets import QMessageBox
 
 from rayscope.core.errors import RayscopeError
 from rayscope.core.files import write_whole
+from rayscope.core.scene.lecture import LECTURE_NAME, LECTURE_TEXT
 
 AUTOSAVE_MS = 2000
 
@@ -145,6 +146,13 @@ class Leftover:
         except (OSError, ValueError):
             return None
 
+    def base_text(self):
+        """The text the copy was edited from, for Undo to go back to: its file's, or the built-in
+        lecture's; None when neither is known."""
+        if not self.path and self.name == LECTURE_NAME:
+            return LECTURE_TEXT
+        return self.disk_text()
+
     def remove(self):
         for ext in (".pov", ".json"):
             _remove(self.base + ext)
@@ -184,9 +192,9 @@ def _remove(path):
         pass
 
 
-def offer(window, folder=None, ask=None):
-    """Offer the newest leftover copy to this window: open it (modified, its file's path kept, so
-    Save writes it back) or discard it; 'Later' keeps it. The others wait for a later start."""
+def offer(files, recovery, folder=None, ask=None):
+    """Offer the newest leftover copy to the window of `files` and `recovery`: open it (modified,
+    its file's path kept, so Save writes it back) or discard it; 'Later' keeps it. The others wait for a later start."""
     ask = ask or _ask
     found = leftovers(folder)
     recovered = False
@@ -194,13 +202,13 @@ def offer(window, folder=None, ask=None):
         if recovered:
             left.release()
             continue
-        answer = ask(window, left)
-        if answer == "open" and window.files.maybe_save():
-            window.document.recover(left.text, left.name, left.path, left.disk_text())
-            window.recovery.autosave()      # this window's own copy first, then the old one goes
+        answer = ask(files.parent_widget, left)
+        if answer == "open" and files.maybe_save():
+            files.document.recover(left.text, left.name, left.path, left.base_text())
+            recovery.autosave()             # this window's own copy first, then the old one goes
             left.remove()
             recovered = True
-            window.statusBar().showMessage(f"Recovered the unsaved text of {left.name}: Save keeps it", 10000)
+            files.said.emit(f"Recovered the unsaved text of {left.name}: Save keeps it", 10000)
         elif answer == "discard":
             left.remove()
         else:
@@ -208,12 +216,12 @@ def offer(window, folder=None, ask=None):
     return recovered
 
 
-def _ask(window, left):
+def _ask(parent, left):
     when = time.strftime("%d %b %H:%M", time.localtime(left.saved))
     where = left.path or "not saved to a file yet"
     box = QMessageBox(QMessageBox.Question, "Recover unsaved changes?",
                       f"Rayscope did not close normally. Unsaved changes to {left.name} "
-                      f"({where}) were kept at {when}.", parent=window)
+                      f"({where}) were kept at {when}.", parent=parent)
     box.setInformativeText("Open the recovered text? It opens as unsaved changes; Save writes it to the file.")
     open_button = box.addButton("Open recovered text", QMessageBox.AcceptRole)
     discard = box.addButton("Discard", QMessageBox.DestructiveRole)

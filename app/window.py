@@ -1,34 +1,32 @@
-"""The main window: the image in the middle, the objects and their properties on the left,
-the scene text on the right; menus, shortcuts, status bar, drag and drop, saved layout."""
+"""The main window. It only assembles: the image in the middle, the panels of panels.py docked
+around it as the current layout (layouts.py) places them, the toolbar, the menus and the status
+bar; the models (the document, the inspected pixel, the render control, the image display) do
+the work, and the panels listen to them."""
 import gc
 import os
-import time
 
 from PySide6.QtCore import QSettings, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import QDockWidget, QMainWindow, QProgressBar, QTabBar
+from PySide6.QtWidgets import QDockWidget, QMainWindow, QTabBar
 
+from rayscope.app import layouts
 from rayscope.app.document import Document
-from rayscope.core.scene.examples import examples
-from rayscope.app.widgets.editor import Editor
-from rayscope.app.files import Files
-from rayscope.app.help import show_about, show_help
-from rayscope.app.widgets.methods import REFERENCE, Methods, label
 from rayscope.app.file_watch import FileWatch
+from rayscope.app.files import Files
+from rayscope.app.image_display import ImageDisplay
+from rayscope.app.image_marks import ImageMarks
+from rayscope.app.inspected import InspectedPixel
+from rayscope.app.menus import menu_bar
+from rayscope.app.panels import PANELS, Models
+from rayscope.app.pass_status import PassStatus
 from rayscope.app.recovery import Recovery
-from rayscope.app.widgets.fixed_label import FixedLabel
-from rayscope.app.widgets.image_view import ImageView
-from rayscope.app.widgets.objects import ObjectPanel
-from rayscope.core.explain.projection import sphere_outline
-from rayscope.app.widgets.properties import Properties
 from rayscope.app.render_control import RenderControl
-from rayscope.app.widgets.teaching import Teaching
-
+from rayscope.app.toolbar import Antialiasing, toolbar
+from rayscope.app.widgets.image_view import ImageView
+from rayscope.app.widgets.methods import Methods
 
 DEFAULT_SIZE = (1400, 860)
-LONG_RENDER_SECONDS = 0.5
-EDITOR_DRAG_DELAY_MS = 150     # a control's edit reaches the editor this much later while dragging,
-EDITOR_DELAY_MS = 30           # or after a single move: the first image is painted before the editor
+FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
 
 
 class MainWindow(QMainWindow):
@@ -40,161 +38,170 @@ class MainWindow(QMainWindow):
         self.setObjectName("rayscope")
         self.setAcceptDrops(True)
         self.view = ImageView()
-        self._outline_shape = None               # (camera, centre, radius) of the outline shown
         self.view.set_message("Preparing the renderer…")
         self.setCentralWidget(self.view)
-        self.editor = Editor()
-        self.editor.set_text(document.text)
-        self._editor_timer = QTimer(self)
-        self._editor_timer.setSingleShot(True)
-        self._editor_timer.setInterval(EDITOR_DRAG_DELAY_MS)
-        self._editor_timer.timeout.connect(lambda: self.editor.set_text(self.document.text))
-        self.object_panel = ObjectPanel(document)
-        self.objects = self.object_panel.list
-        self.properties = Properties(document)
-        self.files = Files(self, self.settings)
-        self.recovery = Recovery(document, recovery_folder, self)
-        self.file_watch = FileWatch(self)
         self.render = RenderControl(document, self)
-        self.render.dragging = self.properties.dragging
-        # a slider pressed: its drag's rays recorded before the first move, where it shades only
-        self.properties.sliderPressed.connect(lambda path, value: self.render.record_ahead(
-            self.document.scene_with(path, value)))
-        self._docks()
-        self._status_bar()
-        self._menus()
-        self.teaching = Teaching(self)
-        self.methods.add_toolbar()
+        self.pixel = InspectedPixel(document, self.render, self)
+        self.display = ImageDisplay(self.view, document, self.render, self)
+        self.models = Models(document, self.pixel, self.render, self.display)
+        self.panels = {p.name: p.make(self.models) for p in PANELS}
+        self.docks = {p.name: self._dock(p) for p in PANELS}
+        self.properties, self.objects = self.panels["properties"], self.panels["objects"].list
+        self.models.dragging = self.render.dragging = self.properties.dragging
+        self.marks = ImageMarks(self.view, document, self.pixel, self.panels["algorithm"], self.panels["side"], self)
+        self.files = Files(document, self.settings, self.view.array, self)
+        self.recovery = Recovery(document, recovery_folder, self)
+        self.file_watch = FileWatch(document, self)
+        self.methods = Methods(self)
+        self.aa = Antialiasing(self)
+        self.pin = self._toggle("Pin Q", "Keep the inspector on the clicked surface point Q while the eye moves "
+                                "(slides 11-14: watch R·V and the specular term change at one point)")
+        self.pin.setEnabled(False)                # until a pixel that sees a sphere is clicked
+        self.presentation = self._toggle("Presentation mode", "Full screen, large type, the room to the image (F11)")
+        self.presentation.setShortcut(QKeySequence("F11"))
+        self.presentation.setIconText("Presentation")
+        self.pass_status = PassStatus(self.statusBar(), self.render, self)
+        self.menus = menu_bar(self.menuBar(), self.files, document.undo_stack,
+                              [self.presentation, self.marks.grid, self.marks.vectors], self.docks.values(),
+                              self.methods, self.close, self)
+        for menu in self.menus.all():         # their shortcuts work while the menu bar is hidden too
+            self.addActions(menu.actions())
+        self.tools, self.menu_button = toolbar(self.display, self.aa, self.pin, self.marks, self.methods,
+                                               self.presentation, self.menus.all())
+        self.addToolBar(self.tools)
+        self.layout_now, self.normal_saved = layouts.NORMAL, None
+        self.fitting = None                   # (layout, stacks) whose shares the next resizes fit
+        self.fit_time = QTimer(self)          # for a moment after a switch (full screen comes later)
+        self.fit_time.setSingleShot(True)
         self._wire()
         self._title()
-        self.resize(*self._fitting(DEFAULT_SIZE))
+        self.resize(*self._fit_screen(DEFAULT_SIZE))
+        self.set_layout(layouts.NORMAL)
         self.restore_layout()
-        self.editor.show_error(document.error)
         self.render.request()
         self.render.start()
-        spheres = [k for k in self.objects._keys if k.startswith("sphere")]
+        spheres = [k for k in self.objects.keys() if k.startswith("sphere")]
         self.objects.select_key(spheres[0] if spheres else "camera")
 
     # -- building -------------------------------------------------------------------
-    def _fitting(self, size):
+    def _fit_screen(self, size):
         """The size, made smaller to fit the screen (a 1280 x 800 classroom laptop)."""
         screen = self.screen().availableGeometry()
         return min(size[0], screen.width()), min(size[1], screen.height())
 
-    def _dock(self, title, widget, area, name):
-        dock = QDockWidget(title, self)
-        dock.setObjectName(name)
-        dock.setWidget(widget)
-        self.addDockWidget(area, dock)
+    def _dock(self, panel):
+        dock = QDockWidget(panel.title, self)
+        dock.setObjectName(panel.name)
+        dock.setWidget(self.panels[panel.name])
+        if panel.on_screen is not None:
+            widget = self.panels[panel.name]
+            dock.visibilityChanged.connect(lambda visible: panel.on_screen(widget, self.models, visible))
         return dock
 
-    def _docks(self):
-        self.objects_dock = self._dock("Objects", self.object_panel, Qt.LeftDockWidgetArea, "objects")
-        self.properties_dock = self._dock("Properties", self.properties, Qt.LeftDockWidgetArea, "properties")
-        self.editor_dock = self._dock("Scene text", self.editor, Qt.RightDockWidgetArea, "editor")
-        self.resizeDocks([self.objects_dock, self.properties_dock], [180, 520], Qt.Vertical)
-        self.resizeDocks([self.objects_dock, self.editor_dock], [340, 440], Qt.Horizontal)
-
-    def _status_bar(self):
-        self.pass_label = FixedLabel("pass 6/6: antialiasing 16×16 · textbook float32 · 12345.6 ms · 123.4 Mrays/s")
-        self.progress = QProgressBar()
-        self.progress.setMaximumWidth(220)
-        self.progress.setRange(0, 0)          # busy until the renderer is ready
-        self.statusBar().addPermanentWidget(self.pass_label)
-        self.statusBar().addPermanentWidget(self.progress)
-
-    def _action(self, menu, text, slot, shortcut=None):
+    def _toggle(self, text, tip):
         action = QAction(text, self)
-        if shortcut is not None:
-            action.setShortcut(shortcut)
-        action.triggered.connect(slot)
-        menu.addAction(action)
+        action.setCheckable(True)
+        action.setToolTip(tip)
         return action
 
-    def _menus(self):
-        f = self.menuBar().addMenu("&File")
-        self._action(f, "&Open…", self.files.open, QKeySequence.Open)
-        self.recent_menu = f.addMenu("Open &Recent")
-        self.recent_menu.aboutToShow.connect(self._fill_recent)
-        self.examples_menu = f.addMenu("E&xamples")
-        self._fill_examples()
-        self._action(f, "&Save", self.files.save, QKeySequence.Save)
-        self._action(f, "Save &As…", self.files.save_as, QKeySequence.SaveAs)
-        self._action(f, "&Export Image as PNG…", lambda: self.files.export_png(), "Ctrl+E")
-        f.addSeparator()
-        self._action(f, "&Quit", self.close, QKeySequence.Quit)
-        e = self.menuBar().addMenu("&Edit")
-        undo = self.document.undo_stack.createUndoAction(self, "&Undo")
-        undo.setShortcut(QKeySequence.Undo)
-        redo = self.document.undo_stack.createRedoAction(self, "&Redo")
-        redo.setShortcut(QKeySequence.Redo)
-        e.addActions([undo, redo])
-        self.view_menu = self.menuBar().addMenu("&View")
-        for dock in (self.objects_dock, self.properties_dock, self.editor_dock):
-            self.view_menu.addAction(dock.toggleViewAction())
-        self.methods = Methods(self)
-        h = self.menuBar().addMenu("&Help")
-        self._action(h, "Rayscope &Help", lambda: show_help(self), QKeySequence.HelpContents)
-        self._action(h, "&About Rayscope", lambda: show_about(self))
-
-    def _fill_examples(self):
-        """The bundled scenes, grouped, each with what it teaches as its tooltip; one opens as an
-        untitled copy, so that Save asks where to keep it."""
-        group = None
-        for g, name, path, what in examples():
-            if g != group:
-                self.examples_menu.addSection(g)
-                group = g
-            action = self._action(self.examples_menu, name, lambda checked=False, p=path: self.files.open_path(p, as_copy=True))
-            action.setToolTip(what)
-            action.setStatusTip(what)
-        self.examples_menu.setToolTipsVisible(True)
-
-    def _fill_recent(self):
-        self.recent_menu.clear()
-        for path in self.files.recent():
-            self._action(self.recent_menu, path, lambda checked=False, p=path: self.files.open_path(p))
-        if self.recent_menu.isEmpty():
-            self.recent_menu.addAction("(none)").setEnabled(False)
-
     def _wire(self):
-        d = self.document
-        self.editor.textEdited.connect(d.set_text)
-        self.editor.edit.historyRequested.connect(lambda undo: d.undo_stack.undo() if undo else d.undo_stack.redo())
-        d.textChanged.connect(self._text_changed)
-        d.errorChanged.connect(self.editor.show_error)
+        d, say = self.document, self.statusBar().showMessage
         d.errorChanged.connect(self._error_status)
         d.undo_stack.cleanChanged.connect(self._title)
         d.fileChanged.connect(self._title)
-        d.sceneChanged.connect(lambda scene: self._outline())
-        self.objects.selected.connect(self._select)
-        self.view.pixelClicked.connect(self.pixel_clicked)
-        self.render.imageReady.connect(self._show_image)
-        self.render.status.connect(lambda text: self.statusBar().showMessage(
-            text, 6000 if text.startswith("Renderer ready") else 0))
+        self.objects.selected.connect(self.properties.select)
+        self.objects.selected.connect(self.marks.select)
+        self.view.pixelClicked.connect(self.pixel.click)
+        self.pixel.clicked.connect(self._clicked)
+        self.pixel.refused.connect(lambda line: say(line, 8000))
+        self.pixel.pinnable.connect(self._pinnable)
+        self.pin.toggled.connect(self.pixel.set_pin)
+        self.docks["algorithm"].visibilityChanged.connect(lambda visible: self.marks.algorithm_shown())
+        self.aa.changed.connect(self.render.set_aa)
+        self.aa.changed.connect(lambda aa: self.pixel.set_aa(aa or 1))     # the board lists the samples
+        self.methods.changed.connect(self.render.set_method)
+        self.methods.changed.connect(self.pixel.set_method)
+        self.methods.changed.connect(lambda *method: self.panels["speed"].rows is not None and self.panels["speed"].draw())
+        self.presentation.toggled.connect(lambda on: self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL))
+        self.render.status.connect(lambda text: say(text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
-        self.recovery.failed.connect(lambda line: self.statusBar().showMessage(line, 15000))
-        self.methods.changed.connect(self._method_changed)
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
             f"Preparing the renderer…\n{k} of {n} kernels ready"))
+        self.display.status.connect(say)
+        for source in (self.files, self.file_watch):
+            source.said.connect(say)
+        self.recovery.failed.connect(lambda line: say(line, 15000))
+        # a slider pressed: its drag's rays recorded before the first move, where it shades only
+        self.properties.sliderPressed.connect(lambda path, value: self.render.record_ahead(d.scene_with(path, value)))
+
+    # -- layouts ----------------------------------------------------------------------
+    def set_layout(self, layout):
+        """Build `layout` from the table of panels; leaving the normal one keeps how it was arranged."""
+        if self.layout_now is layouts.NORMAL and layout is not layouts.NORMAL:
+            self.normal_saved = (self.saveGeometry(), self.saveState(layouts.STATE_VERSION), self.windowState())
+        stacks = {p.name: getattr(p, layout.name) for p in PANELS}
+        layouts.arrange(self, layout, self.docks, stacks)
+        self.menu_button.setVisible(not layout.bars)
+        if self.pixel.tree is not None:
+            self.raise_panel("inspector")
+        self.layout_now, self.fitting = layout, (layout, stacks)
+        self.fit_time.start(FIT_MS)
+        if layout.full_screen:
+            self.showFullScreen()
+        elif self.normal_saved is not None:            # back to the normal layout as it was arranged
+            geometry, state, window_state = self.normal_saved
+            self.normal_saved, self.fitting = None, None
+            self.setWindowState(window_state)
+            self.restoreGeometry(geometry)
+            self.restoreState(state, layouts.STATE_VERSION)
+        QTimer.singleShot(0, self._fit)
+
+    def _fit(self):
+        if self.fitting is not None:
+            layout, stacks = self.fitting
+            layouts.fit(self, layout, self.docks, stacks)
+
+    def resizeEvent(self, event):
+        super().resizeEvent(event)
+        if self.fit_time.isActive():
+            QTimer.singleShot(0, self._fit)
+
+    def restore_layout(self):
+        geometry, state = self.settings.value("geometry"), self.settings.value("state")
+        if geometry is not None:
+            self.restoreGeometry(geometry)
+        if state is not None and self.restoreState(state, layouts.STATE_VERSION):
+            self.fitting = None                        # the user's own arrangement
+
+    def raise_panel(self, name):
+        self.docks[name].show()
+        self.docks[name].raise_()
+
+    def panel_drawn(self, name):
+        return next(p for p in PANELS if p.name == name).drawn(self.panels[name])
+
+    def showEvent(self, event):
+        super().showEvent(event)
+        if self.fitting is not None and not event.spontaneous():
+            self.fit_time.start(FIT_MS)               # the window manager may size it once it is mapped
+        for bar in self.findChildren(QTabBar):   # whole titles, with scroll buttons when they do not all fit
+            bar.setElideMode(Qt.ElideNone)
+            bar.setUsesScrollButtons(True)
 
     # -- reacting -------------------------------------------------------------------
-    def _text_changed(self, text, source):
-        """Show edits made elsewhere in the editor; a control's edit a moment later, and during a
-        slider drag once the drag pauses (the editor's repaint would delay the image)."""
-        if source == "editor":
-            return
-        if source == "control":
-            self._editor_timer.start(EDITOR_DRAG_DELAY_MS if self.properties.dragging() else EDITOR_DELAY_MS)
-        else:
-            self._editor_timer.stop()
-            self.editor.set_text(text)
+    def _clicked(self, tree):
+        """The clicked pixel's sphere selected; its board brought forward unless one of its views is."""
+        hit = self.pixel.hit()
+        if hit is not None:
+            self.objects.select_key(f"sphere[{hit.sphere}]")
+        pixel_docks = [self.docks[p.name] for p in PANELS if p.normal == "pixel" and p.name != "speed"]
+        if not any(d.isVisible() and not d.widget().visibleRegion().isEmpty() for d in pixel_docks):
+            self.raise_panel("inspector")
 
-    def _method_changed(self, method, precision):
-        self.render.set_method(method, precision)
-        self.teaching.reinspect()
-        if self.teaching.tradeoff.rows is not None:
-            self.teaching.tradeoff.draw()             # the ring moves to the new method
+    def _pinnable(self, ok):
+        self.pin.setEnabled(ok)
+        if not ok:
+            self.pin.setChecked(False)
 
     def _title(self, *_):
         star = " *" if self.document.is_modified() else ""
@@ -204,7 +211,6 @@ class MainWindow(QMainWindow):
     def _ready(self, ok):
         self.view.set_message("Rendering…" if self.document.scene is not None else
                               "The scene does not read yet: the error is shown under the scene text.")
-        self.progress.hide()
         # What exists now (Qt's wrappers, numba's kernels, the modules: some 170 000 objects) lives
         # as long as the window: frozen out of the collector, whose full passes over it took 110-123
         # ms each, and one in a drag would block the event loop for as long.
@@ -212,67 +218,12 @@ class MainWindow(QMainWindow):
         gc.freeze()
 
     def _error_status(self, error):
-        self.properties.setEnabled(error is None)        # controls edit only a scene that reads
         if error is not None:
             self.statusBar().showMessage(f"line {error.line}: {error.message} — showing the last good image")
         else:
             self.statusBar().clearMessage()
 
-    def _select(self, key):
-        self.properties.select(key)
-        self._outline()
-
-    def _outline(self):
-        key, scene = self.objects.current_key(), self.document.scene
-        sphere = None
-        if key and key.startswith("sphere[") and scene is not None:
-            k = int(key[7:-1])
-            if k < len(scene.spheres):
-                sphere = scene.spheres[k]
-        shape = None if sphere is None else (scene.camera, sphere.center, sphere.radius)
-        if shape != self._outline_shape:         # a finish slider moves nothing: no new outline
-            self._outline_shape = shape
-            self.view.set_outline([] if shape is None else sphere_outline(scene.camera, sphere))
-
-    def pixel_clicked(self, x, y):
-        """Inspect the clicked pixel and select the sphere it sees (the renderer's own answer)."""
-        if self.document.scene is None:
-            return
-        if not self.render.is_ready:
-            self.statusBar().showMessage("The inspector is still being prepared (first start only): "
-                                         "click again when the status bar says the renderer is ready", 8000)
-            return
-        if self.teaching.click(x, y) is not None:
-            self._select_hit()
-
-    def inspect_pixel(self, i, j):
-        self.teaching.inspect(i, j)
-        self._select_hit()
-
-    def _select_hit(self):
-        hit = self.teaching.tree["ray"]["hit"]
-        if hit is not None:
-            self.objects.select_key(f"sphere[{hit['sphere']}]")
-
-    def set_presentation(self, on):
-        self.teaching.presentation.action.setChecked(on)
-
-    def _show_image(self, image, info):
-        if not self.teaching.showing_terms():
-            self.view.set_array(image)
-        rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and info.rays and not info.preview else ""
-        method = "" if self.render.method == REFERENCE else f" · {label(*self.render.method)}"
-        self.pass_label.setText(f"{info.label}{method} · {info.seconds * 1000:.1f} ms{rate}")
-        # a progress bar only for a long render: updating it costs more than a fast pass
-        long_render = time.perf_counter() - self.render.requested_at > LONG_RENDER_SECONDS
-        if info.final or not long_render:
-            self.progress.hide()
-        else:
-            self.progress.setRange(0, 100)
-            self.progress.setValue(int(100 * ((info.index - 1) + info.fraction) / info.count))
-            self.progress.show()
-
-    # -- files, layout, closing -----------------------------------------------------
+    # -- files, closing ---------------------------------------------------------------
     def dragEnterEvent(self, event):
         if event.mimeData().hasUrls():
             event.acceptProposedAction()
@@ -283,32 +234,15 @@ class MainWindow(QMainWindow):
                 self.files.open_path(url.toLocalFile())
                 break
 
-    def showEvent(self, event):
-        super().showEvent(event)
-        self.whole_tab_titles()
-
-    def whole_tab_titles(self):
-        """Tabbed docks show their whole titles, with scroll buttons when they do not all fit
-        (Qt's default cuts every title to a few letters)."""
-        for bar in self.findChildren(QTabBar):
-            bar.setElideMode(Qt.ElideNone)
-            bar.setUsesScrollButtons(True)
-
-    def restore_layout(self):
-        geometry, state = self.settings.value("geometry"), self.settings.value("state")
-        if geometry is not None:
-            self.restoreGeometry(geometry)
-        if state is not None:
-            self.restoreState(state)
-
     def closeEvent(self, event):
         if not self.files.maybe_save():
             event.ignore()
             return
         self.recovery.close()                 # saved or discarded on purpose: nothing to recover
-        self.settings.setValue("geometry", self.saveGeometry())
-        self.settings.setValue("state", self.saveState())
+        geometry, state, _ = self.normal_saved or (self.saveGeometry(), self.saveState(layouts.STATE_VERSION), None)
+        self.settings.setValue("geometry", geometry)          # always the normal layout
+        self.settings.setValue("state", state)
         self.render.stop()
-        self.teaching.tradeoff.stop()
+        self.panels["speed"].stop()
         gc.unfreeze()                         # (see _ready) this window's objects can go
         event.accept()

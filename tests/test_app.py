@@ -76,7 +76,7 @@ def test_slider_changes_that_number_in_the_text_and_the_image(qtbot, window):
     row = window.properties.rows["sphere[0].finish.diffuse"]
     row.slider.setValue(row.to_position(0.9))
     assert "diffuse 0.9 " in window.document.text
-    qtbot.waitUntil(lambda: window.editor.text() == window.document.text, timeout=1000)
+    qtbot.waitUntil(lambda: window.panels["editor"].text() == window.document.text, timeout=1000)
     assert window.document.text == SMALL.replace("diffuse 0.4", "diffuse 0.9")
     after = wait_final(qtbot, window)
     assert window.document.scene.spheres[0].finish.kd == 0.9
@@ -92,7 +92,7 @@ def test_absent_field_is_added_by_its_slider(qtbot, window):
 
 def test_typing_re_renders(qtbot, window):
     before = window.view.array().copy()
-    window.editor.edit.setPlainText(SMALL.replace("rgb <0.0, 1.0, 0.0>", "rgb <1.0, 0.0, 0.0>"))
+    window.panels["editor"].edit.setPlainText(SMALL.replace("rgb <0.0, 1.0, 0.0>", "rgb <1.0, 0.0, 0.0>"))
     assert window.document.scene.spheres[0].O == (1.0, 0.0, 0.0)
     after = wait_final(qtbot, window)
     assert after[..., 0].sum() > before[..., 0].sum() and after[..., 1].sum() < before[..., 1].sum()
@@ -101,19 +101,19 @@ def test_typing_re_renders(qtbot, window):
 def test_broken_text_shows_the_error_and_keeps_the_last_image(qtbot, window):
     shown = window.view.array()
     broken = SMALL.replace("phong_size", "phong_sise")
-    window.editor.edit.setPlainText(broken)
+    window.panels["editor"].edit.setPlainText(broken)
     assert window.document.error is not None
-    assert "did you mean 'phong_size'" in window.editor.status.text()
-    assert "line 7" in window.editor.status.text()
-    selections = window.editor.edit.extraSelections()
+    assert "did you mean 'phong_size'" in window.panels["editor"].status.text()
+    assert "line 7" in window.panels["editor"].status.text()
+    selections = window.panels["editor"].edit.extraSelections()
     assert selections[-1].cursor.selectedText() == "phong_sise"
-    assert window.document.text == broken and window.editor.text() == broken
+    assert window.document.text == broken and window.panels["editor"].text() == broken
     qtbot.wait(200)
     assert window.view.array() is shown                # no render of a broken scene
     # a slider cannot edit a scene that does not read; fixing the text renders again
-    window.editor.edit.setPlainText(broken.replace("phong_sise", "phong_size").replace("0.4", "0.5"))
+    window.panels["editor"].edit.setPlainText(broken.replace("phong_sise", "phong_size").replace("0.4", "0.5"))
     assert window.document.error is None
-    assert window.editor.status.text().startswith("✓")
+    assert window.panels["editor"].status.text().startswith("✓")
     wait_final(qtbot, window)
     assert window.view.array() is not shown
 
@@ -122,7 +122,7 @@ def test_an_edit_during_a_render_cancels_it(qtbot, window):
     seen = []
     window.render.worker.passDone.connect(lambda image, info: seen.append(info))
     big = SMALL.replace("density 40", "density 600").replace("phong_size 90", "phong_size 90 transparent 0.8 index 1.4")
-    window.editor.edit.setPlainText(big)
+    window.panels["editor"].edit.setPlainText(big)
     first = window.render.generation
     qtbot.waitUntil(lambda: any(i.generation == first for i in seen), timeout=WAIT_MS)
     window.properties.rows["sphere[0].finish.specular"].spin.setValue(0.3)     # a new edit, mid-render
@@ -160,14 +160,14 @@ def test_one_slider_drag_is_one_undo_step(qtbot, window):
     row.slider.setSliderDown(False)
     row._released()
     dragged = window.document.text
-    qtbot.waitUntil(lambda: window.editor.text() == dragged, timeout=2000)   # the editor catches up
+    qtbot.waitUntil(lambda: window.panels["editor"].text() == dragged, timeout=2000)   # the editor catches up
     assert stack.count() == count + 1
     assert f"phong_size {row.to_value(800):g}" in dragged.replace(".0 ", " ")
     stack.undo()
-    assert window.document.text == SMALL and window.editor.text() == SMALL
+    assert window.document.text == SMALL and window.panels["editor"].text() == SMALL
     assert row.spin.value() == 90                     # the control follows the undo
     stack.redo()
-    assert window.document.text == dragged and window.editor.text() == dragged
+    assert window.document.text == dragged and window.panels["editor"].text() == dragged
 
 
 @pytest.mark.parametrize("value", ["phong_size", "transparent"])     # n; kt, which changes only weights
@@ -219,7 +219,7 @@ def test_open_and_save_round_trip(qtbot, window, tmp_path):
     source.write_text(SMALL.replace("density 40", "density 32"))
     assert window.files.open_path(str(source), ask=False)
     assert window.document.scene.camera.density == 32
-    assert window.editor.text() == source.read_text()
+    assert window.panels["editor"].text() == source.read_text()
     assert not window.document.is_modified()
     assert window.files.recent()[0] == str(source)
     window.properties.select("camera")
@@ -239,17 +239,17 @@ def test_open_and_save_round_trip(qtbot, window, tmp_path):
 def test_clicking_a_sphere_selects_it(qtbot, window):
     window.objects.select_key("camera")
     assert window.objects.current_key() == "camera"
-    window.pixel_clicked(30.5, 20.5)                   # on the sphere (centre x = 10 of 60)
+    window.pixel.click(30.5, 20.5)                   # on the sphere (centre x = 10 of 60)
     assert window.objects.current_key() == "sphere[0]"
     assert window.view.outline                         # and it is outlined
 
 
 def test_layout_is_restored(qtbot, tmp_path):
     w = make_window(qtbot, tmp_path)
-    w.editor_dock.hide()
+    w.docks["editor"].hide()
     w.close()
     again = make_window(qtbot, tmp_path)
-    assert again.editor_dock.isHidden()
+    assert again.docks["editor"].isHidden()
     again.close()
 
 
@@ -266,19 +266,19 @@ def test_unsaved_changes_are_asked_about_on_close(qtbot, window):
 
 
 def test_ctrl_z_in_the_editor_undoes_through_the_document(qtbot, window):
-    window.editor.edit.setFocus()
-    qtbot.keyClicks(window.editor.edit, "// hi")
+    window.panels["editor"].edit.setFocus()
+    qtbot.keyClicks(window.panels["editor"].edit, "// hi")
     assert window.document.text.endswith("// hi")
-    qtbot.keyClick(window.editor.edit, Qt.Key_Z, Qt.ControlModifier)
-    assert window.document.text == SMALL and window.editor.text() == SMALL
-    qtbot.keyClick(window.editor.edit, Qt.Key_Z, Qt.ControlModifier | Qt.ShiftModifier)
+    qtbot.keyClick(window.panels["editor"].edit, Qt.Key_Z, Qt.ControlModifier)
+    assert window.document.text == SMALL and window.panels["editor"].text() == SMALL
+    qtbot.keyClick(window.panels["editor"].edit, Qt.Key_Z, Qt.ControlModifier | Qt.ShiftModifier)
     assert window.document.text.endswith("// hi")
 
 
 def test_controls_are_disabled_while_the_text_has_an_error(qtbot, window):
-    window.editor.edit.setPlainText(SMALL.replace("radius", "").replace("35", "-35"))
+    window.panels["editor"].edit.setPlainText(SMALL.replace("radius", "").replace("35", "-35"))
     assert window.document.error is not None and not window.properties.isEnabled()
-    window.editor.edit.setPlainText(SMALL)
+    window.panels["editor"].edit.setPlainText(SMALL)
     assert window.properties.isEnabled()
 
 
@@ -286,10 +286,10 @@ def test_a_scene_that_does_not_read_opens_with_its_error_and_renders_once_fixed(
     broken = SMALL.replace("phong_size 90", "phong_size nan")
     w = make_window(qtbot, tmp_path, text=broken)
     assert w.document.scene is None and w.objects.count() == 0
-    assert "numbers must be finite" in w.editor.status.text()
+    assert "numbers must be finite" in w.panels["editor"].status.text()
     qtbot.waitUntil(lambda: w.render.is_ready, timeout=WAIT_MS)
     assert w.view.array() is None and "does not read" in w.view.message
-    w.editor.edit.setPlainText(SMALL)
+    w.panels["editor"].edit.setPlainText(SMALL)
     wait_final(qtbot, w)
     assert w.view.array().shape == (40, 40, 3) and w.objects.count() == 6
     w.close()
@@ -338,7 +338,7 @@ def test_a_small_radius_typed_is_kept_to_its_last_digit(qtbot, window):
 def test_fields_show_the_model_again_when_the_text_reads_again(qtbot, window):
     row = window.properties.rows["sphere[0].radius"]
     row.show_value(0.0)                               # a field left showing a value the text lost
-    window.editor.edit.setPlainText(SMALL.replace("35", "-35"))
+    window.panels["editor"].edit.setPlainText(SMALL.replace("35", "-35"))
     assert window.document.error is not None
     window.document.undo_stack.undo()                 # back to a scene equal to the last good one
     assert window.document.error is None
@@ -380,7 +380,7 @@ def test_f1_opens_the_help_and_about_names_the_version(qtbot, window):
 
 
 def test_objects_are_added_duplicated_and_deleted_from_the_list_and_undo(qtbot, window):
-    panel = window.object_panel
+    panel = window.panels["objects"]
     window.objects.select_key("sphere[0]")
     panel.add_sphere.trigger()
     assert len(window.document.scene.spheres) == 2 and window.objects.current_key() == "sphere[1]"
@@ -394,7 +394,7 @@ def test_objects_are_added_duplicated_and_deleted_from_the_list_and_undo(qtbot, 
     window.objects.select_key("sphere[0]")
     panel.delete.trigger()
     assert len(window.document.scene.spheres) == 2
-    qtbot.waitUntil(lambda: window.editor.text() == window.document.text, timeout=1000)
+    qtbot.waitUntil(lambda: window.panels["editor"].text() == window.document.text, timeout=1000)
     for _ in range(5):
         window.document.undo_stack.undo()
     assert window.document.text == SMALL and window.objects.count() == 6
@@ -433,7 +433,7 @@ def test_a_slider_repaints_only_its_own_row(qtbot, window):
 
 def test_the_pass_label_keeps_its_size_and_fits_its_longest_text(qtbot, window):
     from PySide6.QtGui import QFont
-    label = window.pass_label
+    label = window.pass_status.label
     size = label.size()
     label.setText("pass 1/1")
     label.setText(label.longest)

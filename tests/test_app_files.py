@@ -49,8 +49,8 @@ def make_window(qtbot, tmp_path, path=None, folder=None):
 
 def type_in(window, text):
     """Replace the editor's text as typing would (the editor tells the document)."""
-    window.editor.edit.selectAll()
-    window.editor.edit.insertPlainText(text)
+    window.panels["editor"].edit.selectAll()
+    window.panels["editor"].edit.insertPlainText(text)
     assert window.document.text == text
 
 
@@ -90,7 +90,7 @@ def test_a_failed_save_says_so_and_keeps_text_file_and_unsaved_state(qtbot, tmp_
               "a folder took its name": "a folder has that name"}[failure]
     assert window.warned == [f"{scene_file}: cannot write the scene: {reason}"]
     assert window.statusBar().currentMessage() == window.warned[0]
-    assert window.document.text == TYPED and window.editor.text() == TYPED
+    assert window.document.text == TYPED and window.panels["editor"].text() == TYPED
     assert window.document.is_modified() and window.windowTitle().startswith("lesson.pov *")
     if failure != "a folder took its name":
         assert scene_file.read_text() == SCENE
@@ -110,9 +110,9 @@ def test_save_as_without_an_extension_saves_a_pov_file(qtbot, tmp_path, monkeypa
 def test_typing_is_copied_within_seconds_never_over_the_file(qtbot, tmp_path, scene_file):
     folder = tmp_path / "recovery"
     window = make_window(qtbot, tmp_path, scene_file, folder)
-    window.editor.edit.setFocus()
+    window.panels["editor"].edit.setFocus()
     start = time.monotonic()
-    window.editor.edit.insertPlainText("// typed in class\n")       # as if typed: through the editor
+    window.panels["editor"].edit.insertPlainText("// typed in class\n")       # as if typed: through the editor
     assert window.document.is_modified()
     qtbot.waitUntil(lambda: len(copies(folder)) == 1, timeout=5000)
     took = time.monotonic() - start
@@ -222,10 +222,10 @@ def test_a_crashed_run_is_offered_and_recovered_into_its_file(qtbot, tmp_path, s
     assert scene_file.read_text() == SCENE and len(copies(folder)) == 1
     window = make_window(qtbot, tmp_path, None, folder)
     offered = []
-    assert recovery.offer(window, str(folder), lambda w, left: offered.append(left.name) or "open")
+    assert recovery.offer(window.files, window.recovery, str(folder), lambda w, left: offered.append(left.name) or "open")
     assert offered == ["lesson.pov"]
     d = window.document
-    assert d.text == TYPED and window.editor.text() == TYPED
+    assert d.text == TYPED and window.panels["editor"].text() == TYPED
     assert d.is_modified() and d.path == str(scene_file)
     assert window.windowTitle().startswith("lesson.pov *")
     assert len(copies(folder)) == 1 and window.recovery.written == TYPED     # now this window's copy
@@ -243,7 +243,7 @@ def test_a_discarded_leftover_is_gone_and_a_later_one_stays(qtbot, tmp_path, sce
     assert len(copies(folder)) == 2
     window = make_window(qtbot, tmp_path, None, folder)
     answers = iter(["later", "discard"])
-    assert not recovery.offer(window, str(folder), lambda w, left: next(answers))
+    assert not recovery.offer(window.files, window.recovery, str(folder), lambda w, left: next(answers))
     assert len(copies(folder)) == 1 and len(recovery.leftovers(str(folder))) == 1
     assert window.document.text == SCENE and not window.document.is_modified()
 
@@ -259,7 +259,7 @@ def test_an_outside_change_is_offered_for_reload(qtbot, tmp_path, scene_file):
     os.replace(replaced, scene_file)
     qtbot.waitUntil(lambda: window.document.text == TYPED, timeout=5000)
     assert questions == ["lesson.pov changed on disk. Reload it?"]
-    assert not window.document.is_modified() and window.editor.text() == TYPED
+    assert not window.document.is_modified() and window.panels["editor"].text() == TYPED
     scene_file.write_text(SCENE)                          # the watch goes on after a rename
     qtbot.waitUntil(lambda: window.document.text == SCENE, timeout=5000)
 

@@ -34,7 +34,7 @@ def test_screenshot_writes_a_png_of_the_window_size(tmp_path):
 def test_errors_are_one_line_and_exit_2(tmp_path, capsys):
     assert run_app([str(tmp_path / "missing.pov")]) == 2
     err = capsys.readouterr().err
-    assert err.strip().endswith("no such file") and err.count("\n") == 1
+    assert "not a file nor an example" in err and err.count("\n") == 1
     bad = tmp_path / "bad.pov"
     bad.write_text("sphere { <0, 0, 0>, -1 }\n")
     assert run_app(["--screenshot", str(tmp_path / "x.png"), str(bad)]) == 2

@@ -16,7 +16,9 @@ from rayscope.app.widgets.overlay import arrows  # noqa: E402
 from rayscope.core.render.kernels.layout import A_LIGHTS  # noqa: E402
 from rayscope.core.explain.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
 from rayscope.app.window import MainWindow  # noqa: E402
-from rayscope.core.explain.ray_tree import format_tree, inspect_pixel  # noqa: E402
+from rayscope.core.explain.board import format_tree  # noqa: E402
+from rayscope.core.explain.pixel_tree import RayKind  # noqa: E402
+from rayscope.core.explain.ray_tree import inspect_pixel, tree_to_json  # noqa: E402
 from rayscope.core.render.renderer import render  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -46,18 +48,18 @@ def window(qtbot, tmp_path):
 
 
 def test_clicking_a_pixel_shows_what_rayscope_inspect_prints(qtbot, window, tmp_path):
-    window.pixel_clicked(20.3, 20.7)                          # pixel (20, 20): the glass sphere
-    tree = window.teaching.tree
-    assert tree["pixel"] == [20, 20]
+    window.pixel.click(20.3, 20.7)                          # pixel (20, 20): the glass sphere
+    tree = window.pixel.tree
+    assert tree.pixel == (20, 20)
     assert window.objects.current_key() == "sphere[0]"
     path = tmp_path / "t.pov"
     path.write_text(SCENE)
     out = subprocess.run([sys.executable, "-m", "rayscope", "inspect", str(path), "20", "20", "--json"],
                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
-    assert json.loads(json.dumps(tree)) == json.loads(out.stdout)
-    assert window.teaching.inspector.board_text() == format_tree(tree)
-    assert "8-bit" in window.teaching.inspector.heading.text()
+    assert json.loads(tree_to_json(tree)) == json.loads(out.stdout)
+    assert window.panels["inspector"].board_text() == format_tree(tree)
+    assert "8-bit" in window.panels["inspector"].heading.text()
     assert window.view.overlay is not None
 
 
@@ -71,15 +73,15 @@ def project(E, X):
 def test_each_arrow_starts_at_q_and_points_along_its_projected_vector(window):
     scene = window.document.scene
     tree = inspect_pixel(scene, 22, 15)
-    hit = tree["ray"]["hit"]
+    hit = tree.ray.hit
     E = np.array(scene.camera.location)
-    Q = np.array(hit["Q"])
+    Q = np.array(hit.Q)
     drawn = {name: (np.array(a), np.array(b)) for name, a, b in arrows(scene, tree)}
-    vectors = {"N": hit["N"], "V": hit["V"]}
-    for light in tree["ray"]["lights"]:
-        vectors[f"L{light['light']}"] = light["L"]
-        if light["NdotL"] > 0:
-            vectors[f"R{light['light']}"] = light["R"]
+    vectors = {"N": hit.N, "V": hit.V}
+    for light in tree.ray.lights:
+        vectors[f"L{light.light}"] = light.L
+        if light.NdotL > 0:
+            vectors[f"R{light.light}"] = light.R
     assert set(drawn) == set(vectors) and {"N", "V", "L0", "R0"} <= set(drawn)
     for name, v in vectors.items():
         a, b = drawn[name]
@@ -93,66 +95,121 @@ def test_each_arrow_starts_at_q_and_points_along_its_projected_vector(window):
 
 
 def test_a_slider_move_updates_the_inspector(qtbot, window):
-    window.inspect_pixel(18, 17)
-    before = window.teaching.inspector.board_text()
-    n_before = window.teaching.tree["ray"]["hit"]["finish"]["n"]
+    window.pixel.inspect(18, 17)
+    before = window.panels["inspector"].board_text()
+    n_before = window.pixel.tree.ray.hit.finish.n
     window.properties.select("sphere[0]")
     window.properties.rows["sphere[0].finish.phong_size"].spin.setValue(5)
-    after = window.teaching.tree
-    assert n_before == 60 and after["ray"]["hit"]["finish"]["n"] == 5
+    after = window.pixel.tree
+    assert n_before == 60 and after.ray.hit.finish.n == 5
     assert after == inspect_pixel(window.document.scene, 18, 17)
-    assert window.teaching.inspector.board_text() != before
-    assert "^5.000" in window.teaching.inspector.board_text()
+    assert window.panels["inspector"].board_text() != before
+    assert "^5.000" in window.panels["inspector"].board_text()
 
 
 def test_term_views_sum_to_the_full_image(qtbot, window):
     with qtbot.waitSignal(window.render.termsReady, timeout=WAIT_MS):
-        window.teaching.views.setCurrentText("diffuse term")
-    terms = window.teaching.terms
+        window.display.views.setCurrentText("diffuse term")
+    terms = window.display.terms
     scene = window.document.scene
     assert terms.shape == (40, 40, A_LIGHTS + 2, 3)
     assert np.array_equal(to_8bit(unclamped(terms)), render(scene).image) or \
         np.mean(to_8bit(unclamped(terms)) != render(scene).image) < 0.01        # float32 terms
     for i, j in [(20, 20), (5, 5), (24, 14), (14, 10)]:
-        expected = inspect_pixel(scene, i, j)["unclamped"]
+        expected = inspect_pixel(scene, i, j).unclamped
         assert np.allclose(unclamped(terms)[j, i], expected, atol=1e-5)
     assert np.array_equal(window.view.array(), view(terms, "diffuse term"))
-    window.teaching.views.setCurrentText("shadow mask")
+    window.display.views.setCurrentText("shadow mask")
     mask = window.view.array()
     assert mask.max() == 255 and mask[0, 0].sum() == 0            # lit by both somewhere; a miss is black
-    window.teaching.views.setCurrentText(FULL)
+    window.display.views.setCurrentText(FULL)
     assert window.view.array() is window.render.last_image
 
 
-def test_presentation_mode_enlarges_the_fonts_and_gives_the_image_more_room(qtbot, window):
+def _fonts(window):
+    """The type sizes a layout sets: the window's, its board's, its menus' (windows of their own)."""
+    from PySide6.QtWidgets import QMenu
+    return (window.font().pointSize(), window.panels["inspector"].text.font().pointSize(),
+            sorted({m.font().pointSize() for m in window.findChildren(QMenu)}))
+
+
+def test_presentation_mode_enlarges_the_type_and_never_shrinks_the_image(qtbot, window):
     screen = window.screen().availableGeometry()
     window.setGeometry(screen)                     # normal mode, as large as the screen
-    qtbot.wait(50)
-    size, image = window.font().pointSize(), window.view.image_rect().height()
-    widths = {d.objectName(): d.width() for d in (window.properties_dock, window.editor_dock)}
+    window.pixel.inspect(20, 20)                   # a clicked pixel: its panels are on screen
+    qtbot.wait(100)
+    fonts, image = _fonts(window), window.view.image_rect().height()
+    widths = {d.objectName(): d.width() for d in (window.docks["properties"], window.docks["editor"])}
     for _ in range(2):                             # back and forth
-        window.set_presentation(True)
-        qtbot.wait(50)
-        assert window.font().pointSize() > size and window.editor_dock.isHidden()
-        assert window.objects_dock.isHidden() and window.statusBar().isHidden()
-        assert window.view.image_rect().height() > image
-        window.set_presentation(False)
-        window.setGeometry(screen)
-        qtbot.wait(50)
-        assert window.font().pointSize() == size and not window.editor_dock.isHidden()
-        assert {d.objectName(): d.width() for d in (window.properties_dock, window.editor_dock)} == widths
+        window.presentation.setChecked(True)
+        qtbot.wait(100)
+        big = _fonts(window)
+        assert big[0] > fonts[0] and big[1] > fonts[1] and big[2] == [big[0]]
+        assert window.docks["editor"].isHidden() and window.docks["objects"].isHidden()
+        assert window.statusBar().isHidden() and window.menuBar().isHidden()
+        assert not window.docks["inspector"].isHidden() and not window.docks["properties"].isHidden()
+        assert window.view.image_rect().height() >= image
+        window.presentation.setChecked(False)
+        qtbot.wait(100)
+        assert _fonts(window) == fonts and not window.docks["editor"].isHidden()
+        assert {d.objectName(): d.width() for d in (window.docks["properties"], window.docks["editor"])} == widths
         assert window.view.image_rect().height() == image
 
 
-def test_presentation_from_the_start_hides_the_docks_too(qtbot, tmp_path):
+def test_presentation_from_the_start_places_the_sliders_and_the_board(qtbot, tmp_path):
     w = MainWindow(Document(SCENE, "t.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
     qtbot.addWidget(w)
-    w.set_presentation(True)                       # as `rayscope --presentation` does, before show
+    w.presentation.setChecked(True)                       # as `rayscope --presentation` does, before show
     w.show()
     qtbot.wait(50)
-    assert w.isFullScreen() and w.editor_dock.isHidden() and w.objects_dock.isHidden()
-    assert w.teaching.dock.isHidden() and not w.properties_dock.isHidden()
+    assert w.isFullScreen() and w.docks["editor"].isHidden() and w.docks["objects"].isHidden()
+    assert not w.docks["inspector"].isHidden() and not w.docks["properties"].isHidden()
     w.close()
+
+
+def test_quitting_in_presentation_mode_keeps_the_normal_layout_for_the_next_start(qtbot, tmp_path):
+    settings = QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat)
+    first = MainWindow(Document(SCENE, "t.pov"), settings)
+    qtbot.addWidget(first)
+    first.show()
+    qtbot.wait(50)
+    first.docks["lobe"].hide()                            # the user's own arrangement
+    first.presentation.setChecked(True)
+    qtbot.wait(50)
+    first.close()
+    settings.sync()
+    again = MainWindow(Document(SCENE, "t.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
+    qtbot.addWidget(again)
+    again.show()
+    qtbot.wait(50)
+    assert not again.isFullScreen() and not again.presentation.isChecked()
+    assert not again.docks["editor"].isHidden() and not again.docks["objects"].isHidden()
+    assert again.docks["lobe"].isHidden() and not again.statusBar().isHidden()
+    again.close()
+
+
+def test_a_panel_is_made_from_the_models_alone(qtbot):
+    """No window: the document, the inspected pixel and the render control are all a panel needs."""
+    from rayscope.app.image_display import ImageDisplay
+    from rayscope.app.inspected import InspectedPixel
+    from rayscope.app.panels import PANELS, Models
+    from rayscope.app.render_control import RenderControl
+    from rayscope.app.widgets.image_view import ImageView
+    document = Document(SCENE, "t.pov")
+    render = RenderControl(document)
+    pixel = InspectedPixel(document, render)
+    models = Models(document, pixel, render, ImageDisplay(ImageView(), document, render))
+    panels = {p.name: p.make(models) for p in PANELS}
+    board = panels["inspector"]
+    qtbot.addWidget(board)
+    tree = pixel.inspect(20, 20)
+    assert board.board_text() == format_tree(tree)
+    assert panels["side"].geometry is not None and panels["algorithm"].steps
+    document.set_value("sphere[0].finish.phong_size", 7.0)        # every panel follows the edit
+    render.is_ready = True                                        # (the pixel follows once the renderer is)
+    document.set_value("sphere[0].finish.phong_size", 5.0)
+    assert pixel.tree.ray.hit.finish.n == 5.0
+    assert "^5.000" in board.board_text()
 
 
 def test_side_view_draws_the_ray_in_its_plane_with_the_canvas_upright(window):
@@ -160,13 +217,13 @@ def test_side_view_draws_the_ray_in_its_plane_with_the_canvas_upright(window):
     scene = window.document.scene
     tree = inspect_pixel(scene, 25, 14)
     g = side_geometry(scene, tree)
-    E, Q = np.array(scene.camera.location), np.array(tree["ray"]["hit"]["Q"])
-    u, w = plane_axes(tree["ray"]["direction"])
+    E, Q = np.array(scene.camera.location), np.array(tree.ray.hit.Q)
+    u, w = plane_axes(tree.ray.direction)
     kind, start, end, hit = g["segments"][0]
-    assert kind == "primary" and hit and start == pytest.approx((0.0, 0.0), abs=1e-9)
+    assert kind is RayKind.PRIMARY and hit and start == pytest.approx((0.0, 0.0), abs=1e-9)
     assert end == pytest.approx((E[2] - Q[2], np.dot(Q - E, w)))         # Q at its depth and height
     assert np.cross(u, w) @ (Q - E) == pytest.approx(0.0, abs=1e-9)      # the ray lies in the plane
-    k, centre, r = next(c for c in g["circles"] if c[0] == tree["ray"]["hit"]["sphere"])
+    k, centre, r = next(c for c in g["circles"] if c[0] == tree.ray.hit.sphere)
     assert np.hypot(end[0] - centre[0], end[1] - centre[1]) == pytest.approx(r)   # Q on the cut circle
     assert len(g["segments"]) > 2                                  # refracted and mirror rays follow
     (a0, b0), (a1, b1) = g["canvas"]
@@ -212,12 +269,13 @@ def test_the_vectors_at_the_image_border_are_drawn_past_it_and_their_labels_insi
     w = MainWindow(Document(BORDER, "b.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
     qtbot.addWidget(w)
     w.show()
-    for dock in (w.editor_dock, w.teaching.dock, w.teaching.side_dock):
-        dock.hide()
+    for name, dock in w.docks.items():          # the right column goes: the image has room to spare
+        if name not in ("objects", "properties"):
+            dock.hide()
     w.resize(1400, 700)                         # the image is as tall as the view: margins left and right
     qtbot.waitUntil(lambda: w.render.done and w.render.is_ready, timeout=WAIT_MS)
     assert w.view.width() > w.view.image_rect().width() + 100
-    w.teaching.inspect(39, 20, show_panel=False)     # the right column: R points out of the image
+    w.pixel.inspect(39, 20, clicked=False)     # the right column: R points out of the image
     pixels = _pixels(w.view)
     right = int(w.view.image_rect().right()) + 2
     r = COLORS["R"]
@@ -240,38 +298,38 @@ def test_a_blocked_shadow_ray_is_drawn_red_to_its_blocker(qtbot, tmp_path):
     tree = None
     for j in range(40):                         # the big sphere's top, in the small one's shadow
         t = inspect_pixel(scene, 20, j)
-        if t["ray"]["hit"] and t["ray"]["lights"][0]["blocked_by"] == 1:
+        if t.ray.hit and t.ray.lights[0].blocked_by == 1:
             tree = t
             break
     assert tree is not None
-    light = next(lt for lt in tree["ray"]["lights"] if lt["blocked_by"] is not None)
-    sphere = scene.spheres[light["blocked_by"]]
-    X = np.array(light["blocked_at"])
+    light = next(lt for lt in tree.ray.lights if lt.blocked_by is not None)
+    sphere = scene.spheres[light.blocked_by]
+    X = np.array(light.blocked_at)
     assert abs(np.linalg.norm(X - np.array(sphere.center)) - sphere.radius) < 1e-9
-    assert np.dot(X - np.array(light["shadow_origin"]), light["L"]) > 0       # ahead, toward the light
+    assert np.dot(X - np.array(light.shadow_origin), light.L) > 0       # ahead, toward the light
     w = MainWindow(Document(SHADOW, "s.pov"), QSettings(str(tmp_path / "s.ini"), QSettings.IniFormat))
     qtbot.addWidget(w)
     w.show()
     qtbot.waitUntil(lambda: w.render.done and w.render.is_ready, timeout=WAIT_MS)
     red = COLORS["blocked"]
     assert _near(_pixels(w.view), (red.red(), red.green(), red.blue())).sum() == 0
-    w.inspect_pixel(*tree["pixel"])
+    w.pixel.inspect(*tree.pixel)
     assert _near(_pixels(w.view), (red.red(), red.green(), red.blue())).sum() > 30
     w.close()
 
 
 def test_the_antialiasing_choice_sets_the_last_pass_and_the_inspected_samples(qtbot, window):
-    window.inspect_pixel(20, 20)
-    window.teaching.aa.setCurrentText("off")
+    window.pixel.inspect(20, 20)
+    window.aa.combo.setCurrentText("off")
     qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)
-    assert window.render.last_info.aa == 1 and window.teaching.tree["aa"] == 1
-    window.teaching.aa.setCurrentText("4×4")
+    assert window.render.last_info.aa == 1 and window.pixel.tree.aa == 1
+    window.aa.combo.setCurrentText("4×4")
     qtbot.waitUntil(lambda: window.render.done, timeout=WAIT_MS)
     assert window.render.last_info.aa == 4
-    tree = window.teaching.tree
-    assert tree["aa"] == 4 and len(tree["samples"]) == 16
-    assert list(window.view.array()[20, 20]) == tree["rgb8"]      # the board's color is the pixel's
-    window.teaching.aa.setCurrentText("auto")
+    tree = window.pixel.tree
+    assert tree.aa == 4 and len(tree.samples) == 16
+    assert list(window.view.array()[20, 20]) == list(tree.rgb8)      # the board's color is the pixel's
+    window.aa.combo.setCurrentText("auto")
 
 
 def test_the_pixel_grid_shows_slide_25(qtbot, window):
@@ -282,41 +340,41 @@ def test_the_pixel_grid_shows_slide_25(qtbot, window):
     assert canvas_point(camera, 39, 39) == (30 - 0.75, -30 + 0.75, 0.0)
     assert grid_step(40, 800) == 1 and grid_step(300, 600) == 5 and grid_step(2000, 600) == 20
     before = _pixels(window.view)
-    window.teaching.grid.setChecked(True)
-    window.inspect_pixel(3, 4)
+    window.marks.grid.setChecked(True)
+    window.pixel.inspect(3, 4)
     assert window.view.grid.pixel == (3, 4)
     after = _pixels(window.view)
     assert (np.abs(after - before).sum(axis=2) > 0).mean() > 0.02             # lines and labels drawn
-    window.teaching.grid.setChecked(False)
+    window.marks.grid.setChecked(False)
     assert window.view.grid is None
 
 
 def test_pin_q_keeps_the_surface_point_while_the_eye_moves(qtbot, window):
     d = window.document
-    window.inspect_pixel(22, 18)                          # on the glass sphere
-    Q = np.array(window.teaching.tree["ray"]["hit"]["Q"])
-    window.teaching.pin.setChecked(True)
+    window.pixel.inspect(22, 18)                          # on the glass sphere
+    Q = np.array(window.pixel.tree.ray.hit.Q)
+    window.pin.setChecked(True)
     d.set_value("camera.location[0]", 12.0)              # the eye moves right
-    tree = window.teaching.tree
-    assert tuple(tree["pixel"]) != (22, 18)
-    assert tree["ray"]["hit"]["sphere"] == 0
-    assert np.linalg.norm(np.array(tree["ray"]["hit"]["Q"]) - Q) < 2.0     # within a pixel's footprint
-    window.teaching.pin.setChecked(False)
+    tree = window.pixel.tree
+    assert tree.pixel != (22, 18)
+    assert tree.ray.hit.sphere == 0
+    assert np.linalg.norm(np.array(tree.ray.hit.Q) - Q) < 2.0     # within a pixel's footprint
+    window.pin.setChecked(False)
     d.set_value("camera.location[0]", 0.0)               # unpinned: the same pixel again
-    assert tuple(window.teaching.tree["pixel"]) == tuple(tree["pixel"])
+    assert window.pixel.tree.pixel == tree.pixel
 
 
 def test_a_new_density_keeps_the_clicked_point(qtbot, window):
     from rayscope.core.explain.projection import canvas_point, pixel_now
-    window.inspect_pixel(10, 30)
+    window.pixel.inspect(10, 30)
     before = window.document.scene.camera
     window.document.set_value("camera.density", 80)
     after = window.document.scene.camera
-    assert tuple(window.teaching.tree["pixel"]) == (21, 61) == pixel_now(before, after, (10, 30))  # holds the centre
+    assert window.pixel.tree.pixel == (21, 61) == pixel_now(before, after, (10, 30))  # holds the centre
     P0, P1 = np.array(canvas_point(before, 10, 30)), np.array(canvas_point(after, 21, 61))
     assert np.linalg.norm(P0 - P1) <= 60 / 80                     # the same canvas point
     window.document.set_value("camera.density", 20)
-    assert tuple(window.teaching.tree["pixel"]) == (5, 15)
+    assert window.pixel.tree.pixel == (5, 15)
 
 
 FAR = """\
@@ -332,10 +390,10 @@ def test_the_method_menu_rerenders_and_the_difference_view_maps_its_error(qtbot,
     qtbot.addWidget(w)
     w.show()
     qtbot.waitUntil(lambda: w.render.done and w.render.is_ready, timeout=WAIT_MS)
-    w.teaching.aa.setCurrentText("off")
+    w.aa.combo.setCurrentText("off")
     qtbot.waitUntil(lambda: w.render.done, timeout=WAIT_MS)
     robust = w.view.array().copy()
-    w.teaching.views.setCurrentText("difference")
+    w.display.views.setCurrentText("difference")
     qtbot.waitUntil(lambda: "against float64 robust" in w.statusBar().currentMessage(), timeout=WAIT_MS)
     assert not w.view.array().any() and " 0 of 576 pixels" in w.statusBar().currentMessage()
     w.methods.actions["naive"].trigger()
@@ -346,22 +404,22 @@ def test_the_method_menu_rerenders_and_the_difference_view_maps_its_error(qtbot,
     assert n > 0.05 * 576
     colors = {tuple(c) for c in w.view.array().reshape(-1, 3)}
     assert colors <= {color for _, _, color, _ in LEVELS} and len(colors) > 1
-    w.teaching.views.setCurrentText("full image")
+    w.display.views.setCurrentText("full image")
     qtbot.waitUntil(lambda: w.render.done, timeout=WAIT_MS)
     assert not np.array_equal(w.view.array(), robust)
-    assert "textbook float32" in w.pass_label.text()
-    w.inspect_pixel(12, 12)
-    assert w.teaching.tree["method"] == "naive" and w.teaching.tree["precision"] == "float32"
+    assert "textbook float32" in w.pass_status.label.text()
+    w.pixel.inspect(12, 12)
+    assert w.pixel.tree.method == "naive" and w.pixel.tree.precision == "float32"
     w.close()
 
 
 def test_the_speed_and_accuracy_dock_measures_this_scene_only_while_shown(qtbot, window):
     from rayscope.app.widgets import tradeoff as T
-    chart = window.teaching.tradeoff
+    chart = window.panels["speed"]
     qtbot.wait(2 * T.SETTLE_MS)
     assert chart.rows is None and chart.job is None and not chart.shown()   # hidden behind the inspector tab
-    window.teaching.tradeoff_dock.show()
-    window.teaching.tradeoff_dock.raise_()
+    window.docks["speed"].show()
+    window.docks["speed"].raise_()
     qtbot.waitUntil(lambda: chart.rows is not None, timeout=WAIT_MS)
     assert {r["group"] for r in chart.rows} == set(T.COLORS)
     assert chart.current() == "float64 robust" and any(r["method"] == "float64 robust" for r in chart.rows)
@@ -378,11 +436,11 @@ def test_the_side_view_marks_both_roots_or_how_far_a_miss_passes(window):
     scene = window.document.scene
     tree = inspect_pixel(scene, 20, 20)
     q = side_geometry(scene, tree)["quadratic"]
-    hit = tree["ray"]["hit"]
+    hit = tree.ray.hit
     (n0, p0, t0), (n1, p1, t1) = q["roots"]
-    assert (n0, n1) == ("t0", "t1") and [t0, t1] == hit["roots"]
+    assert (n0, n1) == ("t0", "t1") and (t0, t1) == hit.roots
     E = np.array(scene.camera.location)
-    d = np.array(tree["ray"]["direction"])
+    d = np.array(tree.ray.direction)
     for point, t in ((p0, t0), (p1, t1)):                 # on the drawn ray, at distance t from the eye
         X = E + t * d
         assert point == pytest.approx((E[2] - X[2], np.hypot(X[0] - E[0], X[1] - E[1])), abs=1e-9)
@@ -393,20 +451,20 @@ def test_the_side_view_marks_both_roots_or_how_far_a_miss_passes(window):
 
 def test_the_scanline_profile_and_the_phong_lobe_plot_the_clicked_pixel(qtbot, window):
     from rayscope.core.explain.constructions import LUMA, lobe, profile
-    window.inspect_pixel(20, 20)
-    assert window.teaching.profile.curves is None               # not on screen: nothing drawn
-    window.teaching.profile_dock.raise_()
-    qtbot.waitUntil(lambda: window.teaching.profile.curves is not None, timeout=WAIT_MS)
+    window.pixel.inspect(20, 20)
+    assert window.panels["profile"].curves is None               # not on screen: nothing drawn
+    window.docks["profile"].raise_()
+    qtbot.waitUntil(lambda: window.panels["profile"].curves is not None, timeout=WAIT_MS)
     assert window.render.want_terms                             # the profile asked for the terms
-    curves, terms = window.teaching.profile.curves, window.teaching.terms
+    curves, terms = window.panels["profile"].curves, window.display.terms
     stacked = sum(curves.values())
     assert np.allclose(stacked, unclamped(terms)[20] @ LUMA, atol=1e-5)    # the terms add up to the pixel
-    window.teaching.lobe_dock.raise_()
-    qtbot.waitUntil(lambda: window.teaching.lobe.marks is not None, timeout=5000)
-    tree = window.teaching.tree
-    n = tree["ray"]["hit"]["finish"]["n"]
-    (k, alpha), = [m for m in window.teaching.lobe.marks if m[0] == 0]
-    RdotV = tree["ray"]["lights"][0]["RdotV"]
+    window.docks["lobe"].raise_()
+    qtbot.waitUntil(lambda: window.panels["lobe"].marks is not None, timeout=5000)
+    tree = window.pixel.tree
+    n = tree.ray.hit.finish.n
+    (k, alpha), = [m for m in window.panels["lobe"].marks if m[0] == 0]
+    RdotV = tree.ray.lights[0].RdotV
     assert lobe(n, alpha) == pytest.approx(max(RdotV, 0) ** n, rel=1e-9)
     assert profile(terms, 3)["ambient"].shape == (40,)
 
@@ -414,18 +472,18 @@ def test_the_scanline_profile_and_the_phong_lobe_plot_the_clicked_pixel(qtbot, w
 def test_whole_tree_draws_the_vectors_at_every_hit_labelled_by_depth(qtbot, window):
     from rayscope.app.widgets.overlay import hit_rays
     scene = window.document.scene
-    window.inspect_pixel(20, 20)                   # the glass sphere: refracted and mirror hits follow
-    tree = window.teaching.tree
+    window.pixel.inspect(20, 20)                   # the glass sphere: refracted and mirror hits follow
+    tree = window.pixel.tree
     first = arrows(scene, tree)
     assert {name for name, _, _ in first} >= {"N", "V"}
-    window.teaching.whole.setChecked(True)
+    window.marks.whole.setChecked(True)
     assert window.view.overlay.whole
     every = arrows(scene, tree, whole=True)
     depths = {int(name.split("·")[1]) for name, _, _ in every}
-    assert len(hit_rays(tree["ray"], True)) > 1 and depths >= {1, 2}
+    assert len(hit_rays(tree.ray, True)) > 1 and depths >= {1, 2}
     assert sum(1 for name, _, _ in every if name.startswith("N·")) == \
-        sum(1 for ray in hit_rays(tree["ray"], True) if to_pixel_ok(scene, ray["hit"]["Q"]))
-    window.teaching.whole.setChecked(False)
+        sum(1 for ray in hit_rays(tree.ray, True) if to_pixel_ok(scene, ray.hit.Q))
+    window.marks.whole.setChecked(False)
 
 
 def to_pixel_ok(scene, Q):
@@ -437,23 +495,23 @@ def test_the_derivation_of_r_is_drawn_from_the_trees_numbers(window):
     from rayscope.core.explain.constructions import construction
     tree = inspect_pixel(window.document.scene, 22, 15)
     c = construction(tree)
-    light = tree["ray"]["lights"][0]
-    N, L = np.array(tree["ray"]["hit"]["N"]), np.array(light["L"])
+    light = tree.ray.lights[0]
+    N, L = np.array(tree.ray.hit.N), np.array(light.L)
     assert c["N'"] == pytest.approx((0.0, np.dot(N, L)))                      # N' = N (N·L)
     S = np.array(c["N'"]) - np.array(c["L"])                                   # S = N' - L
     assert np.array(c["R"]) == pytest.approx(np.array(c["N'"]) + S, abs=1e-12)   # R = N' + S
-    assert c["R3"] == light["R"] and c["theta"] == pytest.approx(np.degrees(np.arccos(np.dot(N, L))))
-    assert np.cos(np.radians(c["alpha"])) == pytest.approx(light["RdotV"])
-    window.inspect_pixel(22, 15)
-    assert window.teaching.derivation.c is not None
+    assert c["R3"] == light.R and c["theta"] == pytest.approx(np.degrees(np.arccos(np.dot(N, L))))
+    assert np.cos(np.radians(c["alpha"])) == pytest.approx(light.RdotV)
+    window.pixel.inspect(22, 15)
+    assert window.panels["derivation"].c is not None
     assert construction(inspect_pixel(window.document.scene, 0, 0)) is None    # a miss: nothing to derive
 
 
 def test_the_inspector_is_a_tree_of_rays_and_terms_that_wraps(qtbot, window):
     from PySide6.QtCore import Qt
-    window.inspect_pixel(20, 20)
-    inspector = window.teaching.inspector
-    assert inspector.board_text() == format_tree(window.teaching.tree)         # the board, line for line
+    window.pixel.inspect(20, 20)
+    inspector = window.panels["inspector"]
+    assert inspector.board_text() == format_tree(window.pixel.tree)         # the board, line for line
     rays, terms = [], []
 
     def walk(item):
@@ -473,7 +531,7 @@ def test_the_inspector_is_a_tree_of_rays_and_terms_that_wraps(qtbot, window):
                   for r in rays for line in r.text(0).splitlines())
     assert longest < width                                                    # wrapped: no line wider than the panel
     rays[0].setExpanded(False)
-    window.inspect_pixel(20, 20)                                              # a slider's follow-up keeps it
+    window.pixel.inspect(20, 20)                                              # a slider's follow-up keeps it
     assert not inspector.text.topLevelItem(1).isExpanded()
 
 
@@ -485,21 +543,21 @@ def test_the_algorithm_steps_through_the_clicked_pixels_computation(qtbot, windo
     tree = inspect_pixel(scene, 20, 20)
     walk = steps(scene, tree)
     assert [line for line, _, _ in walk][:4] == [0, 1, 2, 3]             # P, the ray, Q, N in the slides' order
-    assert walk[-1][0] == len(CODE) - 1 and str(tuple(tree["rgb8"])) in walk[-1][1]
+    assert walk[-1][0] == len(CODE) - 1 and str(tuple(tree.rgb8)) in walk[-1][1]
     assert f"{canvas_point(scene.camera, 20, 20)[0]:.3f}" in walk[0][1]
     assert sum(1 for line, _, _ in walk if line == 4) == len(scene.lights)   # one visibility step per light
-    window.teaching.algorithm_dock.raise_()
-    qtbot.waitUntil(window.teaching.stepping, timeout=2000)            # the tab on screen, as a user clicks it
-    window.inspect_pixel(20, 20)
-    algorithm = window.teaching.algorithm
+    window.docks["algorithm"].raise_()
+    qtbot.waitUntil(window.marks.stepping, timeout=2000)            # the tab on screen, as a user clicks it
+    window.pixel.inspect(20, 20)
+    algorithm = window.panels["algorithm"]
     qtbot.waitUntil(lambda: isinstance(window.view.overlay, StepOverlay), timeout=2000)
     assert algorithm.step == 0 and not algorithm.previous.isEnabled()
     for _ in range(3):
         algorithm.next.click()
     assert algorithm.step == 3 and window.view.overlay.names == {"N"}       # only N is drawn at that step
-    assert window.teaching.side.highlight == {"N"}                           # and stands out in the side view
+    assert window.panels["side"].highlight == {"N"}                           # and stands out in the side view
     assert algorithm.code.item(3).background().color().name() == "#ffe678"  # its line highlighted
     window.document.set_value("sphere[0].finish.diffuse", 0.5)            # an edit keeps the step
     assert algorithm.step == 3
-    window.teaching.dock.raise_()
+    window.docks["inspector"].raise_()
     qtbot.waitUntil(lambda: not isinstance(window.view.overlay, StepOverlay), timeout=2000)

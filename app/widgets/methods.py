@@ -1,9 +1,11 @@
 """The Method menu and toolbar: the ray-sphere intersection (robust, or the textbook quadratic of
 slide 22) and the precision of the geometry (float64, float32). The choice belongs to the window
 (SPEC's scene language has no such field): it re-renders the image, the term views and the
-inspector with it, and Show > difference maps how far it is from float64 robust."""
+inspector with it, and Show > difference maps how far it is from float64 robust. The window puts
+its actions in the Method menu and on the toolbar."""
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QAction, QActionGroup
+from PySide6.QtWidgets import QComboBox
 
 from rayscope.core.render.renderer import REFERENCE
 
@@ -18,10 +20,8 @@ def label(method, precision):
 class Methods(QObject):
     changed = Signal(str, str)          # method ("robust" or "naive"), precision
 
-    def __init__(self, window):
-        super().__init__(window)
-        self.window = window
-        menu = window.menuBar().addMenu("&Method")
+    def __init__(self, parent=None):
+        super().__init__(parent)
         self.actions = {}
         for choices in CHOICES:                  # two exclusive groups, in the menu and the toolbar
             group = QActionGroup(self)
@@ -31,19 +31,29 @@ class Methods(QObject):
                 action.setCheckable(True)
                 action.setChecked(key in REFERENCE)
                 group.addAction(action)
-                menu.addAction(action)
                 action.triggered.connect(self._changed)
                 self.actions[key] = action
-            menu.addSeparator()
 
-    def add_toolbar(self):
-        """The same choices as toolbar buttons (after the window's other toolbars)."""
-        bar = self.window.addToolBar("Method")
-        bar.setObjectName("method")
+    def fill(self, menu):
+        """The choices in a menu, the two groups apart."""
         for n, key in enumerate(("robust", "naive", "float64", "float32")):
             if n == 2:
-                bar.addSeparator()
-            bar.addAction(self.actions[key])
+                menu.addSeparator()
+            menu.addAction(self.actions[key])
+
+    def combo(self):
+        """The four combinations in one box, for the toolbar (four buttons did not fit a 1280-wide
+        screen in presentation mode's type)."""
+        box = QComboBox()
+        box.setToolTip("The ray-sphere intersection (robust, or the textbook quadratic of slide 22) and "
+                       "the precision of the geometry")
+        pairs = [(m, p) for m in ("robust", "naive") for p in ("float64", "float32")]
+        for pair in pairs:
+            box.addItem(label(*pair))
+        box.setCurrentIndex(pairs.index(self.current()))
+        box.activated.connect(lambda k: self.set(*pairs[k]))
+        self.changed.connect(lambda m, p: box.setCurrentIndex(pairs.index((m, p))))
+        return box
 
     def current(self):
         method = "robust" if self.actions["robust"].isChecked() else "naive"

@@ -6,6 +6,7 @@ from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QToolButton, QVBoxLayout, QWidget
 
 from rayscope.app.widgets.params import kind_of, object_keys, title
+from rayscope.core.scene import paths
 from rayscope.core.scene.edit import add_object, delete_object, duplicate_object
 
 
@@ -39,6 +40,9 @@ class ObjectList(QListWidget):
             self.select_key(current)
         elif current is not None:
             self.selected.emit(None)
+
+    def keys(self):
+        return list(self._keys)
 
     def current_key(self):
         item = self.currentItem()
@@ -119,7 +123,8 @@ class ObjectPanel(QWidget):
     def _delete(self):
         key = self._editable()
         if key:
-            kind, k = kind_of(key), int(key[key.index("[") + 1:-1])
+            p = paths.parse(key)
+            kind, k = p.kind, p.index
             self._edit(delete_object(self.document.parsed, key), f"Delete {title(key).lower()}",
                        f"{kind}[{max(0, k - 1)}]")
             if self.list.current_key() is None or kind_of(self.list.current_key()) != kind:

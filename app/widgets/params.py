@@ -3,6 +3,7 @@ from the model by its path. No Qt: the properties panel builds its widgets from 
 from dataclasses import dataclass
 
 from rayscope.core.scene import keywords as kw
+from rayscope.core.scene import paths
 
 
 @dataclass(frozen=True)
@@ -18,10 +19,14 @@ class Param:
     integer: bool = False
     kind: str = "number"    # "number", or "color" for a whole rgb vector (a color button)
     tip: str = ""
+    position: bool = False  # a coordinate: the slider spans the scene's size around the value
+    mark: float = None      # a value the slider marks with a tick (eta = 1: no refraction)
 
 
 def _xyz(name, field, lo, hi):
-    return [Param(f"{name} {axis}", f"{field}[{k}]", lo, hi, -1e6, 1e6, 2) for k, axis in enumerate("xyz")]
+    return [Param(f"{name} {axis}", f"{field}[{k}]", lo, hi, -1e6, 1e6, 2, position=True,
+                  tip="Shift-drag, the arrow keys or the wheel (once clicked) for fine steps")
+            for k, axis in enumerate("xyz")]
 
 
 def _rgb(name, field):
@@ -36,7 +41,9 @@ FINISH = [
     Param("n  phong_size", "finish.phong_size", 1, 10000, 0.001, 1e9, 3, log=True,
           tip="n: the specular exponent (logarithmic slider)"),
     Param("kt  transparent", "finish.transparent", 0, 1, 0, 100, tip="kt: weight of the refracted ray"),
-    Param("η  index", "finish.index", 1, 3, 0.001, 100, tip="eta: index of refraction"),
+    Param("η  index", "finish.index", 0.25, 4, 0.001, 100, log=True, mark=1.0,
+          tip="eta: index of refraction; the tick is eta = 1 (no refraction), below it the sphere is "
+              "less dense than its surroundings (total internal reflection from outside)"),
     Param("kr  reflection", "finish.reflection", 0, 1, 0, 100, tip="kr: weight of the mirror ray"),
 ]
 
@@ -57,45 +64,33 @@ TITLES = {"camera": "Camera", "light_ambient": "Ambient light", "background": "B
           "global_settings": "Global settings"}
 
 
+def scene_size(scene):
+    """How far a position slider moves an object from end to end: about the scene's size (the
+    canvas window, or the spheres' extent where larger)."""
+    size = scene.camera.screen_size
+    if scene.spheres:
+        lo = [min(s.center[k] - s.radius for s in scene.spheres) for k in range(3)]
+        hi = [max(s.center[k] + s.radius for s in scene.spheres) for k in range(3)]
+        size = max(size, max(h - l for h, l in zip(hi, lo)))
+    return size
+
+
 def kind_of(key):
     """'sphere[2]' -> 'sphere'."""
-    return key.split("[")[0]
+    return paths.parse(key).kind
 
 
 def title(key):
-    if "[" in key:
-        name, index = key[:-1].split("[")
-        return f"{'Sphere' if name == 'sphere' else 'Light'} {index}"
+    p = paths.parse(key)
+    if p.index is not None:
+        return f"{'Sphere' if p.kind == 'sphere' else 'Light'} {p.index}"
     return TITLES[key]
 
 
 def object_keys(scene):
-    return (["camera", "light_ambient", "background", "global_settings"]
-            + [f"light_source[{i}]" for i in range(len(scene.lights))]
-            + [f"sphere[{k}]" for k in range(len(scene.spheres))])
+    return paths.objects(scene)
 
 
 def value_at(scene, path):
     """The model's value for a parameter path (a number or a 3-tuple)."""
-    key, _, field = path.partition(".")
-    index = None
-    if field.endswith("]"):
-        field, index = field[:-3], int(field[-2])
-    value = _field(scene, key, field)
-    return value[index] if index is not None else value
-
-
-def _field(scene, key, field):
-    if key == "camera":
-        return getattr(scene.camera, field)
-    if key in ("light_ambient", "background"):
-        return scene.Ia if key == "light_ambient" else scene.background
-    if key == "global_settings":
-        return getattr(scene, field)
-    k = int(key[key.index("[") + 1:-1])
-    if key.startswith("light_source"):
-        return scene.lights[k].P if field == "position" else scene.lights[k].Ip
-    sphere = scene.spheres[k]
-    if field.startswith("finish."):
-        return getattr(sphere.finish, kw.FINISH_FIELDS[field[7:]][0])
-    return {"center": sphere.center, "radius": sphere.radius, "color.rgb": sphere.O}[field]
+    return paths.value(scene, path)

@@ -7,13 +7,16 @@ import itertools
 import math
 
 from PySide6.QtCore import QEvent, Qt, Signal
-from PySide6.QtGui import QColor, QValidator
-from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton,
-                               QScrollArea, QSlider, QVBoxLayout, QWidget)
+from PySide6.QtGui import QColor, QKeySequence, QValidator
+from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QMessageBox,
+                               QPushButton, QScrollArea, QSlider, QVBoxLayout, QWidget)
 
-from rayscope.app.widgets.params import TABLE, kind_of, title, value_at
+from rayscope.app.widgets.params import TABLE, kind_of, scene_size, title, value_at
+from rayscope.core.render.limits import BYTES_PER_PIXEL
+from rayscope.core.scene import paths
 
 SLIDER_STEPS = 1000
+LARGE_DENSITY = 3000         # a typed density above this is asked for first (9 million pixels a pass)
 _drags = itertools.count(1)
 
 
@@ -51,6 +54,30 @@ class NumberField(QDoubleSpinBox):
         return (QValidator.Acceptable if math.isfinite(value) else QValidator.Invalid), text, pos
 
 
+class FineSlider(QSlider):
+    """A slider that moves a tenth as fast while Shift is held (fine positions, a narrow highlight)."""
+    FINE = 10
+
+    def __init__(self, parent=None):
+        super().__init__(Qt.Horizontal, parent)
+        self.anchor = None               # (mouse x, slider value) where Shift took over
+
+    def mouseMoveEvent(self, event):
+        if not (event.modifiers() & Qt.ShiftModifier) or not self.isSliderDown():
+            self.anchor = None
+            return super().mouseMoveEvent(event)
+        x = event.position().x()
+        if self.anchor is None:
+            self.anchor = (x, self.value())
+        x0, v0 = self.anchor
+        per_pixel = (self.maximum() - self.minimum()) / max(1, self.width())
+        self.setSliderPosition(int(round(v0 + (x - x0) * per_pixel / self.FINE)))
+
+    def mouseReleaseEvent(self, event):
+        self.anchor = None
+        super().mouseReleaseEvent(event)
+
+
 class NumberRow(QWidget):
     """A slider and a number field for one value; emits edited(value, merge_key), and pressed(value)
     when the slider is pressed, with the value one step from where it stands (the drag's first move
@@ -58,19 +85,28 @@ class NumberRow(QWidget):
     edited = Signal(float, object)
     pressed = Signal(float)
 
-    def __init__(self, param, parent=None):
+    def __init__(self, param, path="", span=None, parent=None):
         super().__init__(parent)
         self.param = param
-        self.slider = QSlider(Qt.Horizontal)
+        self.span = span                           # a position slider's end-to-end move, or None
+        # the slider's ends now: a position's are centred on its value as it is first shown
+        self.lo, self.hi = (param.lo, param.hi) if span is None else (-span / 2, span / 2)
+        self.slider = FineSlider()
         self.slider.setRange(0, SLIDER_STEPS)
+        if param.mark is not None:                 # a tick at the marked value (eta = 1)
+            self.slider.setTickPosition(QSlider.TicksBelow)
+            self.slider.setTickInterval(SLIDER_STEPS // 2)
         self.spin = NumberField(param.decimals)
         self.spin.setRange(param.spin_lo, param.spin_hi)
         self.spin.setKeyboardTracking(False)
         self._fit_spin()
-        self.spin.setSingleStep(1 if param.integer or param.log else (param.hi - param.lo) / 100)
+        self.spin.setSingleStep(1 if param.integer else 0.01 if param.log
+                                else (span or (param.hi - param.lo)) / 100)
         for w in (self.slider, self.spin):         # the wheel scrolls the panel, not the values,
             w.setFocusPolicy(Qt.StrongFocus)       # unless the control was clicked first
             w.installEventFilter(self)
+            w.setAccessibleName(path)              # the parameter's path: for screen readers and tests
+        self.spin.lineEdit().installEventFilter(self)
         layout = QHBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.slider, 1)
@@ -87,6 +123,9 @@ class NumberRow(QWidget):
         self.spin.setFixedWidth(self.spin.fontMetrics().horizontalAdvance("-999.999") + 34)
 
     def eventFilter(self, obj, event):
+        if event.type() == QEvent.ShortcutOverride and (event.matches(QKeySequence.Undo) or event.matches(QKeySequence.Redo)):
+            event.ignore()                         # the document's undo, not the field's own
+            return True
         if event.type() == QEvent.Wheel and not obj.hasFocus():
             area = self.parentWidget()
             while area is not None and not isinstance(area, QScrollArea):
@@ -103,8 +142,8 @@ class NumberRow(QWidget):
 
     # slider position <-> value
     def to_value(self, position):
-        p, t = self.param, position / SLIDER_STEPS
-        v = math.exp(math.log(p.lo) + t * (math.log(p.hi) - math.log(p.lo))) if p.log else p.lo + t * (p.hi - p.lo)
+        p, t, lo, hi = self.param, position / SLIDER_STEPS, self.lo, self.hi
+        v = math.exp(math.log(lo) + t * (math.log(hi) - math.log(lo))) if p.log else lo + t * (hi - lo)
         if p.integer:
             return float(round(v))
         if p.log:
@@ -112,18 +151,31 @@ class NumberRow(QWidget):
         return round(v, max(2, p.decimals))
 
     def to_position(self, value):
-        p = self.param
-        if p.log:
-            t = (math.log(max(value, 1e-300)) - math.log(p.lo)) / (math.log(p.hi) - math.log(p.lo))
+        lo, hi = self.lo, self.hi
+        if self.param.log:
+            t = (math.log(max(value, 1e-300)) - math.log(lo)) / (math.log(hi) - math.log(lo))
         else:
-            t = (value - p.lo) / (p.hi - p.lo)
+            t = (value - lo) / (hi - lo)
         return int(round(min(1.0, max(0.0, t)) * SLIDER_STEPS))
+
+    def fit_range(self, value):
+        """Ends that hold `value`: a position slider centred on it (when it is near an end), any
+        other widened to it (a scene's eta of 0.67 or n of 20000 is on its slider)."""
+        p = self.param
+        if self.span is not None:
+            if not self.lo + 0.1 * self.span <= value <= self.hi - 0.1 * self.span:
+                self.lo, self.hi = value - self.span / 2, value + self.span / 2
+        elif p.log:
+            self.lo, self.hi = min(p.lo, value / 2) if value > 0 else p.lo, max(p.hi, value * 2)
+        else:
+            self.lo, self.hi = min(p.lo, value), max(p.hi, value)
 
     def show_value(self, value):
         # untouched when it already shows the value: a refresh after every slider event would
         # otherwise repaint every row of the panel (3 widgets each) at 60 frames a second
         if self.slider.isSliderDown() or (self.spin.value() == value and self.slider.value() == self.to_position(value)):
             return
+        self.fit_range(value)
         for w in (self.slider, self.spin):
             w.blockSignals(True)
         self.spin.setValue(value)
@@ -138,6 +190,10 @@ class NumberRow(QWidget):
 
     def _released(self):
         self._drag = None
+        self.fit_range(self.spin.value())              # the next drag starts with room both ways
+        self.slider.blockSignals(True)
+        self.slider.setValue(self.to_position(self.spin.value()))
+        self.slider.blockSignals(False)
 
     def _slid(self, position):
         value = self.to_value(position)
@@ -147,10 +203,11 @@ class NumberRow(QWidget):
         self.edited.emit(value, self._drag)
 
     def _spun(self, value):
+        self.fit_range(value)
         self.slider.blockSignals(True)
         self.slider.setValue(self.to_position(value))
         self.slider.blockSignals(False)
-        self.edited.emit(value, None)
+        self.edited.emit(value, ("typed", next(_drags)))      # each typed value is an undo step of its own
 
 
 class ColorButton(QPushButton):
@@ -191,6 +248,7 @@ class Properties(QScrollArea):
     def __init__(self, document, parent=None):
         super().__init__(parent)
         self.document = document
+        self.ask = QMessageBox.question      # replaceable, so tests never block on a dialog
         self.setWidgetResizable(True)
         self.key = None
         self.rows = {}            # full path -> NumberRow or ColorButton
@@ -219,7 +277,9 @@ class Properties(QScrollArea):
         if key and scene is not None:
             for param in TABLE[kind_of(key)]:
                 path = f"{key}.{param.field}"
-                widget = ColorButton() if param.kind == "color" else NumberRow(param)
+                span = scene_size(scene) if param.position else None
+                widget = ColorButton() if param.kind == "color" else NumberRow(param, path, span)
+                widget.setAccessibleName(path)
                 if param.kind == "color":
                     widget.picked.connect(lambda rgb, path=path: self.document.set_value(path, rgb))
                 else:
@@ -242,21 +302,27 @@ class Properties(QScrollArea):
         return any(isinstance(w, NumberRow) and w.slider.isSliderDown() for w in self.rows.values())
 
     def _edit(self, path, value, drag):
+        if path == "camera.density" and value > LARGE_DENSITY and not self._large_density_ok(int(value)):
+            self.refresh(self.document.scene)            # the field shows the density still in the text
+            return
         key = ("control", path) + (drag or ())
         self.document.set_value(path, value, key)
+
+    def _large_density_ok(self, density):
+        """A density this large is asked for first: what it will cost, before it starts."""
+        pixels = density * density
+        text = (f"A density of {density} is {pixels / 1e6:.0f} million pixels per pass: about "
+                f"{pixels * BYTES_PER_PIXEL / 2**30:.1f} GiB of memory, and each pass does "
+                f"{pixels // (300 * 300)} times the work of the lecture's 300 x 300. Render it?")
+        return self.ask(self, "A very large image", text, QMessageBox.Yes | QMessageBox.No,
+                        QMessageBox.No) == QMessageBox.Yes
 
     def refresh(self, scene):
         if scene is None:
             return
-        if self.key and not _exists(scene, self.key):
+        if self.key and not paths.exists(scene, self.key):
             self.select(None)
             return
         for path, widget in self.rows.items():
             widget.show_value(value_at(scene, path))
 
-
-def _exists(scene, key):
-    if "[" not in key:
-        return True
-    k = int(key[key.index("[") + 1:-1])
-    return k < (len(scene.spheres) if key.startswith("sphere") else len(scene.lights))

@@ -41,9 +41,9 @@ class Measure(QThread):
 
 
 class Tradeoff(QWidget):
-    def __init__(self, window, parent=None):
+    def __init__(self, document, render, dragging, parent=None):
         super().__init__(parent)
-        self.window = window
+        self.document, self.render, self.dragging = document, render, dragging
         self.figure = Figure(figsize=(4, 5), layout="constrained")
         self.canvas = FigureCanvasQTAgg(self.figure)
         self.note = QLabel("Measured when the scene has been still for a moment")
@@ -57,8 +57,8 @@ class Tradeoff(QWidget):
         self.timer.setSingleShot(True)
         self.timer.setInterval(SETTLE_MS)
         self.timer.timeout.connect(self.measure)
-        window.document.sceneChanged.connect(self._scene_changed)
-        window.render.readyChanged.connect(lambda ready: self._stale() and self.timer.start())
+        document.sceneChanged.connect(self._scene_changed)
+        render.readyChanged.connect(lambda ready: self._stale() and self.timer.start())
 
     def _scene_changed(self, scene):
         self.generation += 1
@@ -88,10 +88,10 @@ class Tradeoff(QWidget):
             self.timer.start(200)
 
     def measure(self):
-        scene = self.window.document.scene
-        if scene is None or not self.shown() or not self.window.render.is_ready:
+        scene = self.document.scene
+        if scene is None or not self.shown() or not self.render.is_ready:
             return                                  # the tab selected or the kernels ready start it again
-        if self.window.properties.dragging() or (self.job is not None and self.job.isRunning()):
+        if self.dragging() or (self.job is not None and self.job.isRunning()):
             self.timer.start()
             return
         self.note.setText(f"Measuring {DENSITY} x {DENSITY}…")
@@ -109,7 +109,7 @@ class Tradeoff(QWidget):
 
     def current(self):
         """The label of the window's method among the rows' ('float64 robust', ...)."""
-        method, precision = self.window.render.method
+        method, precision = self.render.method
         return f"{precision} {method}"
 
     def draw(self):

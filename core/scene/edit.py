@@ -7,7 +7,7 @@ A number present in the text is replaced in place; a field that is absent is ins
 a person would write it (into its block before the '}', creating the block if need be).
 """
 from rayscope.core.errors import RayscopeError
-from rayscope.core.scene import paths
+from rayscope.core.scene import paths, placement
 from rayscope.core.scene.reader import read_scene
 from rayscope.core.scene.writer import number, vector
 
@@ -110,17 +110,31 @@ def _line_after(text, offset):
     return len(text) if end < 0 else end
 
 
+def _new_text(scene, kind):
+    """A new object's statement, placed where the eye sees it (placement.py)."""
+    if kind == "sphere":
+        center, radius = placement.new_sphere(scene)
+        return (f"sphere {{ {vector(_round(center))}, {number(_round([radius])[0])}  color {{ rgb <1, 1, 1> }}"
+                f"  finish {{ diffuse 0.6 }} }}")
+    return f"light_source {{ {vector(_round(placement.new_light(scene)))}, rgb <1, 1, 1> }}"
+
+
+def _round(values):
+    """To 3 significant digits: a number a person would write."""
+    return tuple(float(f"{v:.3g}") for v in values)
+
+
 def add_object(parsed, kind):
     """(text, key): a new sphere or light, on its own line after the last of its kind (or at
-    the end), at a place the default camera sees."""
+    the end), where the eye sees it."""
     n = _count(parsed.scene, kind)
     last = parsed.spans.get(f"{kind}[{n - 1}]")
-    text = parsed.text
+    text, new = parsed.text, _new_text(parsed.scene, kind)
     if last is None:
         sep = "" if text == "" or text.endswith("\n") else "\n"
-        return text + sep + NEW[kind] + "\n", f"{kind}[{n}]"
+        return text + sep + new + "\n", f"{kind}[{n}]"
     at = _line_after(text, last[1])
-    return text[:at] + "\n" + NEW[kind] + text[at:], f"{kind}[{n}]"
+    return text[:at] + "\n" + new + text[at:], f"{kind}[{n}]"
 
 
 def duplicate_object(parsed, key):

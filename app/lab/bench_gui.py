@@ -1,4 +1,4 @@
-"""Time the real window on the lecture scene: `python3 -m rayscope.app.bench_gui` (under a display or xvfb-run).
+"""Time the real window on the lecture scene: `python3 -m rayscope.app.lab.bench_gui` (under a display or xvfb-run).
 
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at

@@ -1,0 +1,108 @@
+"""What the image view shows: the rendered image, one term of the lighting model ("Show"), or the
+difference map of the chosen method against float64 robust. The only object that puts an image
+into the view; the term views' choice (a combo box) and Normalize are its controls."""
+from PySide6.QtCore import QObject, Signal
+from PySide6.QtGui import QAction
+from PySide6.QtWidgets import QComboBox
+
+from rayscope.core.explain import difference as D
+from rayscope.core.explain.term_views import DIFFERENCE, FULL, legend, normalizing_factor, scalable, view, view_names
+from rayscope.app.widgets.methods import label
+
+
+class ImageDisplay(QObject):
+    termsReady = Signal(object)       # the current scene's terms (the scanline profile reads them)
+    status = Signal(str)              # a sentence for the status bar
+
+    def __init__(self, view_widget, document, render, parent=None):
+        super().__init__(parent)
+        self.view, self.document, self.render = view_widget, document, render
+        self.terms = None
+        self.wanted = set()           # who wants the terms rendered besides a term view
+        self.views = QComboBox()
+        self.views.setMinimumContentsLength(9)
+        self.views.setSizeAdjustPolicy(QComboBox.AdjustToMinimumContentsLengthWithIcon)
+        self.views.setToolTip("Show the full image or one term of the lighting model")
+        self.normalize = QAction("Normalize", self)
+        self.normalize.setCheckable(True)
+        self.normalize.setEnabled(False)          # only for a term or light view
+        self.normalize.setToolTip("Brighten a term or light view so that its brightest pixel is white "
+                                  "(the factor is shown on the image)")
+        self.normalize.toggled.connect(lambda on: self._show_terms())
+        self._fill(document.scene)
+        self.views.currentTextChanged.connect(self._view_changed)
+        document.sceneChanged.connect(self._fill)
+        render.imageReady.connect(self._image_ready)
+        render.termsReady.connect(self._terms_ready)
+        render.differenceReady.connect(self._difference_ready)
+
+    def current(self):
+        return self.views.currentText() or FULL
+
+    def showing_terms(self):
+        return self.current() != FULL
+
+    def show(self, name):
+        self.views.setCurrentText(name)
+
+    def want_terms(self, who, on):
+        """A panel (the scanline profile) wants the terms rendered while it is on screen."""
+        (self.wanted.add if on else self.wanted.discard)(who)
+        self._ask_for_terms()
+
+    # -- reacting ------------------------------------------------------------------
+    def _fill(self, scene):
+        if scene is None:
+            return
+        names = view_names(len(scene.lights))
+        if [self.views.itemText(k) for k in range(self.views.count())] == names:
+            return
+        current = self.views.currentText()
+        self.views.blockSignals(True)
+        self.views.clear()
+        self.views.addItems(names)
+        self.views.setCurrentText(current if current in names else FULL)
+        self.views.blockSignals(False)
+        if self.views.currentText() != current:
+            self._view_changed(self.views.currentText())
+
+    def _ask_for_terms(self):
+        self.render.set_want_terms(self.current() not in (FULL, DIFFERENCE) or bool(self.wanted))
+
+    def _view_changed(self, name):
+        self._ask_for_terms()
+        self.render.set_want_difference(name == DIFFERENCE)
+        self.normalize.setEnabled(scalable(name))
+        if name == FULL:
+            self.view.legend = []
+            if self.render.last_image is not None:
+                self.view.set_array(self.render.last_image)
+        else:
+            self._show_terms()
+
+    def _image_ready(self, image, info):
+        if not self.showing_terms():
+            self.view.set_array(image)
+
+    def _terms_ready(self, terms):
+        self.terms = terms
+        self.termsReady.emit(terms)
+        self._show_terms()
+
+    def _difference_ready(self, image, reference):
+        if self.current() != DIFFERENCE:
+            return
+        diff = D.difference(image, reference)
+        self.view.legend = legend(DIFFERENCE)
+        self.view.set_array(D.heat(diff))
+        self.status.emit(D.summary(diff, label(*self.render.method)))
+
+    def _show_terms(self):
+        name = self.current()
+        if self.terms is None or name in (FULL, DIFFERENCE):
+            return
+        scene = self.render.scene
+        level = scene.max_trace_level if scene else 5
+        factor = normalizing_factor(self.terms, name) if self.normalize.isChecked() and scalable(name) else 1.0
+        self.view.legend = legend(name, level, factor)
+        self.view.set_array(view(self.terms, name, level, factor))

@@ -1,0 +1,110 @@
+"""The window's two layouts as data, each built whole from the table of panels (panels.py).
+
+A layout is columns of stacks beside the image: a stack is the panels whose row names it, tabbed
+in the table's order. Presentation mode is a layout of its own, not changes made to the normal one
+and undone later: switching builds the other layout from the table, with its own type size, and
+the normal layout the user arranged (docks moved, resized, closed) comes back as it was. What is
+saved at quit is always the normal layout, so no start inherits presentation mode.
+
+The functions below work on a QMainWindow through Qt's own API only.
+"""
+from dataclasses import dataclass
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QFont
+from PySide6.QtWidgets import QApplication, QMenu, QToolBar, QWidget
+
+STATE_VERSION = 3          # saveState's version: a state saved by an older window is not restored
+
+
+@dataclass(frozen=True)
+class Column:
+    area: Qt.DockWidgetArea
+    stacks: tuple              # ((stack name, share of the column's height), ...), top to bottom
+    width: float = 0.0         # share of the window's width; 0: what the image's square leaves
+
+
+@dataclass(frozen=True)
+class Layout:
+    name: str                  # the panels' field that names their stack ("normal", "presentation")
+    columns: tuple
+    points: int = 0            # the window's type size; 0: the application's
+    toolbar_points: int = 0    # the toolbar's, where it differs (one row must fit the screen's width)
+    full_screen: bool = False
+    bars: bool = True          # the menu bar, the status bar and the docks' title bars
+
+
+NORMAL = Layout("normal", (
+    Column(Qt.LeftDockWidgetArea, (("objects", 0.26), ("properties", 0.74)), width=0.22),
+    Column(Qt.RightDockWidgetArea, (("text", 0.48), ("pixel", 0.52)), width=0.27)))
+# The image as tall as the screen allows and square; one column beside it, the sliders and the
+# inspected pixel's board and side view as its tabs (in 18-point type a 1280 x 800 screen has no
+# room for ka to kr above 12 lines of the board). The menus are in the toolbar's Menu button.
+PRESENTATION = Layout("presentation", (Column(Qt.RightDockWidgetArea, (("column", 1.0),)),),
+                      points=18, toolbar_points=14, full_screen=True, bars=False)
+
+
+def font(layout):
+    f = QFont(QApplication.font())
+    if layout.points:
+        f.setPointSize(layout.points)
+    return f
+
+
+def arrange(main, layout, docks, stacks):
+    """Place every dock as `layout` says; stacks: panel name -> its stack in this layout (None: hidden)."""
+    for dock in docks.values():
+        main.removeDockWidget(dock)
+    for column in layout.columns:
+        above = None
+        for stack, _share in column.stacks:
+            group = [docks[name] for name, s in stacks.items() if s == stack]
+            if not group:
+                continue
+            if above is None:
+                main.addDockWidget(column.area, group[0])
+            else:
+                main.splitDockWidget(above, group[0], Qt.Vertical)
+            for dock in group[1:]:
+                main.tabifyDockWidget(group[0], dock)
+            for dock in group:
+                dock.show()
+            group[0].raise_()
+            above = group[0]
+    for dock in docks.values():
+        dock.setTitleBarWidget(None if layout.bars else QWidget())     # an empty widget: no title bar
+    set_font(main, font(layout))
+    bar_font = font(layout)
+    if layout.toolbar_points:
+        bar_font.setPointSize(layout.toolbar_points)
+    for bar in main.findChildren(QToolBar):
+        bar.setFont(bar_font)
+    main.menuBar().setVisible(layout.bars)
+    main.statusBar().setVisible(layout.bars)
+
+
+def set_font(main, f):
+    """The type size of the whole window: its widgets, and its menus, which are windows of their own
+    and do not take their parent's font."""
+    main.setFont(f)
+    for menu in main.findChildren(QMenu):
+        menu.setFont(f)
+
+
+def fit(main, layout, docks, stacks):
+    """The columns' widths and their stacks' heights as the layout shares them out."""
+    width, height = main.width(), main.height()
+    bars = sum(w.height() for w in (main.menuBar(), main.statusBar()) if w.isVisible())
+    bars += sum(bar.height() for bar in main.findChildren(QToolBar) if bar.isVisible()
+                and main.toolBarArea(bar) in (Qt.TopToolBarArea, Qt.BottomToolBarArea))
+    image_side = height - bars
+    firsts, widths = [], []
+    for column in layout.columns:
+        groups = [[docks[n] for n, s in stacks.items() if s == stack] for stack, _ in column.stacks]
+        heads = [(g[0], share) for g, (_, share) in zip(groups, column.stacks) if g]
+        if not heads:
+            continue
+        firsts.append(heads[0][0])
+        widths.append(int(column.width * width) if column.width else max(320, width - image_side - 8))
+        main.resizeDocks([d for d, _ in heads], [int(share * image_side) for _, share in heads], Qt.Vertical)
+    main.resizeDocks(firsts, widths, Qt.Horizontal)

@@ -1,0 +1,38 @@
+"""The status bar's right end: the pass on screen (its name, the method, its time, Mrays/s) and,
+for a long render only, a progress bar."""
+import time
+
+from PySide6.QtCore import QObject
+from PySide6.QtWidgets import QProgressBar
+
+from rayscope.app.widgets.fixed_label import FixedLabel
+from rayscope.app.widgets.methods import REFERENCE, label
+
+LONG_RENDER_SECONDS = 0.5
+
+
+class PassStatus(QObject):
+    def __init__(self, status_bar, render, parent=None):
+        super().__init__(parent)
+        self.render = render
+        self.label = FixedLabel("pass 6/6: antialiasing 16×16 · textbook float32 · 12345.6 ms · 123.4 Mrays/s")
+        self.progress = QProgressBar()
+        self.progress.setMaximumWidth(220)
+        self.progress.setRange(0, 0)          # busy until the renderer is ready
+        status_bar.addPermanentWidget(self.label)
+        status_bar.addPermanentWidget(self.progress)
+        render.imageReady.connect(self.shown)
+        render.readyChanged.connect(lambda ready: self.progress.hide())
+
+    def shown(self, image, info):
+        rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and info.rays and not info.preview else ""
+        method = "" if self.render.method == REFERENCE else f" · {label(*self.render.method)}"
+        self.label.setText(f"{info.label}{method} · {info.seconds * 1000:.1f} ms{rate}")
+        # a progress bar only for a long render: updating it costs more than a fast pass
+        long_render = time.perf_counter() - self.render.requested_at > LONG_RENDER_SECONDS
+        if info.final or not long_render:
+            self.progress.hide()
+        else:
+            self.progress.setRange(0, 100)
+            self.progress.setValue(int(100 * ((info.index - 1) + info.fraction) / info.count))
+            self.progress.show()
