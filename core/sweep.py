@@ -1,0 +1,350 @@
+"""`rayscope sweep SCENE PARAM (--values V1,V2,... | --from A --to B --steps N [--log])
+[-o OUT.gif | -o OUT.png] [--frames DIR]`: one image per value of one parameter, for slides and
+handouts.
+
+PARAM is a parameter path (core/scene/paths.py, docs/scene-language.md section 7):
+`sphere[0].finish.phong_size`, `sphere[1].center[0]`, `camera.location[2]`, ... Each value is
+written into the scene's text as a slider writes it (core/scene/edit.py set_value) and the text is
+read again, so a value the language refuses is the reader's one-line error. Every frame comes
+from the compiled render kernel, as `rayscope render` draws it (renderer.render, png.save_png): a
+frame of `--frames DIR` is byte for byte the PNG `rayscope render` writes for the scene with that
+value written in. (A first `rayscope render` of a small scene before the kernels are compiled draws
+with the numpy renderer instead, within 1/255; the sweep waits for the kernel, saying so, so that
+its frames are always the kernel's.)
+
+    -o OUT.gif     an animated GIF, one frame per value, the value written in a strip under the image
+    -o OUT.png     a filmstrip: the frames side by side (in rows when many), each value under its frame
+    --frames DIR   DIR/frame-000.png, frame-001.png, ...: the plain images
+
+Frames are rendered one after the other: the kernel already runs the rows of one image on every
+core (numba prange), so frames side by side would only share the same cores.
+"""
+import io
+import math
+import os
+import re
+import sys
+import time
+
+from rayscope.core.errors import RayscopeError, SceneError
+
+MAX_FRAMES = 500
+FRAME_NAME = "frame-{:03d}.png"
+COLUMNS = 6                      # a filmstrip's widest row; more frames go on in rows
+
+
+# -- the values -------------------------------------------------------------------------------
+
+def parse_number(text, what):
+    """A number in the scene language's syntax ('3', '-2.5', '1e3', '.5')."""
+    from rayscope.core.scene.lexer import NUMBER, Source, tokenize
+    try:
+        tokens = tokenize(Source(text.strip(), what))[:-1]
+    except SceneError:
+        tokens = []
+    if len(tokens) != 1 or tokens[0].kind != NUMBER or not math.isfinite(float(tokens[0].text)):
+        raise RayscopeError(f"{what}: {text.strip()!r} is not a number")
+    return float(tokens[0].text)
+
+
+def sweep_values(values=None, start=None, stop=None, steps=None, log=False):
+    """The values of a sweep: `values` as given (a list, or the text '3,12,60,700'), or `steps`
+    values from `start` to `stop`, evenly spaced (geometrically with `log`)."""
+    if values is not None:
+        if start is not None or stop is not None or steps is not None or log:
+            raise RayscopeError("give either --values or --from/--to/--steps, not both")
+        if isinstance(values, str):
+            values = [parse_number(v, "--values") for v in values.split(",")] if values.strip() else []
+        if not values:
+            raise RayscopeError("--values needs at least one value, as in --values 3,12,60,700")
+        out = [float(v) for v in values]
+    else:
+        missing = [name for name, v in (("--from", start), ("--to", stop), ("--steps", steps)) if v is None]
+        if missing:
+            raise RayscopeError(f"a sweep needs --values V1,V2,... or --from A --to B --steps N (missing {', '.join(missing)})")
+        if not 1 <= steps <= MAX_FRAMES:
+            raise RayscopeError(f"--steps must be from 1 to {MAX_FRAMES}, found {steps}")
+        start, stop = float(start), float(stop)
+        if log and (start <= 0 or stop <= 0):
+            raise RayscopeError(f"--log needs --from and --to above 0, found {start:g} and {stop:g}")
+        if steps == 1:
+            out = [start]
+        elif log:
+            out = [math.exp(math.log(start) + (math.log(stop) - math.log(start)) * k / (steps - 1)) for k in range(steps)]
+        else:
+            out = [start + (stop - start) * k / (steps - 1) for k in range(steps)]
+        # the values between the ends to 4 significant digits, so that each reads as it is written
+        out = [start] + [float(f"{v:.4g}") for v in out[1:-1]] + [stop]
+    if len(out) > MAX_FRAMES:
+        raise RayscopeError(f"a sweep has at most {MAX_FRAMES} values, found {len(out)}")
+    return out
+
+
+def value_text(value, integer=False):
+    """A value as the scene's text writes it: '60', '0.25', '1e-05'."""
+    from rayscope.core.scene.writer import number
+    return str(int(round(value))) if integer else number(float(value))
+
+
+def sweep_scenes(parsed, param, values, filename="<scene>"):
+    """[(value, text, Scene)] of the sweep: each value written into `parsed` (a reader.Parsed) at
+    `param` and read again. A path that is not a number of this scene, or a value the language
+    refuses, is one line; nothing is rendered before every value reads."""
+    from rayscope.core.scene import paths
+    from rayscope.core.scene.edit import set_value
+    from rayscope.core.scene.reader import read_scene
+    p = paths.check(parsed.scene, param)
+    if p.type == paths.VECTOR:
+        raise paths.PathError(f"{p} is a vector: sweep one component, as in '{p.component_path(0)}'")
+    if p.type in (paths.OBJECT, paths.BLOCK):
+        raise paths.PathError(f"{p} is not a number: sweep one of its fields, as in '{_first_number(p)}'")
+    integer = p.type == paths.INTEGER
+    out = []
+    for v in values:
+        if integer:
+            if v != int(v):
+                raise RayscopeError(f"{p} is a whole number: {value_text(v)} is not one")
+            v = int(v)
+        try:
+            scene = read_scene(set_value(parsed, p, v), filename)
+        except SceneError as e:
+            raise RayscopeError(f"{p} = {value_text(v, integer)}: {e.message}") from None
+        out.append((v, scene.text, scene.scene))
+    return out
+
+
+def _first_number(p):
+    from rayscope.core.scene import paths
+    return next(f"{p.key}.{field}" for field, (_, type_) in paths.FIELDS[p.kind].items()
+                if type_ in (paths.NUMBER, paths.INTEGER) and (p.field is None or field.startswith(p.field + ".")))
+
+
+# -- the frames -------------------------------------------------------------------------------
+
+def render_frames(scenes, aa=1, method="robust", precision="float64", progress=None):
+    """The 8-bit image of each Scene, from the compiled render kernel (renderer.render, as
+    `rayscope render` calls it). progress(k, n, seconds) after each frame."""
+    from rayscope.core.render import prepare
+    from rayscope.core.render import renderer as R
+    from rayscope.core.render.limits import check_image_fits
+    R.check_aa(aa)
+    R.options(method, precision)
+    for scene in scenes:
+        check_image_fits(scene.camera.density)
+    if prepare.missing(["render_rows"]):
+        prepare.wait_for(["render_rows"])
+    R.warm_up(method, precision)
+    images = []
+    for k, scene in enumerate(scenes):
+        start = time.perf_counter()
+        images.append(R.render(scene, aa, method, precision).image)
+        if progress:
+            progress(k + 1, len(scenes), time.perf_counter() - start)
+    return images
+
+
+def write_frames(folder, images):
+    """folder/frame-000.png, ...: each image as `rayscope render` writes it (png.save_png)."""
+    from rayscope.core.render.png import save_png
+    paths = []
+    for k, image in enumerate(images):
+        path = os.path.join(folder, FRAME_NAME.format(k))
+        save_png(image, path)
+        paths.append(path)
+    return paths
+
+
+def _font(size):
+    """DejaVu Sans (matplotlib's copy, or the system's) at `size` pixels; Pillow's own otherwise."""
+    from PIL import ImageFont
+    import importlib.util
+    places = []
+    spec = importlib.util.find_spec("matplotlib")
+    if spec and spec.submodule_search_locations:
+        places.append(os.path.join(list(spec.submodule_search_locations)[0], "mpl-data", "fonts", "ttf", "DejaVuSans.ttf"))
+    places += ["/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/dejavu/DejaVuSans.ttf"]
+    for place in places:
+        if os.path.isfile(place):
+            try:
+                return ImageFont.truetype(place, size)
+            except OSError:
+                pass
+    return ImageFont.load_default(size)
+
+
+def _fitted(draw, text, width, size):
+    """The largest font, at most `size`, in which `text` fits `width` pixels."""
+    while True:
+        font = _font(size)
+        if size <= 8 or draw.textlength(text, font=font) <= width:
+            return font
+        size -= 1
+
+
+def _labelled(image, label, strip, background=(255, 255, 255), ink=(20, 20, 20)):
+    """The image with a strip of `strip` pixels under it, `label` centred in it."""
+    from PIL import Image, ImageDraw
+    h, w = image.shape[:2]
+    out = Image.new("RGB", (w, h + strip), background)
+    out.paste(Image.fromarray(image, "RGB"), (0, 0))
+    draw = ImageDraw.Draw(out)
+    font = _fitted(draw, label, w - 4, max(9, int(strip * 0.62)))
+    draw.text((w / 2, h + strip / 2), label, fill=ink, font=font, anchor="mm")
+    return out
+
+
+def strip_height(width):
+    return max(18, round(width * 0.09))
+
+
+def write_gif(path, images, labels, seconds_per_frame=0.8):
+    """An animated GIF (looping), one frame per image with its label in a strip under it."""
+    from rayscope.core.files import write_whole
+    frames = [_labelled(image, label, strip_height(image.shape[1])) for image, label in zip(images, labels)]
+    encoded = io.BytesIO()
+    frames[0].save(encoded, format="GIF", save_all=True, append_images=frames[1:], loop=0,
+                   duration=round(seconds_per_frame * 1000), disposal=1)
+    write_whole(path, encoded.getvalue(), "the GIF")
+
+
+def filmstrip_layout(n, columns=None):
+    """(columns, rows) of a filmstrip of n frames: one row of up to COLUMNS frames, else rows as
+    even as can be."""
+    if columns is None:
+        rows = math.ceil(n / COLUMNS)
+        columns = math.ceil(n / rows)
+    columns = max(1, min(columns, n))
+    return columns, math.ceil(n / columns)
+
+
+def write_filmstrip(path, images, labels, title="", columns=None, gap=8):
+    """One PNG for a handout: `title` on top, the frames side by side (in rows when many), each
+    label under its frame."""
+    from PIL import Image, ImageDraw
+    from rayscope.core.files import write_whole
+    h, w = images[0].shape[:2]
+    strip = strip_height(w)
+    cols, rows = filmstrip_layout(len(images), columns)
+    head = strip + gap if title else 0
+    width = cols * w + (cols + 1) * gap
+    sheet = Image.new("RGB", (width, head + rows * (h + strip) + (rows + 1) * gap), (255, 255, 255))
+    if title:
+        draw = ImageDraw.Draw(sheet)
+        font = _fitted(draw, title, width - 2 * gap, max(10, int(strip * 0.7)))
+        draw.text((width / 2, gap + strip / 2), title, fill=(20, 20, 20), font=font, anchor="mm")
+    for k, (image, label) in enumerate(zip(images, labels)):
+        r, c = divmod(k, cols)
+        sheet.paste(_labelled(image, label, strip), (gap + c * (w + gap), head + gap + r * (h + strip + gap)))
+    encoded = io.BytesIO()
+    sheet.save(encoded, format="PNG")
+    write_whole(path, encoded.getvalue(), "the filmstrip")
+    return sheet.size
+
+
+# -- the command ------------------------------------------------------------------------------
+
+def add_parser(sub):
+    """The `sweep` command on core/cli.py's subparsers."""
+    p = sub.add_parser("sweep", help="one image per value of a parameter: an animated GIF, a filmstrip, or frames",
+                       usage="rayscope sweep SCENE PARAM (--values V1,V2,... | --from A --to B --steps N [--log]) "
+                             "[-o OUT.gif | -o OUT.png] [--frames DIR]",
+                       description="Render SCENE once for each value of PARAM, a parameter path such as "
+                                   "sphere[0].finish.phong_size (docs/scene-language.md, section 7).")
+    p.add_argument("scene", help="a scene file, or an example's name")
+    p.add_argument("param", help="the parameter path: sphere[0].finish.phong_size, camera.location[2], ...")
+    p.add_argument("--values", metavar="V1,V2,...", help="the values, separated by commas")
+    p.add_argument("--from", dest="start", metavar="A", help="the first value")
+    p.add_argument("--to", dest="stop", metavar="B", help="the last value")
+    p.add_argument("--steps", type=int, metavar="N", help="how many values from A to B")
+    p.add_argument("--log", action="store_true", help="space the values geometrically (for n, say)")
+    p.add_argument("-o", "--output", action="append", default=[], metavar="OUT",
+                   help="OUT.gif: an animated GIF; OUT.png: a filmstrip (may be given twice)")
+    p.add_argument("--frames", metavar="DIR", help="write DIR/frame-000.png, ...: the plain images")
+    p.add_argument("--columns", type=int, metavar="C", help="frames per row of the filmstrip (default: up to 6)")
+    p.add_argument("--seconds", type=float, default=0.8, metavar="S", help="seconds per frame of the GIF (default 0.8)")
+    p.add_argument("--density", type=int, help="override the camera's density")
+    p.add_argument("--aa", type=int, default=1, help="a x a antialiasing samples per pixel (default 1)")
+    p.add_argument("--method", default="robust", help="ray-sphere intersection: robust (default) or naive")
+    p.add_argument("--precision", default="float64", help="geometry precision: float64 (default) or float32")
+    p.set_defaults(run=run)
+    return p
+
+
+def _check_output(path, what):
+    """Refuse, before any rendering, an output that cannot be written."""
+    full = os.path.abspath(path)
+    folder = os.path.dirname(full)
+    if os.path.isdir(full):
+        raise RayscopeError(f"{path}: cannot write {what}: it is a folder")
+    if not os.path.isdir(folder):
+        raise RayscopeError(f"{path}: cannot write {what}: no such folder {folder}")
+    if not os.access(folder, os.W_OK) or (os.path.exists(full) and not os.access(full, os.W_OK)):
+        raise RayscopeError(f"{path}: cannot write {what}: permission denied")
+
+
+def _check_folder(path):
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise RayscopeError(f"{path}: cannot write the frames: it is a file, not a folder")
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as e:
+        raise RayscopeError(f"{path}: cannot write the frames: {(e.strerror or str(e)).lower()}") from None
+    if not os.access(path, os.W_OK):
+        raise RayscopeError(f"{path}: cannot write the frames: permission denied")
+
+
+def run(args):
+    from rayscope.core.render import renderer as R
+    from rayscope.core.scene import paths
+    from rayscope.core.scene.examples import scene_path
+    from rayscope.core.scene.keywords import MAX_DENSITY
+    from rayscope.core.scene.reader import read_file
+    outputs = list(args.output)
+    for out in outputs:
+        if not out.lower().endswith((".gif", ".png")):
+            raise RayscopeError(f"{out}: -o needs OUT.gif (an animated GIF) or OUT.png (a filmstrip)")
+        _check_output(out, "the GIF" if out.lower().endswith(".gif") else "the filmstrip")
+    if not outputs and not args.frames:
+        raise RayscopeError("a sweep needs an output: -o OUT.gif, -o OUT.png or --frames DIR")
+    start = None if args.start is None else parse_number(args.start, "--from")
+    stop = None if args.stop is None else parse_number(args.stop, "--to")
+    values = sweep_values(args.values, start, stop, args.steps, args.log)
+    R.check_aa(args.aa)
+    R.options(args.method, args.precision)
+    path = scene_path(args.scene)
+    parsed = read_file(path)
+    p = paths.check(parsed.scene, args.param)
+    integer = p.type == paths.INTEGER
+    if integer and args.values is None:            # --from/--to/--steps of a whole number: rounded
+        values = [float(round(v)) for v in values]
+    if args.columns is not None and args.columns < 1:
+        raise RayscopeError(f"--columns must be 1 or more, found {args.columns}")
+    if args.density is not None:
+        if str(p) == "camera.density":
+            raise RayscopeError("--density and a sweep of camera.density: give one of them")
+        if not 1 <= args.density <= MAX_DENSITY:
+            raise RayscopeError(f"--density must be an integer from 1 to {MAX_DENSITY}, found {args.density}")
+    swept = sweep_scenes(parsed, p, values, os.path.basename(path))
+    scenes = [scene if args.density is None else scene.with_density(args.density) for _, _, scene in swept]
+    if args.frames:
+        _check_folder(args.frames)
+    labels = [f"{p} = {value_text(v, integer)}" for v, _, _ in swept]
+    n = len(scenes)
+    began = time.perf_counter()
+
+    def progress(k, total, seconds):
+        print(f"sweep: frame {k} of {total} ({labels[k - 1]}) in {seconds:.2f} s", file=sys.stderr, flush=True)
+
+    images = render_frames(scenes, args.aa, args.method, args.precision, progress)
+    written = []
+    if args.frames:
+        write_frames(args.frames, images)
+        written.append(os.path.join(args.frames, FRAME_NAME.format(0)) + (f" .. {FRAME_NAME.format(n - 1)}" if n > 1 else ""))
+    for out in outputs:
+        if out.lower().endswith(".gif"):
+            write_gif(out, images, labels, args.seconds)
+        else:
+            write_filmstrip(out, images, [value_text(v, integer) for v, _, _ in swept], str(p), args.columns)
+        written.append(out)
+    print(f"sweep: {n} frame{'s' if n != 1 else ''} of {p} in {time.perf_counter() - began:.1f} s: "
+          f"{', '.join(written)}", file=sys.stderr)
