@@ -2,59 +2,60 @@
 pseudo-code, and Next / Previous (buttons, or Right / Left while the panel has the focus) walking
 the pixel's own computation. Each step highlights its line, writes its numbers (from the ray tree)
 and draws only its vector or ray over the image."""
-from PySide6.QtCore import QPointF, QRectF, Qt, Signal
+from PySide6.QtCore import QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFont, QKeySequence, QPen, QShortcut
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QListWidget, QPushButton, QVBoxLayout, QWidget
 
-from rayscope.app.widgets.overlay import COLORS, arrows
+from rayscope.app.widgets.overlay import (COLORS, arrows, draw_arrow, draw_point, draw_shadow, label_font, legend,
+                                          ray_key, scale)
 from rayscope.core.explain.constructions import CODE, steps
-from rayscope.core.explain.pixel_tree import RayKind
 from rayscope.core.explain.projection import to_pixel
 
+
 class StepOverlay:
-    """Over the image: only what the current step names (the pixel box always)."""
+    """Over the image: only what the current step names (the pixel box always): Q, its vectors,
+    each light's shadow ray (reaching or blocked), the secondary rays; labels placed by the view's
+    LabelLayer, with a legend of what is drawn."""
 
     def __init__(self, scene, tree, names):
         self.scene, self.tree, self.names = scene, tree, names
 
     def paint(self, p, view):
+        layer = view.labels
         i, j = self.tree.pixel
+        box = QRectF(view.to_widget(i, j), view.to_widget(i + 1, j + 1))
         p.setPen(QPen(QColor(255, 255, 255), 2))
-        p.drawRect(QRectF(view.to_widget(i, j), view.to_widget(i + 1, j + 1)))
-        font = QFont(p.font())
-        font.setPointSize(max(12, view.window().font().pointSize()))
-        font.setBold(True)
-        p.setFont(font)
+        p.drawRect(box)
+        layer.avoid(box.adjusted(-3, -3, 3, 3))
+        font, k = label_font(p, view), scale(view)
         cam, ray = self.scene.camera, self.tree.ray
         hit = ray.hit
-        if hit is not None and ({"Q", "children"} & self.names or any(n.startswith("shadow") for n in self.names)):
-            Q = to_pixel(cam, hit.Q)
-            if Q is not None:
-                p.setBrush(QColor(255, 255, 255))
-                p.drawEllipse(view.to_widget(*Q), 5, 5)
-                p.setBrush(Qt.NoBrush)
-                p.drawText(view.to_widget(*Q) + QPointF(8, -8), "Q")
-        for name, a, b in arrows(self.scene, self.tree):
-            if name in self.names:
-                color = COLORS[name[0]]
-                p.setPen(QPen(color, 3))
-                p.drawLine(view.to_widget(*a), view.to_widget(*b))
-                p.drawText(view.to_widget(*b) + QPointF(4, -4), name)
+        keys = set()
         for light in (ray.lights if hit else []):
             if f"shadow{light.light}" in self.names:
-                end = light.blocked_at if light.blocked_at is not None else light.P
-                a, b = to_pixel(cam, hit.Q), to_pixel(cam, end)
-                if a is not None and b is not None:
-                    p.setPen(QPen(COLORS["blocked" if not light.reaches else "shadow"], 2.5, Qt.DashLine))
-                    p.drawLine(view.to_widget(*a), view.to_widget(*b))
+                keys.add(draw_shadow(p, layer, view, self.scene, hit.Q, light, font, k))
+        for name, a, b in arrows(self.scene, self.tree):
+            if name in self.names and draw_arrow(p, layer, view, view.to_widget(*a), view.to_widget(*b),
+                                                 COLORS[name[0]], name, font, 3 * k):
+                keys.add(name[0])
         if "children" in self.names:
             for child in ray.children:
-                end = child.hit.Q if child.hit else [child.origin[k] + cam.screen_size * child.direction[k]
-                                                     for k in range(3)]
+                end = child.hit.Q if child.hit else [child.origin[c] + cam.screen_size * child.direction[c]
+                                                     for c in range(3)]
                 a, b = to_pixel(cam, child.origin), to_pixel(cam, end)
                 if a is not None and b is not None:
-                    p.setPen(QPen(COLORS["mirror" if child.kind is RayKind.MIRROR else "refracted"], 2.5))
-                    p.drawLine(view.to_widget(*a), view.to_widget(*b))
+                    key = ray_key(child.kind)
+                    a, b = view.to_widget(*a), view.to_widget(*b)
+                    p.setPen(QPen(COLORS[key], 2.5 * k))
+                    p.drawLine(a, b)
+                    layer.line(a, b)
+                    keys.add(key)
+        if hit is not None and "Q" in self.names:
+            Q = to_pixel(cam, hit.Q)
+            if Q is not None:
+                draw_point(p, layer, view, view.to_widget(*Q), "Q", font)
+        keys.discard(None)
+        legend(layer, keys, label_font(p, view, -1))
 
 
 class Algorithm(QWidget):

@@ -1,5 +1,6 @@
 """Slide 25 over the image: the canvas window with its corners' coordinates, the pixel grid, and
-the clicked pixel's canvas point P(i, j) with the pixel size Δw = screen_size / density."""
+the clicked pixel's canvas point P(i, j) with the pixel size Δw = screen_size / density. Its
+labels go to the view's LabelLayer, placed with the overlay's."""
 from PySide6.QtCore import QPointF, QRectF
 from PySide6.QtGui import QColor, QFont, QPen
 
@@ -7,6 +8,7 @@ from rayscope.core.explain.projection import canvas_point
 from rayscope.core.scene.writer import number
 
 MIN_CELL_PX = 6            # grid lines closer than this on screen would be a grey wash: every k-th
+WHITE, YELLOW = QColor(255, 255, 255), QColor(255, 230, 0)
 
 
 def grid_step(density, image_px):
@@ -33,34 +35,23 @@ class CanvasGrid:
         font = QFont(p.font())
         font.setPointSize(max(11, view.window().font().pointSize() - 1))
         font.setBold(True)
-        p.setFont(font)
+        layer, back = view.labels, QColor(0, 0, 0, 170)
         half = number(s / 2)
-        self._text(p, r.topLeft() + QPointF(6, p.fontMetrics().ascent() + 4), f"(-{half}, +{half}): corner of pixel (0, 0)")
-        bottom = f"(+{half}, -{half}): corner of pixel ({d - 1}, {d - 1})"
-        self._text(p, r.bottomRight() - QPointF(p.fontMetrics().horizontalAdvance(bottom) + 10, 8), bottom)
+        layer.text(f"(-{half}, +{half}): corner of pixel (0, 0)", r.topLeft(), WHITE, font, back, QPointF(1, 1))
+        layer.text(f"(+{half}, -{half}): corner of pixel ({d - 1}, {d - 1})", r.bottomRight(), WHITE, font, back,
+                   QPointF(-1, -1))
         rows = [f"Δw = s / density = {number(s)} / {d} = {s / d:.4g}"] + ([f"grid: a line every {k} pixels"] if k > 1 else [])
-        for n, text in enumerate(rows, 1):           # top right, under the corner's row
-            at = QPointF(r.right() - p.fontMetrics().horizontalAdvance(text) - 10,
-                         r.top() + p.fontMetrics().ascent() + 4 + n * (p.fontMetrics().height() + 4))
-            self._text(p, at, text)
+        for n, text in enumerate(rows):               # top right, one under the other
+            layer.text(text, r.topRight() + QPointF(0, n * 1.6 * font.pointSize() * 1.4), WHITE, font, back,
+                       QPointF(-1, 1))
         if self.pixel is not None:
             i, j = self.pixel
             P = canvas_point(cam, i, j)
             c = view.to_widget(i + 0.5, j + 0.5)
-            p.setPen(QPen(QColor(255, 230, 0), 2))
-            p.drawRect(QRectF(view.to_widget(i, j), view.to_widget(i + 1, j + 1)))
+            box = QRectF(view.to_widget(i, j), view.to_widget(i + 1, j + 1))
+            p.setPen(QPen(YELLOW, 2))
+            p.drawRect(box)
             p.drawEllipse(c, 3, 3)
-            label = f"P({i}, {j}) = ({P[0]:.4g}, {P[1]:.4g}, 0)"
-            at = c + QPointF(10, -10)
-            width = p.fontMetrics().horizontalAdvance(label)
-            if at.x() + width > view.width() - 6:
-                at.setX(c.x() - width - 14)
-            if at.y() < p.fontMetrics().height():
-                at.setY(c.y() + p.fontMetrics().height() + 8)
-            self._text(p, at, label, QColor(255, 230, 0))
-
-    def _text(self, p, at, text, color=QColor(255, 255, 255)):
-        rect = p.fontMetrics().boundingRect(text)
-        p.fillRect(QRectF(at.x() - 3, at.y() - rect.height() + 3, rect.width() + 8, rect.height() + 2), QColor(0, 0, 0, 170))
-        p.setPen(color)
-        p.drawText(at, text)
+            layer.avoid(box.adjusted(-3, -3, 3, 3))
+            layer.text(f"P({i}, {j}) = ({P[0]:.4g}, {P[1]:.4g}, 0)", c, YELLOW, font, back, QPointF(1, -1),
+                       gap=box.width() / 2 + 6)

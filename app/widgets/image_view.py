@@ -1,11 +1,15 @@
 """The rendered image, scaled to fit with its aspect kept, crisp pixels when enlarged.
 
 It draws, over the image, the outline of the selected sphere and whatever the overlay paints
-(the vectors at a clicked pixel); a click reports the pixel under the mouse.
+(the vectors at a clicked pixel); a click reports the pixel under the mouse. The grid's, the
+overlay's and the legend's labels are placed together, last (label_paint.py): `drawn_labels`
+holds what the last paint wrote, [(text, QRectF)] in the view's coordinates.
 """
 from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFont, QImage, QPainter, QPainterPath, QPainterPathStroker
 from PySide6.QtWidgets import QSizePolicy, QWidget
+
+from rayscope.app.widgets.label_paint import LabelLayer
 
 OUTLINE = QColor(255, 200, 0)
 BACKGROUND = QColor(32, 33, 36)
@@ -33,6 +37,8 @@ class ImageView(QWidget):
         self.grid = None              # the canvas grid of slide 25 (same interface), or None
         self.legend = []              # what a term view's colors mean: [(rgb 0..1 or None, text)]
         self.message = ""             # shown centred when there is no image yet
+        self.labels = LabelLayer()    # the labels of the paint under way
+        self.drawn_labels = []        # the labels the last paint drew
         # paintEvent covers every pixel, so Qt need not erase the view first: at every frame of a
         # drag that was one more fill of the whole view
         self.setAttribute(Qt.WA_OpaquePaintEvent)
@@ -79,10 +85,12 @@ class ImageView(QWidget):
     # -- events ---------------------------------------------------------------------
     def paintEvent(self, event):
         p = QPainter(self)
+        self.labels = LabelLayer()
         if self._image is None:
             p.fillRect(self.rect(), BACKGROUND)
             p.setPen(QColor(220, 220, 220))
             p.drawText(self.rect(), Qt.AlignCenter, self.message)
+            self.drawn_labels = []
             return
         r = self.image_rect()
         for margin in (QRectF(0, 0, self.width(), r.top() + 1), QRectF(0, r.bottom() - 1, self.width(), self.height()),
@@ -96,11 +104,12 @@ class ImageView(QWidget):
             self._paint_outline(p)
         if self.grid is not None:
             self.grid.paint(p, self)
-        if self.overlay is not None:            # the whole view: arrows at the image's border stay visible
-            p.setClipping(False)
+        p.setClipping(False)                    # the whole view: arrows at the image's border stay visible
+        if self.overlay is not None:
             self.overlay.paint(p, self)
         if self.legend:
             self._paint_legend(p)
+        self.drawn_labels = self.labels.paint(p, QRectF(self.rect()))
 
     def _paint_outline(self, p):
         """The outline's dashed 2 px line, drawn from an image made again only when the outline
@@ -131,27 +140,11 @@ class ImageView(QWidget):
         p.drawImage(self._outline_cache[1], self._outline_cache[2])
 
     def _paint_legend(self, p):
-        """The view's legend at the image's bottom right: a swatch and a line per entry."""
+        """The term view's legend (a swatch and a line per entry), placed where it covers no label."""
         font = QFont(self.font())
         font.setPointSize(max(11, self.window().font().pointSize() - 1))
-        p.setFont(font)
-        m = p.fontMetrics()
-        rows = [(rgb, text) for rgb, text in self.legend]
-        width = max(m.horizontalAdvance(text) for _, text in rows) + 34
-        height = len(rows) * (m.height() + 4) + 8
-        r = self.image_rect()
-        box = QRectF(min(r.right(), self.width()) - width - 8, r.bottom() - height - 8, width, height)
-        p.fillRect(box, QColor(0, 0, 0, 190))
-        y = box.top() + 6
-        for rgb, text in rows:
-            x = box.left() + 8
-            if rgb is not None:
-                p.fillRect(QRectF(x, y + 3, m.height() - 6, m.height() - 6), QColor.fromRgbF(*rgb))
-                p.setPen(QColor(160, 160, 160))
-                p.drawRect(QRectF(x, y + 3, m.height() - 6, m.height() - 6))
-            p.setPen(QColor(240, 240, 240))
-            p.drawText(QPointF(x + (m.height() if rgb is not None else 0), y + m.ascent() + 2), text)
-            y += m.height() + 4
+        rows = [(None if rgb is None else QColor.fromRgbF(*rgb), text, QColor(240, 240, 240)) for rgb, text in self.legend]
+        self.labels.legend(rows, font, QColor(0, 0, 0, 190))
 
     def mousePressEvent(self, event):
         if self._image is None or event.button() != Qt.LeftButton:

@@ -3,20 +3,26 @@
 The plane drawn holds the eye, the view axis (-z) and the clicked pixel's ray: its horizontal axis
 `a` is the depth along -z (so the canvas z = 0 is the vertical line a = E_z), its vertical axis `b`
 the direction from the view axis toward the pixel. The spheres the plane cuts are circles; the
-lights, the secondary and the shadow rays are projected onto it. The frame holds the eye, the
-canvas, every circle and the rays; a light far outside is an arrow at the border.
+lights, the secondary and the shadow rays are projected onto it, and so is a blocker the plane
+misses (its outline dashed, where the shadow ray meets it crossed). The frame holds the eye, the
+canvas, every circle and the rays, and the lights when that leaves the drawing a readable scale;
+a light farther out is a marker at the border pointing at it. Labels are placed by label_paint.
 """
 import math
 
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QPainter, QPen, QPolygonF
+from PySide6.QtGui import QColor, QFont, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import QWidget
 
-from rayscope.app.widgets.overlay import COLORS
-from rayscope.core.explain.pixel_tree import LightStatus, RayKind
+from rayscope.app.widgets.label_paint import LabelLayer
+from rayscope.app.widgets.overlay import COLORS, fit, ray_key
+from rayscope.core.explain.pixel_tree import LightStatus
 
-FAR_LIGHT = 0.3          # a light more than this many frame spans outside is drawn as an arrow
-VECTOR_FRACTION = 0.12   # N, L, R are this fraction of the view's smaller side long
+FAR_LIGHT = 1.0          # a light farther outside than this many frame spans is a marker at the border
+VECTOR_FRACTION = 0.2    # N, L, R are this fraction of the drawing's smaller side long,
+VECTOR_MIN_PX = 45       # and never shorter than this (where the view has the room)
+INK, PAPER = QColor(30, 30, 30), QColor(250, 250, 250)
+LABEL_BACK = QColor(250, 250, 250, 215)
 
 
 def _dot(a, b):
@@ -49,6 +55,13 @@ def side_geometry(scene, tree):
         off = _dot(rel(sp.center), n)
         if abs(off) < sp.radius:
             circles.append((k, to2(sp.center), math.sqrt(sp.radius ** 2 - off ** 2)))
+    cut = {c[0] for c in circles}
+    blockers = {}                       # blockers the plane misses: their outline projected, dashed
+    for light in (tree.ray.lights if tree.ray.hit else []):
+        k = light.blocked_by
+        if k is not None and k not in cut and light.blocked_at is not None:
+            sp = scene.spheres[k]
+            blockers[k] = (k, to2(sp.center), sp.radius, _dot(rel(sp.center), n))
     lights = [(i, to2(light.P), _dot(rel(light.P), n)) for i, light in enumerate(scene.lights)]
     canvas = _canvas(E, s, w)
     segments = []
@@ -71,7 +84,7 @@ def side_geometry(scene, tree):
                 shadows.append((i, to2(Q), to2(light.P), False))
             elif light.blocked_at is not None:
                 shadows.append((i, to2(Q), to2(light.blocked_at), True))
-    return {"eye": (0.0, 0.0), "circles": circles, "lights": lights, "canvas": canvas,
+    return {"eye": (0.0, 0.0), "circles": circles, "blockers": list(blockers.values()), "lights": lights, "canvas": canvas,
             "segments": segments, "vectors": vectors, "shadows": shadows,
             "quadratic": _quadratic(scene, tree.ray, to2)}
 
@@ -125,6 +138,8 @@ def frame(g):
     pts += [pt for seg in g["segments"] for pt in seg[1:3]] + [sh[2] for sh in g["shadows"] if sh[3]]
     for _, (a, b), r in g["circles"]:
         pts += [(a - r, b - r), (a + r, b + r)]
+    for _, (a, b), r, _ in g.get("blockers", []):
+        pts += [(a - r, b - r), (a + r, b + r)]
     lo_a, hi_a = min(p[0] for p in pts), max(p[0] for p in pts)
     lo_b, hi_b = min(p[1] for p in pts), max(p[1] for p in pts)
     span = max(hi_a - lo_a, hi_b - lo_b, 1e-9)
@@ -141,91 +156,146 @@ class SideView(QWidget):
         super().__init__(parent)
         self.geometry = None
         self.highlight = None            # the algorithm's step: only its vectors stand out, or None
+        self.drawn_labels = []           # [(text, QRectF)] of the last paint
         self.setMinimumSize(240, 180)
 
     def show_tree(self, scene, tree):
         self.geometry = side_geometry(scene, tree)
         self.update()
 
+    def _fonts(self):
+        points = max(11, self.window().font().pointSize())
+        font = QFont(self.font())
+        font.setPointSize(points)
+        bold = QFont(font)
+        bold.setBold(True)
+        return font, bold, points / 11
+
     def paintEvent(self, event):
         p = QPainter(self)
-        p.fillRect(self.rect(), QColor(250, 250, 250))
+        p.fillRect(self.rect(), PAPER)
+        layer = LabelLayer()
         g = self.geometry
+        font, bold, k = self._fonts()
+        p.setFont(font)
         if g is None:
-            p.drawText(self.rect(), Qt.AlignCenter, "Click a pixel: its ray, seen from the side")
+            layer.fixed_text(p, QRectF(self.rect()), "Click a pixel: its ray, seen from the side", INK, font,
+                             Qt.AlignCenter | Qt.TextWordWrap)
+            self.drawn_labels = layer.drawn
             return
         p.setRenderHint(QPainter.Antialiasing)
+        q = g["quadratic"]
+        head = layer.fixed_text(p, QRectF(8, 4, self.width() - 16, 4 * p.fontMetrics().height()),
+                                "slide 22: " + q["text"], QColor(60, 0, 110), font)
+        area = QRectF(0, head.bottom() + 2, self.width(), self.height() - head.bottom() - 2)
         (lo_a, hi_a, lo_b, hi_b), near = frame(g)
-        margin = 1.5 * p.fontMetrics().height() + 10
-        scale = min((self.width() - 2 * margin) / max(hi_a - lo_a, 1e-9),
-                    (self.height() - 2 * margin) / max(hi_b - lo_b, 1e-9))
+        margin = 2.2 * p.fontMetrics().height() + 6
+        scale = min((area.width() - 2 * margin) / max(hi_a - lo_a, 1e-9),
+                    (area.height() - 2 * margin) / max(hi_b - lo_b, 1e-9))
+        scale = max(scale, 1e-9)
         ca, cb = (lo_a + hi_a) / 2, (lo_b + hi_b) / 2
+        centre = area.center()
 
         def P(a, b):
-            return QPointF(self.width() / 2 + (a - ca) * scale, self.height() / 2 - (b - cb) * scale)
-        box = QRectF(self.rect()).adjusted(6, 6, -6, -6)
-        p.setPen(QPen(QColor(120, 120, 120), 1))
-        for k, (a, b), r in g["circles"]:
+            return QPointF(centre.x() + (a - ca) * scale, centre.y() - (b - cb) * scale)
+        border = QRectF(self.rect()).adjusted(6, head.bottom() + 6, -6, -6)
+        grey = QColor(120, 120, 120)
+        for kk, (a, b), r in g["circles"]:
+            p.setPen(QPen(grey, 1.2))
             p.drawEllipse(P(a, b), r * scale, r * scale)
-            p.drawText(P(a, b) - QPointF(p.fontMetrics().horizontalAdvance(f"sphere {k}") / 2, 0), f"sphere {k}")
+            layer.text(f"sphere {kk}", P(a, b + r), grey.darker(140), font, LABEL_BACK, QPointF(0, -1))
+        for kk, (a, b), r, off in g["blockers"]:          # the plane misses it: its outline projected
+            p.setPen(QPen(COLORS["blocked"].darker(120), 1.5, Qt.DashLine))
+            p.drawEllipse(P(a, b), r * scale, r * scale)
+            layer.text(f"sphere {kk} ({off:+.0f} off the plane)", P(a, b + r), COLORS["blocked"].darker(140),
+                       font, LABEL_BACK, QPointF(0, -1))
         if g["canvas"]:
+            a, b = P(*g["canvas"][0]), P(*g["canvas"][1])
             p.setPen(QPen(QColor(60, 60, 60), 3))
-            p.drawLine(P(*g["canvas"][0]), P(*g["canvas"][1]))
-            p.drawText(P(*g["canvas"][1]) + QPointF(6, p.fontMetrics().ascent()), "canvas")
-        p.setPen(QPen(QColor(0, 0, 0), 1))
-        p.setBrush(QColor(0, 0, 0))
-        p.drawEllipse(P(0, 0), 4, 4)
-        p.drawText(P(0, 0) + QPointF(6, -6), "eye E")
-        for i, (a, b), off in g["lights"]:
-            p.setPen(QPen(QColor(0, 0, 0), 1))
-            label = f"light {i}" + (f" ({off:+.0f} off the plane)" if abs(off) > 1e-6 else "")
-            if i in near:
-                p.setBrush(COLORS["L"])
-                p.drawEllipse(P(a, b), 6, 6)
-                p.drawText(P(a, b) + QPointF(9, 4), label)
-            else:
-                self._toward(p, QPointF(self.width() / 2, self.height() / 2), P(a, b), box, label)
+            p.drawLine(a, b)
+            layer.line(a, b)
+            layer.text("canvas", b, QColor(60, 60, 60), font, LABEL_BACK, QPointF(1, -1))
+        eye = P(0, 0)
+        p.setPen(QPen(INK, 1))
+        p.setBrush(INK)
+        p.drawEllipse(eye, 4, 4)
+        layer.avoid_point(eye, 6)
+        layer.text("eye E", eye, INK, bold, LABEL_BACK, QPointF(-1, -1), gap=6)
         p.setBrush(Qt.NoBrush)
-        kinds = {RayKind.PRIMARY: QColor(0, 0, 0), RayKind.MIRROR: COLORS["mirror"]}
         for kind, a, b, hit in g["segments"]:
-            p.setPen(QPen(kinds.get(kind, COLORS["refracted"]), 2, Qt.SolidLine if hit else Qt.DashLine))
+            color = INK if kind.value == "primary" else COLORS[ray_key(kind)].darker(130)
+            p.setPen(QPen(color, 2, Qt.SolidLine if hit else Qt.DashLine))
             p.drawLine(P(*a), P(*b))
+            layer.line(P(*a), P(*b))
         for i, a, b, blocked in g["shadows"]:
             if blocked:
+                end = P(*b)
                 p.setPen(QPen(COLORS["blocked"], 2.5, Qt.DashLine))
-                p.drawLine(P(*a), P(*b))
+                p.drawLine(P(*a), end)
                 p.setPen(QPen(COLORS["blocked"], 2.5))
                 for dx, dy in ((6, 6), (6, -6)):
-                    p.drawLine(P(*b) + QPointF(-dx, -dy), P(*b) + QPointF(dx, dy))
+                    p.drawLine(end + QPointF(-dx, -dy), end + QPointF(dx, dy))
+                layer.avoid_point(end, 8)
             else:
+                end = fit(P(*a), P(*b), border)
                 p.setPen(QPen(QColor(200, 160, 0), 1.5, Qt.DotLine))
-                p.drawLine(P(*a), P(*b))
-        q = g["quadratic"]
+                p.drawLine(P(*a), end)
+            layer.line(P(*a), end)
+        for i, (a, b), off in g["lights"]:
+            label = f"light {i}" + (f" ({off:+.0f} off the plane)" if abs(off) > 1e-6 else "")
+            if i in near:
+                p.setPen(QPen(INK, 1))
+                p.setBrush(COLORS["L"])
+                p.drawEllipse(P(a, b), 7, 7)
+                p.setBrush(Qt.NoBrush)
+                layer.avoid_point(P(a, b), 8)
+                layer.text(label, P(a, b), INK, font, LABEL_BACK, QPointF(1, 0), gap=9)
+            else:
+                self._toward(p, layer, QPointF(centre), P(a, b), border, label, font)
         p.setPen(QPen(QColor(90, 0, 140), 1))
         p.setBrush(QColor(90, 0, 140))
         for name, (a, b), t in q["roots"]:
             p.drawEllipse(P(a, b), 4, 4)
-            p.drawText(P(a, b) + QPointF(6, 14), f"{name} = {t:.4g}")
-        if "miss" in q:
-            (ca, cb), (fa, fb) = q["miss"]
-            p.setPen(QPen(QColor(90, 0, 140), 1.5, Qt.DashLine))
-            p.drawLine(P(ca, cb), P(fa, fb))
+            layer.avoid_point(P(a, b), 5)
+            layer.text(f"{name} = {t:.4g}", P(a, b), QColor(90, 0, 140), font, LABEL_BACK,
+                       QPointF(-1, 1) if name == "t0" else QPointF(1, 1), gap=5)
         p.setBrush(Qt.NoBrush)
-        p.setPen(QColor(60, 0, 110))
-        p.drawText(QRectF(8, 4, self.width() - 16, 3 * p.fontMetrics().height()),
-                   Qt.AlignLeft | Qt.TextWordWrap, "slide 22: " + q["text"])
-        length = VECTOR_FRACTION * min(self.width(), self.height())
+        if "miss" in q:
+            (ma, mb), (fa, fb) = q["miss"]
+            p.setPen(QPen(QColor(90, 0, 140), 1.5, Qt.DashLine))
+            p.drawLine(P(ma, mb), P(fa, fb))
+            layer.line(P(ma, mb), P(fa, fb))
+        length = max(VECTOR_FRACTION * min(area.width(), area.height()), VECTOR_MIN_PX * k)
         for name, a, d in g["vectors"]:
             start = P(*a)
-            end = start + QPointF(d[0], -d[1]) * length
             faint = self.highlight is not None and name not in self.highlight
             color = QColor(200, 200, 200) if faint else COLORS[name[0]].darker(130)
-            p.setPen(QPen(color, 2 if faint else (5 if self.highlight else 3)))
-            p.drawLine(start, end)
-            p.drawText(end + QPointF(3, -3), name)
+            width = (2 if faint else (5 if self.highlight else 3.5)) * k
+            self._arrow(p, layer, start, start + QPointF(d[0], -d[1]) * length, border, color, name, bold, width)
+        self.drawn_labels = layer.paint(p, QRectF(self.rect()))
 
-    def _toward(self, p, origin, target, box, label):
-        """An arrow at the border of the view pointing at a light outside it."""
+    def _arrow(self, p, layer, a, b, border, color, name, font, width):
+        b = fit(a, b, border)
+        v = b - a
+        n = math.hypot(v.x(), v.y())
+        if n < 4:
+            return
+        u = v / n
+        w = QPointF(-u.y(), u.x())
+        size = min(4 * width, 0.4 * n)
+        p.setPen(QPen(color, width))
+        p.drawLine(a, b - u * size * 0.5)
+        p.setPen(Qt.NoPen)
+        p.setBrush(color)
+        p.drawPolygon(QPolygonF([b, b - u * size + w * size * 0.45, b - u * size - w * size * 0.45]))
+        p.setBrush(Qt.NoBrush)
+        layer.line(a, b)
+        layer.avoid_point(b - u * size * 0.5, size * 0.6)
+        layer.text(name, b, color, font, LABEL_BACK, u, gap=size * 0.3 + 2)
+
+    def _toward(self, p, layer, origin, target, box, label, font):
+        """A marker at the border of the view pointing at a light outside it, its label placed by
+        the layer where it covers nothing."""
         v = target - origin
         n = math.hypot(v.x(), v.y())
         if n < 1e-9:
@@ -239,11 +309,7 @@ class SideView(QWidget):
         w = QPointF(-u.y(), u.x())
         p.setPen(QPen(QColor(200, 160, 0), 2))
         p.setBrush(COLORS["L"])
-        p.drawPolygon(QPolygonF([tip, tip - u * 16 + w * 7, tip - u * 16 - w * 7]))
-        text = label + " →"
-        width = p.fontMetrics().horizontalAdvance(text)
-        at = tip - u * 24 - QPointF(width if u.x() > 0 else 0, 0)
-        at.setX(min(max(at.x(), box.left()), box.right() - width))
-        at.setY(min(max(at.y(), box.top() + p.fontMetrics().ascent()), box.bottom()))
-        p.setPen(QColor(0, 0, 0))
-        p.drawText(at, text)
+        p.drawPolygon(QPolygonF([tip, tip - u * 18 + w * 8, tip - u * 18 - w * 8]))
+        p.setBrush(Qt.NoBrush)
+        layer.avoid_point(tip - u * 9, 10)
+        layer.text(label + " (out of the frame)", tip - u * 9, INK, font, LABEL_BACK, -u, gap=11)

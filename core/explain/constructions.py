@@ -57,6 +57,30 @@ CODE = ["For each pixel P in the canvas:",
         "    set pixel P to Itotal"]
 
 
+RAY_NAMES = {"primary": "primary ray", "refracted": "refracted ray",
+             "total internal reflection": "totally reflected ray (total internal reflection)",
+             "mirror": "mirror ray"}
+
+
+def ray_name(kind):
+    """What a ray of this kind is called where it is drawn and written ('totally reflected ray ...')."""
+    return RAY_NAMES[kind.value]
+
+
+def factor(ray, child):
+    """The weight of a child ray's returned color in its parent's: kr for the mirror ray, else kt."""
+    return ray.hit.finish.kr if child.kind.value == "mirror" else ray.hit.finish.kt
+
+
+def secondary_sum(ray):
+    """[(child, weight, returned color, weight × color)] of the ray's secondary rays."""
+    out = []
+    for child in ray.children:
+        k = factor(ray, child)
+        out.append((child, k, child.total, tuple(k * c for c in child.total)))
+    return out
+
+
 def steps(scene, tree):
     """[(line of CODE, what the step says, arrow names to draw)] for the clicked pixel."""
     i, j = tree.pixel
@@ -77,16 +101,23 @@ def steps(scene, tree):
             if light.L is None:
                 out.append((4, f"light {k} sits on Q: no direction", set()))
                 continue
-            seen = "is visible from Q" if light.reaches else f"is not counted: {light.status.value}" + \
-                (f" (sphere {light.blocked_by})" if light.blocked_by is not None else "")
-            out.append((4, f"light {k} {seen}", {f"shadow{k}"}))
+            if light.reaches:
+                seen = "is visible from Q: its shadow ray reaches it"
+            elif light.blocked_by is not None:
+                seen = f"is not counted: its shadow ray is blocked by sphere {light.blocked_by}"
+            else:
+                seen = f"is not counted: {light.status.value}"
+            out.append((4, f"light {k} {seen}", {f"shadow{k}", "Q"}))
             out.append((5, f"L = {vec(light.L)}, R = 2N(N·L) - L = {vec(light.R)}, V = -d = {vec(hit.V)}",
                         {f"L{k}", f"R{k}", "V"}))
             out.append((6, f"I{k} = diffuse {vec(light.diffuse)} + specular {vec(light.specular)}",
                         {f"L{k}", f"R{k}", "V", "N"}))
-        secondary = ", ".join(f"{c.kind.value} ray (weight {num(c.weight)})" for c in ray.children) or "none"
-        out.append((7, f"Itotal = ambient {vec(ray.ambient)} + Σ IS + secondary rays [{secondary}] "
-                       f"= {vec(ray.total)}", {"children"}))
+        lit = tuple(sum(lt.diffuse[c] + lt.specular[c] for lt in ray.lights) for c in range(3))
+        parts = [f"{ray_name(child.kind)} returns {vec(color)} × {'kr' if child.kind.value == 'mirror' else 'kt'} "
+                 f"{num(k)} = {vec(weighted)}" for child, k, color, weighted in secondary_sum(ray)]
+        secondary = ("; + " + "; + ".join(parts)) if parts else "; no secondary rays"
+        out.append((7, f"Itotal = ambient {vec(ray.ambient)} + Σ IS {vec(lit)}{secondary}; "
+                       f"sum = {vec(ray.total)}", {"children", "Q"}))
     out.append((8, f"clamped {vec(tree.clamped)} = 8-bit {tuple(tree.rgb8)}", set()))
     return out
 

@@ -1,0 +1,141 @@
+"""The labels of one paint, collected while a view draws and painted last, where labels.py places
+them: no label over another or over an arrow's head, all inside the view, a leader line where a
+label had to move from its point, legends where they cover nothing drawn.
+
+A view makes a LabelLayer, draws its lines and arrows (telling the layer what must stay clear and
+which lines are drawn), adds its texts with their anchors, then calls paint(); what was painted is
+in `drawn` as [(text, QRectF)] in the view's coordinates (rayscope --labels reads it).
+"""
+from dataclasses import dataclass, field
+
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import QColor, QFont, QFontMetricsF, QPen
+
+from rayscope.app.widgets import labels as placer
+
+PAD = 3                  # text to its box's edge
+
+
+def rect_tuple(r):
+    return (r.x(), r.y(), r.width(), r.height())
+
+
+def qrect(t):
+    return QRectF(*t)
+
+
+@dataclass
+class _Text:
+    text: str
+    anchor: tuple
+    color: QColor
+    font: QFont
+    background: QColor
+    prefer: tuple = None
+    gap: float = placer.GAP
+    leader_color: QColor = None
+
+
+@dataclass
+class _Legend:
+    rows: list                     # [(swatch QColor or None, text, text QColor)]
+    font: QFont
+    background: QColor
+    boxes: list = field(default_factory=list)
+
+
+class LabelLayer:
+    def __init__(self):
+        self.texts, self.fixed, self.legends = [], [], []
+        self.clear, self.lines = [], []
+        self.drawn = []
+
+    # -- what a view tells it while drawing ---------------------------------------------
+    def avoid(self, rect):
+        """A box no label may cover (a QRectF or a tuple)."""
+        self.clear.append(rect if isinstance(rect, tuple) else rect_tuple(rect))
+
+    def avoid_point(self, point, radius):
+        self.clear.append(placer.point_box((point.x(), point.y()), radius))
+
+    def line(self, a, b):
+        """A line drawn: labels cross it as little as they can."""
+        self.lines.append(((a.x(), a.y()), (b.x(), b.y())))
+
+    def text(self, text, anchor, color, font, background=QColor(0, 0, 0, 160), prefer=None, gap=placer.GAP,
+             leader_color=None):
+        """A label that belongs at `anchor` (a QPointF); `prefer` a direction (QPointF) to try first."""
+        self.texts.append(_Text(text, (anchor.x(), anchor.y()), color, font, background,
+                                None if prefer is None else (prefer.x(), prefer.y()), gap, leader_color))
+
+    def fixed_text(self, p, rect, text, color, font, flags=Qt.AlignLeft | Qt.TextWordWrap, background=None):
+        """A text in a box of its own (a heading): drawn where it is, and kept clear by the rest."""
+        p.save()
+        p.setFont(font)
+        box = p.fontMetrics().boundingRect(rect.toRect(), int(flags), text)
+        box = QRectF(box).intersected(rect)
+        if background is not None:
+            p.fillRect(box, background)
+        p.setPen(color)
+        p.drawText(rect, int(flags), text)
+        p.restore()
+        self.avoid(box)
+        self.drawn.append((text, box))
+        return box
+
+    def legend(self, rows, font, background=QColor(0, 0, 0, 170)):
+        """A legend: rows of (swatch color or None, text, text color)."""
+        self.legends.append(_Legend(rows, font, background))
+
+    # -- painting ---------------------------------------------------------------------------
+    def paint(self, p, view_rect):
+        view = rect_tuple(view_rect)
+        anchors = [placer.point_box(t.anchor, 4) for t in self.texts]
+        for legend in self.legends:
+            self._paint_legend(p, legend, view, anchors)
+        boxes = []
+        for t in self.texts:
+            m = QFontMetricsF(t.font)
+            boxes.append(placer.Label(m.horizontalAdvance(t.text) + 2 * PAD, m.height() + 2, t.anchor, t.prefer, t.gap))
+        for t, spot in zip(self.texts, placer.place(boxes, view, self.clear, self.lines)):
+            if spot is None:
+                continue
+            box = qrect(spot.box)
+            if spot.leader is not None:
+                (x0, y0), (x1, y1) = spot.leader
+                p.setPen(QPen(t.leader_color or t.color, 1))
+                p.drawLine(QPointF(x0, y0), QPointF(x1, y1))
+            if t.background is not None:
+                p.fillRect(box, t.background)
+            p.setFont(t.font)
+            p.setPen(t.color)
+            p.drawText(box.adjusted(PAD, 0, -PAD + 1, 0), int(Qt.AlignVCenter | Qt.AlignLeft), t.text)
+            self.clear.append(spot.box)
+            self.drawn.append((t.text, box))
+        return self.drawn
+
+    def _paint_legend(self, p, legend, view, anchors):
+        m = QFontMetricsF(legend.font)
+        row_h = m.height() + 2
+        swatch = m.height() * 0.7
+        width = max(m.horizontalAdvance(text) + (swatch + 6 if color is not None else 0)
+                    for color, text, _ in legend.rows) + 2 * PAD + 6
+        height = row_h * len(legend.rows) + 8
+        spot = placer.place_legend(width, height, view, self.clear + anchors, self.lines)
+        if spot is None:
+            return
+        box = qrect(spot)
+        p.fillRect(box, legend.background)
+        p.setFont(legend.font)
+        y = box.top() + 4
+        for color, text, text_color in legend.rows:
+            x = box.left() + PAD + 3
+            if color is not None:
+                p.fillRect(QRectF(x, y + (row_h - swatch) / 2, swatch, swatch), color)
+                x += swatch + 6
+            row = QRectF(x, y, m.horizontalAdvance(text) + 2, row_h)
+            p.setPen(text_color)
+            p.drawText(row, int(Qt.AlignVCenter | Qt.AlignLeft), text)
+            self.drawn.append((text, row))
+            y += row_h
+        self.clear.append(spot)
