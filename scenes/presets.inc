@@ -18,19 +18,19 @@ preset glass {
   finish { ambient 0 diffuse 0.05 specular 0.9 phong_size 200 transparent 0.9 index 1.5 reflection 0.1 }
 }
 
-// water, eta 1.33: bends light less than glass, so the world behind is flipped and magnified less
+// water, eta 1.33: bends light less than glass, so the world behind is upside down but less shrunk
 preset water {
   color { rgb <0.8, 0.9, 1> }
   finish { ambient 0 diffuse 0.05 specular 0.6 phong_size 120 transparent 0.9 index 1.33 reflection 0.05 }
 }
 
-// diamond, eta 2.42: rays bend so much that most are totally reflected inside, so it sparkles
+// diamond, eta 2.42: bends light the most, the world behind shrunk to a small upside-down image
 preset diamond {
   color { rgb <1, 1, 1> }
   finish { ambient 0 diffuse 0 specular 1 phong_size 400 transparent 0.8 index 2.42 reflection 0.2 }
 }
 
-// a perfect mirror: no light of its own (ka = kd = ks = 0), only kr·M, the world reflected
+// a perfect mirror: no light of its own (ka = kd = ks = 0), only kr·M: it vanishes against a plain background
 preset mirror {
   color { rgb <1, 1, 1> }
   finish { ambient 0 diffuse 0 specular 0 phong_size 40 transparent 0 index 1 reflection 1 }
@@ -54,16 +54,16 @@ preset plastic {
   finish { ambient 0.1 diffuse 0.7 specular 0.6 phong_size 60 transparent 0 index 1 reflection 0 }
 }
 
-// dark rubber: little diffuse and a broad, dim highlight (small n 5)
+// gray rubber: a broad, dim highlight (small n 5) spread over half the ball
 preset rubber {
-  color { rgb <0.25, 0.25, 0.3> }
-  finish { ambient 0.1 diffuse 0.5 specular 0.3 phong_size 5 transparent 0 index 1 reflection 0 }
+  color { rgb <0.4, 0.4, 0.45> }
+  finish { ambient 0.1 diffuse 0.6 specular 0.3 phong_size 5 transparent 0 index 1 reflection 0 }
 }
 
 // polished gold: a yellow highlight (ks·O) over a partial mirror whose reflections keep their own colors
 preset gold {
   color { rgb <1, 0.78, 0.34> }
-  finish { ambient 0.1 diffuse 0.4 specular 0.8 phong_size 120 transparent 0 index 1 reflection 0.4 }
+  finish { ambient 0.1 diffuse 0.6 specular 0.8 phong_size 120 transparent 0 index 1 reflection 0.3 }
 }
 
 // the lecture's green sphere (slide 24): glossy and transparent, eta 1.33
