@@ -80,9 +80,12 @@ class Files(QObject):
             return self.save_as()
         return self._write(self.document.path)
 
+    def proposed_path(self):
+        """Where Save As starts: the document's file, or its name in the documents folder."""
+        return self.document.path or os.path.join(documents_folder(), self.document.name)
+
     def save_as(self):
-        start = self.document.path or os.path.join(documents_folder(), self.document.name)
-        path, _ = QFileDialog.getSaveFileName(self.parent_widget, "Save the scene as", start, SCENE_FILTER)
+        path, _ = QFileDialog.getSaveFileName(self.parent_widget, "Save the scene as", self.proposed_path(), SCENE_FILTER)
         return self._write(with_suffix(path)) if path else False
 
     def _write(self, path):

@@ -1,13 +1,17 @@
 """What the image view shows: the rendered image, one term of the lighting model ("Show"), or the
 difference map of the chosen method against float64 robust. The only object that puts an image
 into the view; the term views' choice (a combo box) and Normalize are its controls."""
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QEvent, QObject, Signal
 from PySide6.QtGui import QAction
-from PySide6.QtWidgets import QComboBox
+from PySide6.QtWidgets import QComboBox, QLabel
 
 from rayscope.core.explain import difference as D
 from rayscope.core.explain.term_views import DIFFERENCE, FULL, legend, normalizing_factor, scalable, view, view_names
 from rayscope.app.widgets.methods import label
+
+
+EYE_BEHIND = ("The eye is behind the canvas (camera location z = {z:g} < 0): it looks away from the "
+              "scene. Move it back to z > 0.")
 
 
 class ImageDisplay(QObject):
@@ -19,6 +23,13 @@ class ImageDisplay(QObject):
         self.view, self.document, self.render = view_widget, document, render
         self.terms = None
         self.wanted = set()           # who wants the terms rendered besides a term view
+        self.eye_behind = False
+        self.notice = QLabel(view_widget)          # a sentence over the image (the eye behind the canvas)
+        self.notice.setWordWrap(True)
+        self.notice.setStyleSheet("background: rgba(255, 244, 200, 235); color: #222; padding: 8px; "
+                                  "border: 1px solid #c9a000; border-radius: 4px;")
+        self.notice.hide()
+        view_widget.installEventFilter(self)
         self.views = QComboBox()
         self.views.setMinimumContentsLength(9)
         self.views.setSizeAdjustPolicy(QComboBox.AdjustToMinimumContentsLengthWithIcon)
@@ -32,6 +43,7 @@ class ImageDisplay(QObject):
         self._fill(document.scene)
         self.views.currentTextChanged.connect(self._view_changed)
         document.sceneChanged.connect(self._fill)
+        document.sceneChanged.connect(self._check_eye)
         render.imageReady.connect(self._image_ready)
         render.termsReady.connect(self._terms_ready)
         render.differenceReady.connect(self._difference_ready)
@@ -65,6 +77,28 @@ class ImageDisplay(QObject):
         self.views.blockSignals(False)
         if self.views.currentText() != current:
             self._view_changed(self.views.currentText())
+
+    def _check_eye(self, scene):
+        """The lecture's eye looks from z > 0 through the canvas in z = 0: an eye behind the canvas
+        sees away from it, and the image is (nearly) all background. Said on the image and below."""
+        behind = scene is not None and scene.camera.location[2] < 0
+        if behind:
+            self.status.emit(EYE_BEHIND.format(z=scene.camera.location[2]))
+        if behind != self.eye_behind:
+            self.eye_behind = behind
+            self.notice.setText(EYE_BEHIND.format(z=scene.camera.location[2]) if behind else "")
+            self.notice.setVisible(behind)
+            self._place_notice()
+
+    def _place_notice(self):
+        self.notice.setFixedWidth(max(100, self.view.width() - 24))
+        self.notice.adjustSize()
+        self.notice.move(12, 12)
+
+    def eventFilter(self, obj, event):
+        if event.type() == QEvent.Resize and self.notice.isVisible():
+            self._place_notice()
+        return False
 
     def _ask_for_terms(self):
         self.render.set_want_terms(self.current() not in (FULL, DIFFERENCE) or bool(self.wanted))

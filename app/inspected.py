@@ -10,16 +10,11 @@ from PySide6.QtCore import QObject, Signal
 from rayscope.core.explain.projection import pixel_now, pixel_of_canvas
 from rayscope.core.explain.ray_tree import inspect_pixel
 
-WAITING = ("The inspector is still being prepared (first start only): "
-           "click again when the status bar says the renderer is ready")
-
-
 class InspectedPixel(QObject):
     changed = Signal(object)          # the ray tree, or None when no pixel is explained
     clicked = Signal(object)          # the same, when a click (not an edit's follow-up) chose the pixel
     cleared = Signal(str)             # why there is no tree now (a sentence for the panels)
     pinnable = Signal(bool)           # whether Pin Q can hold a point (the pixel sees a sphere)
-    refused = Signal(str)             # a click that cannot be answered yet, and why
 
     def __init__(self, document, render, parent=None):
         super().__init__(parent)
@@ -39,16 +34,14 @@ class InspectedPixel(QObject):
         return self.tree.ray.hit if self.tree is not None else None
 
     def ready(self):
-        return self.render.is_ready
+        """A click can be answered now (on a first start too: the inspector's code runs uncompiled)."""
+        return self.render.can_inspect()
 
     # -- telling -----------------------------------------------------------------
     def click(self, x, y):
         """A click at image coordinates (x, y): the pixel there, explained."""
         scene = self.document.scene
-        if scene is None:
-            return None
-        if not self.ready():
-            self.refused.emit(WAITING)
+        if scene is None or not self.ready():
             return None
         pixel = pixel_of_canvas(scene.camera, x, y)
         if pixel is not None:

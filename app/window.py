@@ -14,6 +14,7 @@ from rayscope.app.document import Document
 from rayscope.app.file_watch import FileWatch
 from rayscope.app.files import Files
 from rayscope.app.image_display import ImageDisplay
+from rayscope.app.image_drag import ImageDrag
 from rayscope.app.image_marks import ImageMarks
 from rayscope.app.inspected import InspectedPixel
 from rayscope.app.menus import menu_bar
@@ -47,7 +48,8 @@ class MainWindow(QMainWindow):
         self.panels = {p.name: p.make(self.models) for p in PANELS}
         self.docks = {p.name: self._dock(p) for p in PANELS}
         self.properties, self.objects = self.panels["properties"], self.panels["objects"].list
-        self.models.dragging = self.render.dragging = self.properties.dragging
+        self.drag = ImageDrag(self.view, document, self)
+        self.models.dragging = self.render.dragging = lambda: self.properties.dragging() or self.drag.active()
         self.marks = ImageMarks(self.view, document, self.pixel, self.panels["algorithm"], self.panels["side"], self)
         self.files = Files(document, self.settings, self.view.array, self)
         self.recovery = Recovery(document, recovery_folder, self)
@@ -113,7 +115,6 @@ class MainWindow(QMainWindow):
         self.objects.selected.connect(self.marks.select)
         self.view.pixelClicked.connect(self.pixel.click)
         self.pixel.clicked.connect(self._clicked)
-        self.pixel.refused.connect(lambda line: say(line, 8000))
         self.pixel.pinnable.connect(self._pinnable)
         self.pin.toggled.connect(self.pixel.set_pin)
         self.docks["algorithm"].visibilityChanged.connect(lambda visible: self.marks.algorithm_shown())

@@ -55,7 +55,8 @@ TABLE = {
     "background": _rgb("color", "rgb"),
     "camera": _xyz("location E", "location", -200, 200)
     + [Param("screen_size s", "screen_size", 1, 200, 1e-6, 1e9, 2),
-       Param("density", "density", 8, 1000, 1, kw.MAX_DENSITY, 0, integer=True, tip="pixels per side")],
+       Param("density", "density", 8, 1000, 1, 1e9, 0, integer=True,
+             tip=f"pixels per side (at most {kw.MAX_DENSITY}; a larger one is said under the scene text)")],
     "global_settings": [Param("max_trace_level", "max_trace_level", 1, 20, 1, 1000, 0, integer=True),
                         Param("adc_bailout", "adc_bailout", 0, 0.1, 0, 1, 5)],
 }

@@ -84,6 +84,7 @@ class NumberRow(QWidget):
     could be that)."""
     edited = Signal(float, object)
     pressed = Signal(float)
+    historyRequested = Signal(bool)      # Ctrl+Z (True) or its redo in the field: the document's
 
     def __init__(self, param, path="", span=None, parent=None):
         super().__init__(parent)
@@ -123,8 +124,13 @@ class NumberRow(QWidget):
         self.spin.setFixedWidth(self.spin.fontMetrics().horizontalAdvance("-999.999") + 34)
 
     def eventFilter(self, obj, event):
-        if event.type() == QEvent.ShortcutOverride and (event.matches(QKeySequence.Undo) or event.matches(QKeySequence.Redo)):
-            event.ignore()                         # the document's undo, not the field's own
+        history = event.type() in (QEvent.ShortcutOverride, QEvent.KeyPress) and \
+            (event.matches(QKeySequence.Undo) or event.matches(QKeySequence.Redo))
+        if history and event.type() == QEvent.ShortcutOverride:
+            event.ignore()                         # the window's Undo may take it: the document's
+            return True
+        if history:                                # no shortcut took it: the document's all the same
+            self.historyRequested.emit(event.matches(QKeySequence.Undo))
             return True
         if event.type() == QEvent.Wheel and not obj.hasFocus():
             area = self.parentWidget()
@@ -147,7 +153,7 @@ class NumberRow(QWidget):
         if p.integer:
             return float(round(v))
         if p.log:
-            return float(f"{v:.3g}")
+            return float(f"{v:.4g}")
         return round(v, max(2, p.decimals))
 
     def to_position(self, value):
@@ -185,8 +191,10 @@ class NumberRow(QWidget):
 
     def _pressed(self):
         self._drag = ("drag", next(_drags))
-        position = self.slider.value()
-        self.pressed.emit(self.to_value(position + 1 if position < SLIDER_STEPS else position - 1))
+        position, now = self.slider.value(), self.spin.value()
+        step = 1 if position < SLIDER_STEPS else -1
+        ahead = next((v for k in range(1, 20) if (v := self.to_value(position + k * step)) != now), now)
+        self.pressed.emit(ahead)
 
     def _released(self):
         self._drag = None
@@ -285,6 +293,8 @@ class Properties(QScrollArea):
                 else:
                     widget.edited.connect(lambda v, drag, path=path: self._edit(path, v, drag))
                     widget.pressed.connect(lambda v, path=path: self.sliderPressed.emit(path, v))
+                    widget.historyRequested.connect(lambda undo: self.document.undo_stack.undo() if undo
+                                                    else self.document.undo_stack.redo())
                 label = QLabel(param.label)
                 label.setToolTip(param.tip)
                 form.addRow(label, widget)
