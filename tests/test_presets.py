@@ -364,3 +364,25 @@ def test_the_presets_file_is_package_data():
     data = tomllib.loads((P.SHIPPED.parent.parent / "pyproject.toml").read_text())
     patterns = data["tool"]["setuptools"]["package-data"]["rayscope"]
     assert any(fnmatch.fnmatch("scenes/presets.inc", pattern) for pattern in patterns)
+
+
+def test_the_docs_table_is_the_shipped_file():
+    """docs/presets.md lists every shipped preset with its values and description, as the file has them."""
+    import re
+    from rayscope.core.scene.writer import number, vector
+    doc = (P.SHIPPED.parent.parent / "docs" / "presets.md").read_text()
+    rows = re.findall(r"^\| `(\w+)` \| `(<[^`]*>)` \| (.*) \|$", doc, re.M)
+    expected = []
+    for p in P.shipped():
+        f = p.finish
+        values = " | ".join(number(x) for x in (f.ka, f.kd, f.ks, f.n, f.kt, f.eta, f.kr))
+        expected.append((p.name, vector(p.O), f"{values} | {p.description}"))
+    assert rows == expected
+
+
+def test_the_docs_example_of_ones_own_reads():
+    import re
+    doc = (P.SHIPPED.parent.parent / "docs" / "presets.md").read_text()
+    example = re.search(r"```\n(// what the preset shows.*?)```", doc, re.S).group(1)
+    preset, = P.read_presets(example, "docs/presets.md")
+    assert preset.name == "sea_glass" and preset.description.startswith("what the preset shows")
