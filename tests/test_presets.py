@@ -386,3 +386,15 @@ def test_the_docs_example_of_ones_own_reads():
     example = re.search(r"```\n(// what the preset shows.*?)```", doc, re.S).group(1)
     preset, = P.read_presets(example, "docs/presets.md")
     assert preset.name == "sea_glass" and preset.description.startswith("what the preset shows")
+
+
+def test_every_swatch_is_its_preset_on_the_standard_ball_and_they_differ():
+    from rayscope.core.render.renderer import render as render_scene
+    images = {}
+    for name in P.names():
+        parsed = read_scene(P.swatch_text(name, density=40), "<swatch>")
+        ball = parsed.scene.spheres[0]
+        assert (ball.O, ball.finish) == (P.get(name).O, P.get(name).finish) and parsed.scene.camera.density == 40
+        images[name] = render_scene(parsed.scene).image
+    names = list(images)
+    assert all(not np.array_equal(images[a], images[b]) for i, a in enumerate(names) for b in names[i + 1:])

@@ -250,6 +250,32 @@ def _sphere_key(scene, sphere_index):
     return str(paths.check(scene, p))
 
 
+# -- swatches -----------------------------------------------------------------------------------
+
+SWATCH = """\
+// the standard ball a preset's swatch shows it on: sphere 0, on a ground, before two colored balls
+camera {{ location <0, 6, 80>  screen_size 44  density {density} }}
+light_ambient {{ rgb <0.25, 0.25, 0.25> }}
+background {{ rgb <0.35, 0.45, 0.65> }}
+light_source {{ <-60, 90, 120>, rgb <1, 1, 1> }}
+sphere {{ <0, 0, 0>, 15
+  {color}
+  {finish}
+}}
+sphere {{ <-17, 11, -45>, 11  color {{ rgb <1, 0.25, 0.2> }}  finish {{ ambient 0.3 diffuse 0.7 }} }}
+sphere {{ <17, -4, -45>, 11  color {{ rgb <0.2, 0.85, 0.3> }}  finish {{ ambient 0.3 diffuse 0.7 }} }}
+sphere {{ <0, -1015, 0>, 1000  color {{ rgb <0.8, 0.8, 0.75> }}  finish {{ ambient 0.3 diffuse 0.6 reflection 0.1 }} }}
+"""
+
+
+def swatch_text(preset, density=64, user_file=None):
+    """The scene text of a preset's swatch: sphere 0 of that material on a ground, before two
+    colored balls and a blue background, so that glass bends them, a mirror shows them and a
+    matte ball is shaded. The same preset text gives the same swatch: cache by preset.text()."""
+    preset = get(preset, user_file) if not isinstance(preset, Preset) else preset
+    return SWATCH.format(density=int(density), color=preset.color_text(), finish=preset.finish_text())
+
+
 # -- saving the user's own ---------------------------------------------------------------------
 
 def save_user_preset(path, name, description, sphere, replace=False):
@@ -286,4 +312,5 @@ def save_user_preset(path, name, description, sphere, replace=False):
 
 
 __all__ = ["Preset", "PresetError", "Library", "SceneError", "SHIPPED", "user_path", "read_presets",
-           "read_presets_file", "load", "shipped", "names", "get", "preset_text", "apply", "save_user_preset"]
+           "read_presets_file", "load", "shipped", "names", "get", "preset_text", "apply", "swatch_text",
+           "save_user_preset"]
