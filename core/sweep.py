@@ -14,6 +14,8 @@ its frames are always the kernel's.)
 
     -o OUT.gif     an animated GIF, one frame per value, the value written in a strip under the image
     -o OUT.png     a filmstrip: the frames side by side (in rows when many), each value under its frame
+                   (in both, a sweep of camera.density shows every frame at the largest one's size,
+                   each pixel a block)
     --frames DIR   DIR/frame-000.png, frame-001.png, ...: the plain images
 
 Frames are rendered one after the other: the kernel already runs the rows of one image on every
@@ -74,7 +76,8 @@ def sweep_values(values=None, start=None, stop=None, steps=None, log=False):
         else:
             out = [start + (stop - start) * k / (steps - 1) for k in range(steps)]
         # the values between the ends to 4 significant digits, so that each reads as it is written
-        out = [start] + [float(f"{v:.4g}") for v in out[1:-1]] + [stop]
+        if steps > 1:
+            out = [start] + [float(f"{v:.4g}") for v in out[1:-1]] + [stop]
     if len(out) > MAX_FRAMES:
         raise RayscopeError(f"a sweep has at most {MAX_FRAMES} values, found {len(out)}")
     return out
@@ -181,12 +184,16 @@ def _fitted(draw, text, width, size):
         size -= 1
 
 
-def _labelled(image, label, strip, background=(255, 255, 255), ink=(20, 20, 20)):
-    """The image with a strip of `strip` pixels under it, `label` centred in it."""
+def _labelled(image, label, strip, size=None, background=(255, 255, 255), ink=(20, 20, 20)):
+    """The image (scaled to `size` pixels square, each pixel a block, when given: a sweep of the
+    density) with a strip of `strip` pixels under it, `label` centred in it."""
     from PIL import Image, ImageDraw
-    h, w = image.shape[:2]
+    picture = Image.fromarray(image, "RGB")
+    if size is not None and picture.size != (size, size):
+        picture = picture.resize((size, size), Image.NEAREST)
+    w, h = picture.size
     out = Image.new("RGB", (w, h + strip), background)
-    out.paste(Image.fromarray(image, "RGB"), (0, 0))
+    out.paste(picture, (0, 0))
     draw = ImageDraw.Draw(out)
     font = _fitted(draw, label, w - 4, max(9, int(strip * 0.62)))
     draw.text((w / 2, h + strip / 2), label, fill=ink, font=font, anchor="mm")
@@ -200,7 +207,8 @@ def strip_height(width):
 def write_gif(path, images, labels, seconds_per_frame=0.8):
     """An animated GIF (looping), one frame per image with its label in a strip under it."""
     from rayscope.core.files import write_whole
-    frames = [_labelled(image, label, strip_height(image.shape[1])) for image, label in zip(images, labels)]
+    size = max(image.shape[1] for image in images)
+    frames = [_labelled(image, label, strip_height(size), size) for image, label in zip(images, labels)]
     encoded = io.BytesIO()
     frames[0].save(encoded, format="GIF", save_all=True, append_images=frames[1:], loop=0,
                    duration=round(seconds_per_frame * 1000), disposal=1)
@@ -222,7 +230,7 @@ def write_filmstrip(path, images, labels, title="", columns=None, gap=8):
     label under its frame."""
     from PIL import Image, ImageDraw
     from rayscope.core.files import write_whole
-    h, w = images[0].shape[:2]
+    h = w = max(image.shape[1] for image in images)
     strip = strip_height(w)
     cols, rows = filmstrip_layout(len(images), columns)
     head = strip + gap if title else 0
@@ -234,7 +242,7 @@ def write_filmstrip(path, images, labels, title="", columns=None, gap=8):
         draw.text((width / 2, gap + strip / 2), title, fill=(20, 20, 20), font=font, anchor="mm")
     for k, (image, label) in enumerate(zip(images, labels)):
         r, c = divmod(k, cols)
-        sheet.paste(_labelled(image, label, strip), (gap + c * (w + gap), head + gap + r * (h + strip + gap)))
+        sheet.paste(_labelled(image, label, strip, w), (gap + c * (w + gap), head + gap + r * (h + strip + gap)))
     encoded = io.BytesIO()
     sheet.save(encoded, format="PNG")
     write_whole(path, encoded.getvalue(), "the filmstrip")
