@@ -63,6 +63,12 @@ class InspectedPixel(QObject):
             self.clicked.emit(self.tree)
         return self.tree
 
+    def clear(self, why="Click a pixel of the image to see the ray tree behind its color."):
+        self.pixel = self.tree = self.pinned = None
+        self.changed.emit(None)
+        self.cleared.emit(why)
+        self.pinnable.emit(False)
+
     def set_pin(self, on):
         hit = self.hit()
         self.pin = on

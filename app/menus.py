@@ -1,5 +1,5 @@
 """The menu bar: File (open, recent, examples, save, export, quit), Edit (the document's undo),
-View (presentation mode, the drawings over the image, one entry per panel), Method and Help."""
+View (presentation mode, the drawings over the image, one entry per panel), Method, Lesson and Help."""
 from dataclasses import dataclass
 
 from PySide6.QtGui import QAction, QKeySequence
@@ -15,12 +15,13 @@ class Menus:
     edit: QMenu
     view: QMenu
     method: QMenu
+    lesson: QMenu
     help: QMenu
     recent: QMenu
     examples: QMenu
 
     def all(self):
-        return self.file, self.edit, self.view, self.method, self.help
+        return self.file, self.edit, self.view, self.method, self.lesson, self.help
 
 
 def _action(menu, text, slot, shortcut=None):
@@ -54,7 +55,7 @@ def _fill_examples(menu, files):
     menu.setToolTipsVisible(True)
 
 
-def menu_bar(bar, files, undo_stack, view_actions, docks, methods, quit, parent):
+def menu_bar(bar, files, undo_stack, view_actions, docks, methods, lesson_actions, quit, parent):
     """Fill the QMenuBar `bar`; `parent` is the dialogs' parent (Help)."""
     f = bar.addMenu("&File")
     _action(f, "&Open…", files.open, QKeySequence.Open)
@@ -80,7 +81,9 @@ def menu_bar(bar, files, undo_stack, view_actions, docks, methods, quit, parent)
         v.addAction(dock.toggleViewAction())
     m = bar.addMenu("&Method")
     methods.fill(m)
+    lesson = bar.addMenu("&Lesson")
+    lesson.addActions(lesson_actions)
     h = bar.addMenu("&Help")
     _action(h, "Rayscope &Help", lambda: show_help(parent), QKeySequence.HelpContents)
     _action(h, "&About Rayscope", lambda: show_about(parent))
-    return Menus(f, e, v, m, h, recent, examples_menu)
+    return Menus(f, e, v, m, lesson, h, recent, examples_menu)

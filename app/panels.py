@@ -15,6 +15,7 @@ from rayscope.app.widgets.algorithm import Algorithm
 from rayscope.app.widgets.derivation import Derivation
 from rayscope.app.widgets.editor import Editor
 from rayscope.app.widgets.inspector import Inspector
+from rayscope.app.widgets.lesson_panel import LessonPanel
 from rayscope.app.widgets.objects import ObjectPanel
 from rayscope.app.widgets.plots import Lobe, Profile
 from rayscope.app.widgets.properties import Properties
@@ -32,6 +33,7 @@ class Models:
     pixel: object                  # app.inspected.InspectedPixel
     render: object                 # app.render_control.RenderControl
     display: object                # app.image_display.ImageDisplay
+    lesson: object = None          # app.lesson_runner.LessonRunner
     dragging: Callable[[], bool] = lambda: False     # a slider is held down
 
 
@@ -145,6 +147,7 @@ PANELS = (
     Panel("objects", "Objects", lambda m: ObjectPanel(m.document), "objects", None, view=False),
     Panel("properties", "Properties", properties, "properties", "column", view=False),
     Panel("editor", "Scene text", scene_text, "text", None, view=False),
+    Panel("lesson", "Lesson", lambda m: LessonPanel(m.lesson), "text", "column", view=False),
     # the inspected pixel's panels, tabbed in this order; then the scene's speed chart
     Panel("inspector", "Inspector", inspector, "pixel", "column"),
     Panel("side", "Side view", side_view, "pixel", "column"),

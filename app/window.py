@@ -17,6 +17,7 @@ from rayscope.app.image_display import ImageDisplay
 from rayscope.app.image_drag import ImageDrag
 from rayscope.app.image_marks import ImageMarks
 from rayscope.app.inspected import InspectedPixel
+from rayscope.app.lesson_runner import LessonRunner
 from rayscope.app.menus import menu_bar
 from rayscope.app.panels import PANELS, Models
 from rayscope.app.pass_status import PassStatus
@@ -25,6 +26,7 @@ from rayscope.app.render_control import RenderControl
 from rayscope.app.toolbar import Antialiasing, toolbar
 from rayscope.app.widgets.image_view import ImageView
 from rayscope.app.widgets.methods import Methods
+from rayscope.core.explain.term_views import FULL
 
 DEFAULT_SIZE = (1400, 860)
 FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
@@ -44,14 +46,15 @@ class MainWindow(QMainWindow):
         self.render = RenderControl(document, self)
         self.pixel = InspectedPixel(document, self.render, self)
         self.display = ImageDisplay(self.view, document, self.render, self)
-        self.models = Models(document, self.pixel, self.render, self.display)
+        self.files = Files(document, self.settings, self.view.array, self)
+        self.lesson = LessonRunner(document, self.files.maybe_save, self)
+        self.models = Models(document, self.pixel, self.render, self.display, self.lesson)
         self.panels = {p.name: p.make(self.models) for p in PANELS}
         self.docks = {p.name: self._dock(p) for p in PANELS}
         self.properties, self.objects = self.panels["properties"], self.panels["objects"].list
         self.drag = ImageDrag(self.view, document, self)
         self.models.dragging = self.render.dragging = lambda: self.properties.dragging() or self.drag.active()
         self.marks = ImageMarks(self.view, document, self.pixel, self.panels["algorithm"], self.panels["side"], self)
-        self.files = Files(document, self.settings, self.view.array, self)
         self.recovery = Recovery(document, recovery_folder, self)
         self.file_watch = FileWatch(document, self)
         self.methods = Methods(self)
@@ -63,9 +66,10 @@ class MainWindow(QMainWindow):
         self.presentation.setShortcut(QKeySequence("F11"))
         self.presentation.setIconText("Presentation")
         self.pass_status = PassStatus(self.statusBar(), self.render, self)
+        self.lesson_actions = self._lesson_actions()
         self.menus = menu_bar(self.menuBar(), self.files, document.undo_stack,
                               [self.presentation, self.marks.grid, self.marks.vectors], self.docks.values(),
-                              self.methods, self.close, self)
+                              self.methods, self.lesson_actions, self.close, self)
         for menu in self.menus.all():         # their shortcuts work while the menu bar is hidden too
             self.addActions(menu.actions())
         self.tools, self.menu_button = toolbar(self.display, self.aa, self.pin, self.marks, self.methods,
@@ -100,6 +104,51 @@ class MainWindow(QMainWindow):
             dock.visibilityChanged.connect(lambda visible: panel.on_screen(widget, self.models, visible))
         return dock
 
+    def _lesson_actions(self):
+        """Start, open, next and previous (PageDown and PageUp while a lesson runs), back, leave."""
+        def action(text, slot, shortcut=None, running=True):
+            a = QAction(text, self)
+            a.triggered.connect(slot)
+            if shortcut:
+                a.setShortcut(QKeySequence(shortcut))
+            a.setEnabled(not running)
+            a.setData(running)
+            return a
+        actions = [action("Start the lecture's lesson", lambda: self.lesson.start(), running=False),
+                   action("Open a lesson file…", self._open_lesson, running=False),
+                   action("Next step", self.lesson.next, "PgDown"),
+                   action("Previous step", self.lesson.previous, "PgUp"),
+                   action("Back to this step", self.lesson.again, "Ctrl+B"),
+                   action("Leave the lesson", self.lesson.leave)]
+        self.lesson.lessonChanged.connect(lambda lesson: [a.setEnabled((lesson is not None) == a.data())
+                                                          for a in actions])
+        return actions
+
+    def _open_lesson(self):
+        from PySide6.QtWidgets import QFileDialog
+        from rayscope.app.files import documents_folder
+        path, _ = QFileDialog.getOpenFileName(self, "Open a lesson", documents_folder(), "Lessons (*.lesson);;All files (*)")
+        if path:
+            self.lesson.start(path)
+
+    def show_step(self, step):
+        """The step's state, its scene already open: the view, the method, the antialiasing, the
+        drawings, the pixel, the panel. Presentation mode is entered where the step asks, never left."""
+        self.display.show(step.show or FULL)
+        self.methods.set(step.method, step.precision)
+        self.aa.combo.setCurrentText("auto" if step.aa == 1 else f"{min(step.aa, 4)}×{min(step.aa, 4)}")
+        self.marks.whole.setChecked(step.whole_tree)
+        if step.pixel is not None:
+            self.pixel.inspect(*step.pixel)
+            self.pin.setChecked(step.pin)
+        else:
+            self.pixel.clear()
+        if step.presentation:
+            self.presentation.setChecked(True)
+        self.raise_panel(step.view or ("inspector" if step.pixel is not None else "lesson"))
+        if step.algorithm_step:
+            self.panels["algorithm"].go(step.algorithm_step - 1)
+
     def _toggle(self, text, tip):
         action = QAction(text, self)
         action.setCheckable(True)
@@ -123,6 +172,9 @@ class MainWindow(QMainWindow):
         self.methods.changed.connect(self.render.set_method)
         self.methods.changed.connect(self.pixel.set_method)
         self.methods.changed.connect(lambda *method: self.panels["speed"].rows is not None and self.panels["speed"].draw())
+        self.lesson.stepShown.connect(self.show_step)
+        self.lesson.failed.connect(lambda line: say(line, 15000))
+        self.panels["lesson"].openRequested.connect(self._open_lesson)
         self.presentation.toggled.connect(lambda on: self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL))
         self.render.status.connect(lambda text: say(text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
