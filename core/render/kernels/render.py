@@ -11,7 +11,7 @@ from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBU
 from .local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from .primary import row_pass
 from .shadow import PACKET, SHADOW_W
-from .trace import trace_sample
+from .trace import trace_one, trace_sample
 from .vec import normalize
 
 ROW_CHUNK = 1024          # samples the row pass takes at once, at most
@@ -240,5 +240,5 @@ def inspect_sample_in(E, s, density, spheres, nodes, lights, Ia, bg, max_level, 
     """inspect_sample with its working arrays given (inspect_scratch): the record of a whole
     image (relight.py) calls it for every pixel."""
     d = primary_direction(E, s, density, i, j, aa, p, q)
-    return trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                        stack, rec, rec_lights, True, aux, False, hits, lits, -1, -1, rays, rays)
+    return trace_one(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
+                     stack, rec, rec_lights, i >= 0, aux, i < 0, hits, lits, -1, -1, rays, rays)   # (True, False)

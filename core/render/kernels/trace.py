@@ -118,9 +118,11 @@ def phong_adds_nothing(x, n, a, diffuse):
     return True
 
 
-# Inlined into each caller: called per sample, a separate function would take and drop a
-# reference to each of its arrays every time (atomic calls, about 150 ns a sample, measured);
-# the callers also pass borrowed views (borrow.py) so the inlined copy takes none either.
+# Inlined into the callers that call it per sample (render_row, terms_row): a separate function
+# would take and drop a reference to each of its arrays every time (atomic calls, about 150 ns a
+# sample, measured), and the render took 2.4 times as long on the lecture scene; the callers also
+# pass borrowed views (borrow.py) so the inlined copy takes none either. The inspector's
+# one-sample recorder calls trace_one (below).
 @njit(cache=True, error_model="numpy", nogil=True, inline="always")
 def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
                  stack, rec, rec_lights, record, aux, want_aux, hits, lits, m0, j1, org, dirs):
@@ -369,3 +371,12 @@ def trace_sample(origin, direction, spheres, nodes, lights, Ia, bg, max_level, b
         else:
             kind = -1
     return cr, cg, cb, rays, n_rec, n_lrec
+
+
+# trace_sample compiled as a function of its own, for the inspector's recorder (inspect_sample_in:
+# one pixel, or one call a pixel in the shading record, whose time is its recording's). Each
+# inlined copy of trace_sample is a large part of the first compile (docs/performance.md, "The
+# first compile"); inspect_sample_in is compiled twice (the record's constant aa = 1 and the
+# inspector's), and called, trace_sample is compiled once for both. Its caller passes `record`
+# and `want_aux` as values, not constants: numba would compile one copy per constant.
+trace_one = njit(cache=True, error_model="numpy", nogil=True)(getattr(trace_sample, "py_func", trace_sample))
