@@ -259,3 +259,10 @@ def test_rayscope_lesson_file_lists_a_teachers_lesson_and_refuses_a_broken_one(t
     assert rayscope("lesson", "--file", str(mine)) == 2
     err = capsys.readouterr().err
     assert err == f"{mine}:4:1: unknown step field 'shwo' (did you mean 'show'?)\n"
+
+
+def test_comments_continuations_and_line_ends():
+    text = ("# a comment\r\n[step]\r\ntitle = A\r\npoint = one\r\n    # not a comment: text\r\n\r\n"
+            "    two\r\n# a comment again\r\ndo = x\r\n")
+    step, = read_lesson_text(text, "my.lesson").steps
+    assert step.point == "one # not a comment: text\n\ntwo" and step.do == "x"
