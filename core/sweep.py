@@ -124,9 +124,10 @@ def _first_number(p):
 
 # -- the frames -------------------------------------------------------------------------------
 
-def render_frames(scenes, aa=1, method="robust", precision="float64", progress=None):
+def render_frames(scenes, aa=1, method="robust", precision="float64", progress=None, cancelled=None):
     """The 8-bit image of each Scene, from the compiled render kernel (renderer.render, as
-    `rayscope render` calls it). progress(k, n, seconds) after each frame."""
+    `rayscope render` calls it). progress(k, n, seconds) after each frame; None where
+    `cancelled()` turns true before the last frame."""
     from rayscope.core.render import prepare
     from rayscope.core.render import renderer as R
     from rayscope.core.render.limits import check_image_fits
@@ -139,6 +140,8 @@ def render_frames(scenes, aa=1, method="robust", precision="float64", progress=N
     R.warm_up(method, precision)
     images = []
     for k, scene in enumerate(scenes):
+        if cancelled is not None and cancelled():
+            return None
         start = time.perf_counter()
         images.append(R.render(scene, aa, method, precision).image)
         if progress:
@@ -302,57 +305,78 @@ def _check_folder(path):
 
 
 def run(args):
-    from rayscope.core.render import renderer as R
-    from rayscope.core.scene import paths
     from rayscope.core.scene.examples import scene_path
-    from rayscope.core.scene.keywords import MAX_DENSITY
     from rayscope.core.scene.reader import read_file
     outputs = list(args.output)
-    for out in outputs:
-        if not out.lower().endswith((".gif", ".png")):
-            raise RayscopeError(f"{out}: -o needs OUT.gif (an animated GIF) or OUT.png (a filmstrip)")
-        _check_output(out, "the GIF" if out.lower().endswith(".gif") else "the filmstrip")
     if not outputs and not args.frames:
         raise RayscopeError("a sweep needs an output: -o OUT.gif, -o OUT.png or --frames DIR")
     start = None if args.start is None else parse_number(args.start, "--from")
     stop = None if args.stop is None else parse_number(args.stop, "--to")
     values = sweep_values(args.values, start, stop, args.steps, args.log)
-    R.check_aa(args.aa)
-    R.options(args.method, args.precision)
     path = scene_path(args.scene)
     parsed = read_file(path)
-    p = paths.check(parsed.scene, args.param)
+
+    def progress(k, total, seconds, label):
+        print(f"sweep: frame {k} of {total} ({label}) in {seconds:.2f} s", file=sys.stderr, flush=True)
+
+    began = time.perf_counter()
+    written = make_sweep(parsed, args.param, values, outputs, args.frames, filename=os.path.basename(path),
+                         aa=args.aa, method=args.method, precision=args.precision, density=args.density,
+                         columns=args.columns, seconds=args.seconds, rounded=args.values is None, progress=progress)
+    n = len(values)
+    print(f"sweep: {n} frame{'s' if n != 1 else ''} of {args.param} in {time.perf_counter() - began:.1f} s: "
+          f"{', '.join(written)}", file=sys.stderr)
+
+
+def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>", aa=1, method="robust",
+               precision="float64", density=None, columns=None, seconds=0.8, rounded=False, progress=None,
+               cancelled=None):
+    """The whole sweep of `parsed` (a reader.Parsed: a file's, or the window's current text): every
+    value and output checked first, then the frames rendered and `outputs` (OUT.gif, OUT.png)
+    and the `frames` folder written. progress(k, n, seconds, label) after each frame; a
+    `cancelled()` that turns true stops before the next frame and writes nothing (returns None).
+    `rounded`: whole-number paths take the nearest whole number of each value (for --from/--to).
+    Returns what was written, as the command names it."""
+    from rayscope.core.render import renderer as R
+    from rayscope.core.scene import paths
+    from rayscope.core.scene.keywords import MAX_DENSITY
+    outputs = list(outputs)
+    for out in outputs:
+        if not out.lower().endswith((".gif", ".png")):
+            raise RayscopeError(f"{out}: -o needs OUT.gif (an animated GIF) or OUT.png (a filmstrip)")
+        _check_output(out, "the GIF" if out.lower().endswith(".gif") else "the filmstrip")
+    R.check_aa(aa)
+    R.options(method, precision)
+    p = paths.check(parsed.scene, param)
     integer = p.type == paths.INTEGER
-    if integer and args.values is None:            # --from/--to/--steps of a whole number: rounded
+    if integer and rounded:
         values = [float(round(v)) for v in values]
-    if args.columns is not None and args.columns < 1:
-        raise RayscopeError(f"--columns must be 1 or more, found {args.columns}")
-    if args.density is not None:
+    if columns is not None and columns < 1:
+        raise RayscopeError(f"--columns must be 1 or more, found {columns}")
+    if density is not None:
         if str(p) == "camera.density":
             raise RayscopeError("--density and a sweep of camera.density: give one of them")
-        if not 1 <= args.density <= MAX_DENSITY:
-            raise RayscopeError(f"--density must be an integer from 1 to {MAX_DENSITY}, found {args.density}")
-    swept = sweep_scenes(parsed, p, values, os.path.basename(path))
-    scenes = [scene if args.density is None else scene.with_density(args.density) for _, _, scene in swept]
-    if args.frames:
-        _check_folder(args.frames)
+        if not 1 <= density <= MAX_DENSITY:
+            raise RayscopeError(f"--density must be an integer from 1 to {MAX_DENSITY}, found {density}")
+    swept = sweep_scenes(parsed, p, values, filename)
+    scenes = [scene if density is None else scene.with_density(density) for _, _, scene in swept]
+    if frames:
+        _check_folder(frames)
     labels = [f"{p} = {value_text(v, integer)}" for v, _, _ in swept]
     n = len(scenes)
-    began = time.perf_counter()
-
-    def progress(k, total, seconds):
-        print(f"sweep: frame {k} of {total} ({labels[k - 1]}) in {seconds:.2f} s", file=sys.stderr, flush=True)
-
-    images = render_frames(scenes, args.aa, args.method, args.precision, progress)
+    images = render_frames(scenes, aa, method, precision,
+                           (lambda k, total, t: progress(k, total, t, labels[k - 1])) if progress else None,
+                           cancelled)
+    if images is None:
+        return None
     written = []
-    if args.frames:
-        write_frames(args.frames, images)
-        written.append(os.path.join(args.frames, FRAME_NAME.format(0)) + (f" .. {FRAME_NAME.format(n - 1)}" if n > 1 else ""))
+    if frames:
+        write_frames(frames, images)
+        written.append(os.path.join(frames, FRAME_NAME.format(0)) + (f" .. {FRAME_NAME.format(n - 1)}" if n > 1 else ""))
     for out in outputs:
         if out.lower().endswith(".gif"):
-            write_gif(out, images, labels, args.seconds)
+            write_gif(out, images, labels, seconds)
         else:
-            write_filmstrip(out, images, [value_text(v, integer) for v, _, _ in swept], str(p), args.columns)
+            write_filmstrip(out, images, [value_text(v, integer) for v, _, _ in swept], str(p), columns)
         written.append(out)
-    print(f"sweep: {n} frame{'s' if n != 1 else ''} of {p} in {time.perf_counter() - began:.1f} s: "
-          f"{', '.join(written)}", file=sys.stderr)
+    return written

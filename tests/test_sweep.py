@@ -164,3 +164,16 @@ def test_a_density_sweep_shows_every_frame_at_one_size(tmp_path, scene_file):
                     "-o", str(out), "-o", str(tmp_path / "d.png")) == 0
     with Image.open(out) as g:
         assert g.n_frames == 3 and g.width == 40
+
+
+def test_the_windows_sweep_from_its_text_can_be_cancelled(tmp_path):
+    parsed = read_scene(SCENE, "unseen.pov")
+    seen = []
+    out = tmp_path / "w.gif"
+    written = sweep.make_sweep(parsed, "sphere[0].finish.ambient", [0, 0.5, 1], [str(out)], density=20,
+                               progress=lambda k, n, t, label: seen.append((k, n, label)))
+    assert written == [str(out)] and seen[-1] == (3, 3, "sphere[0].finish.ambient = 1")
+    stopped = tmp_path / "stopped.gif"
+    assert sweep.make_sweep(parsed, "sphere[0].finish.ambient", [0, 0.5, 1], [str(stopped)], density=20,
+                            cancelled=lambda: True) is None
+    assert not stopped.exists()
