@@ -140,7 +140,7 @@ def read_lesson_text(text, filename="<lesson>"):
         else:
             steps.append(_step(len(steps) + 1, line, entries, filename))
     if not steps:
-        lines = text.count("\n") + 1
+        lines = max(1, len(text.splitlines()))
         raise SceneError("a lesson needs at least one [step]", filename, lines, 1)
     return Lesson(filename, head["title"], head["intro"], tuple(steps))
 
