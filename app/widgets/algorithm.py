@@ -36,7 +36,7 @@ class StepOverlay:
                 keys.add(draw_shadow(p, layer, view, self.scene, hit.Q, light, font, k))
         for name, a, b in arrows(self.scene, self.tree):
             if name in self.names and draw_arrow(p, layer, view, view.to_widget(*a), view.to_widget(*b),
-                                                 COLORS[name[0]], name, font, 3 * k):
+                                                 COLORS[name[0]], name, font, 3 * k) == "drawn":
                 keys.add(name[0])
         if "children" in self.names:
             for child in ray.children:

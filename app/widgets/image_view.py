@@ -13,6 +13,8 @@ from rayscope.app.widgets.label_paint import LabelLayer
 
 OUTLINE = QColor(255, 200, 0)
 BACKGROUND = QColor(32, 33, 36)
+ROOM = 0.05               # the image leaves this share of the view's smaller side free around it,
+ROOM_PX = (16, 48)        # within these bounds: room for the arrows and labels of a pixel at its edge
 
 
 def to_qimage(array):
@@ -62,12 +64,18 @@ class ImageView(QWidget):
         self.update()
 
     # -- geometry -------------------------------------------------------------------
+    def room(self):
+        """The free band around the image (px): an arrow at the image's edge pointing out of it,
+        and its label, have room to be drawn."""
+        return min(max(ROOM * min(self.width(), self.height()), ROOM_PX[0]), ROOM_PX[1])
+
     def image_rect(self):
-        """Where the image is drawn: the largest square-aspect fit, centred."""
+        """Where the image is drawn: the largest square-aspect fit inside the room band, centred."""
         if self._image is None:
             return QRectF()
         w, h = self._image.width(), self._image.height()
-        scale = min(self.width() / w, self.height() / h)
+        room = self.room()
+        scale = max(1e-6, min((self.width() - 2 * room) / w, (self.height() - 2 * room) / h))
         dw, dh = w * scale, h * scale
         return QRectF((self.width() - dw) / 2, (self.height() - dh) / 2, dw, dh)
 

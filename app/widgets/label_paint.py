@@ -44,6 +44,18 @@ class _Legend:
     boxes: list = field(default_factory=list)
 
 
+def _fitting(font, text, width, smallest=7):
+    """The font, smaller if the text would be wider than the view (a narrow panel)."""
+    size = font.pointSizeF()
+    if QFontMetricsF(font).horizontalAdvance(text) <= width or size <= smallest:
+        return font
+    smaller = QFont(font)
+    while size > smallest and QFontMetricsF(smaller).horizontalAdvance(text) > width:
+        size -= 0.5
+        smaller.setPointSizeF(size)
+    return smaller
+
+
 class LabelLayer:
     def __init__(self):
         self.texts, self.fixed, self.legends = [], [], []
@@ -95,6 +107,7 @@ class LabelLayer:
             self._paint_legend(p, legend, view, anchors)
         boxes = []
         for t in self.texts:
+            t.font = _fitting(t.font, t.text, view[2] - 2 * placer.EDGE - 2 * PAD - 2)
             m = QFontMetricsF(t.font)
             boxes.append(placer.Label(m.horizontalAdvance(t.text) + 2 * PAD, m.height() + 2, t.anchor, t.prefer, t.gap))
         for t, spot in zip(self.texts, placer.place(boxes, view, self.clear, self.lines)):

@@ -7,7 +7,8 @@ belongs near its anchor point (an arrow's head, a point). `place` puts each labe
 given, at the first free spot of rings around its anchor: touching the anchor first (toward its
 preferred side), then farther out. A spot is free when the box is inside the view and covers no
 label placed before it and no box that must stay clear (arrow heads, points, fixed text). Among
-the free spots of one ring the one crossing the fewest drawn lines wins. A label that found its
+the free spots of one ring the one nearest its preferred side wins, a drawn line crossed counting
+as CROSSING steps around. A label that found its
 spot only away from its point gets a thin leader line. When no ring has room, the whole view is
 scanned; a label that fits nowhere is left out (returned as None) rather than drawn over another.
 
@@ -20,6 +21,7 @@ from typing import Optional
 
 GAP = 3                 # a label's box starts this far from its anchor
 LEADER_AFTER = 10       # a label farther than this from its anchor gets a leader line
+CROSSING = 2            # a line crossed costs as much as this many steps around from the preferred side
 EDGE = 2                # boxes stay this far inside the view
 
 
@@ -135,7 +137,7 @@ def _spot(label, view, hard, lines):
             box = clamp(_beside(label, u, r), view)
             if not _free(box, view, hard):
                 continue
-            cost = (_crossings(box, lines), k)
+            cost = CROSSING * _crossings(box, lines) + k
             if best is None or cost < best[0]:
                 best = (cost, box)
         if best is not None:

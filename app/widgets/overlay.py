@@ -27,6 +27,8 @@ MARGIN = 4                 # arrows and labels stay this far inside the view
 ARROW_FRACTION = 0.18      # an arrow is this fraction of the canvas side long in the scene
 MIN_SHOWN = 8              # an arrow with less room than this (px) in the view is not drawn
 HEAD = 12                  # an arrow head's length at the normal size (px)
+SPACING = 0.45             # whole tree: an arrow reaches at most this share of the way to the next hit,
+MIN_ARROW = 0.06           # but is never capped below this share of the image's side
 
 
 def ray_key(kind):
@@ -39,25 +41,39 @@ def hit_rays(ray, whole):
     return [r for r in (ray.walk() if whole else [ray]) if r.hit is not None]
 
 
+def hit_points(scene, tree, whole):
+    """[(number, pixel of Q or None, ray)] of the hits that get vectors, numbered in the tree's
+    order (parents first): Q1 the primary ray's hit, then Q2, Q3, ..."""
+    return [(k, to_pixel(scene.camera, ray.hit.Q), ray) for k, ray in enumerate(hit_rays(tree.ray, whole), 1)]
+
+
 def arrows(scene, tree, whole=False, light=None):
     """The arrows at the primary hit (with `whole`, at every hit of the tree, each name followed by
-    its ray's depth: 'N·2'): [(name, start, end)] in pixel coordinates (floats). With `light`
-    (a light's index) only that light's L and R besides N and V."""
+    its hit's number, 'N·2' at Q2, and each no longer than SPACING of the way to the nearest other
+    hit on screen, so that its head and label stay by its own point): [(name, start, end)] in pixel
+    coordinates (floats). With `light` (a light's index) only that light's L and R besides N and V."""
     cam = scene.camera
     length = ARROW_FRACTION * cam.screen_size
+    hits = hit_points(scene, tree, whole)
     out = []
-    for ray in hit_rays(tree.ray, whole):
-        hit = ray.hit
-        Q = hit.Q
-        start = to_pixel(cam, Q)
+    for number, start, ray in hits:
         if start is None:
             continue
-        depth = f"·{ray.depth}" if whole else ""
+        hit = ray.hit
+        Q = hit.Q
+        suffix = f"·{number}" if whole else ""
+        others = [math.dist(start, at) for n, at, _ in hits if n != number and at is not None]
+        floor = MIN_ARROW * cam.density          # hits on one spot of the screen cannot be kept apart
+        cap = max(SPACING * min(others), floor) if others else math.inf
 
         def add(name, v):
             end = to_pixel(cam, [Q[k] + length * v[k] for k in range(3)])
-            if end is not None:
-                out.append((name + depth, start, end))
+            if end is None:
+                return
+            n = math.dist(start, end)
+            if n > cap:
+                end = (start[0] + (end[0] - start[0]) * cap / n, start[1] + (end[1] - start[1]) * cap / n)
+            out.append((name + suffix, start, end))
         add("N", hit.N)
         add("V", hit.V)
         for lt in ray.lights:
@@ -107,16 +123,29 @@ def scale(view):
     return max(1.0, view.window().font().pointSize() / 12)
 
 
+def draw_end_on(p, layer, at, color, name, font, k):
+    """A vector seen end-on (it points at the eye, or away from it): a ring with a dot."""
+    p.setPen(QPen(color, 2 * k))
+    p.drawEllipse(at, 7 * k, 7 * k)
+    p.drawPoint(at)
+    layer.avoid_point(at, 8 * k)
+    layer.text(name, at, color, font, prefer=QPointF(1, -1), gap=8 * k)
+
+
 def draw_arrow(p, layer, view, a, b, color, name, font, width):
     """An arrow a→b fitted into the view (shortened, direction kept), its head kept clear and its
-    name placed by the layer; False when the view leaves it no room."""
+    name placed by the layer; seen end-on (shorter than MIN_SHOWN) a ring. "out" when the view
+    leaves it no room, else "drawn"."""
     k = width / 3
+    if math.hypot(b.x() - a.x(), b.y() - a.y()) < MIN_SHOWN:
+        draw_end_on(p, layer, a, color, name, font, k)
+        return "drawn"
     room = QRectF(view.rect()).adjusted(MARGIN + 2 * k, MARGIN + 2 * k, -MARGIN - 2 * k, -MARGIN - 2 * k)
     b = fit(a, b, room)
     v = b - a
     n = math.hypot(v.x(), v.y())
     if n < MIN_SHOWN:
-        return False
+        return "out"
     u = v / n
     w = QPointF(-u.y(), u.x())
     head = min(HEAD * k, 0.45 * n)
@@ -129,7 +158,7 @@ def draw_arrow(p, layer, view, a, b, color, name, font, width):
     layer.line(a, b)
     layer.avoid_point(b - u * head * 0.5, head * 0.6)
     layer.text(name, b, color, font, prefer=u, gap=head * 0.3 + 2)
-    return True
+    return "drawn"
 
 
 def draw_shadow(p, layer, view, scene, Q, light, font, pen=1.0):
@@ -182,9 +211,11 @@ def draw_point(p, layer, view, at, name, font, color=COLORS["Q"]):
     layer.text(name, at, color, font, prefer=QPointF(-1, 1), gap=7)
 
 
-def legend(layer, keys, font, out=()):
+def legend(layer, keys, font, out=(), whole=False):
     """The legend of what was drawn, in LEGEND's order; `out`: vectors pointing out of the view."""
     rows = [(COLORS[key], text, COLORS[key]) for key, text in LEGEND if key in keys]
+    if whole:
+        rows.append((None, "Q1, Q2, ...: the hits in the tree's order; N·2 is N at Q2", COLORS["Q"]))
     rows += [(None, f"{name}: points out of the view", COLORS[name[0]]) for name in out]
     if rows:
         layer.legend(rows, font)
@@ -216,28 +247,18 @@ class Overlay:
                 keys.add(draw_shadow(p, layer, view, self.scene, ray.hit.Q, light, font, k))
         for name, a, b in arrows(self.scene, self.tree, self.whole, self.light):
             color = COLORS[name[0]]
-            if name.startswith("V") and abs(a[0] - b[0]) + abs(a[1] - b[1]) < 2:
-                c = view.to_widget(*a)          # V points at the eye: seen end-on
-                p.setPen(QPen(color, 2))
-                p.drawEllipse(c, 7 * k, 7 * k)
-                p.drawPoint(c)
-                layer.avoid_point(c, 8 * k)
-                layer.text(name, c, color, font, prefer=QPointF(1, -1), gap=8 * k)
-                keys.add("V")
-                continue
-            if draw_arrow(p, layer, view, view.to_widget(*a), view.to_widget(*b), color, name, font, 3 * k):
+            if draw_arrow(p, layer, view, view.to_widget(*a), view.to_widget(*b), color, name, font, 3 * k) == "drawn":
                 keys.add(name[0])
             else:
                 out.append(name)
         keys |= self._secondary(p, view, ray, layer, 2 * k)
         if self.whole:
-            for r in hit_rays(ray, True):
-                at = to_pixel(self.scene.camera, r.hit.Q)
+            for number, at, _ in hit_points(self.scene, self.tree, True):
                 if at is not None:
-                    draw_point(p, layer, view, view.to_widget(*at), f"Q{r.depth}", font)
+                    draw_point(p, layer, view, view.to_widget(*at), f"Q{number}", font)
         keys.discard(None)
         self.keys = keys
-        legend(layer, keys, label_font(p, view, -1), out)
+        legend(layer, keys, label_font(p, view, -1), out, self.whole)
 
     def _secondary(self, p, view, ray, layer, width):
         """The secondary rays, over the arrows (each a line from its origin to its hit, a dot there)."""

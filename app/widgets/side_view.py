@@ -18,8 +18,8 @@ from rayscope.app.widgets.label_paint import LabelLayer
 from rayscope.app.widgets.overlay import COLORS, fit, ray_key
 from rayscope.core.explain.pixel_tree import LightStatus
 
-FAR_LIGHT = 1.0          # a light farther outside than this many frame spans is a marker at the border
-VECTOR_FRACTION = 0.2    # N, L, R are this fraction of the drawing's smaller side long,
+FAR_LIGHT = 0.6          # a light farther outside than this many frame spans is a marker at the border
+VECTOR_FRACTION = 0.25   # N, L, R are this fraction of the drawing's smaller side long,
 VECTOR_MIN_PX = 45       # and never shorter than this (where the view has the room)
 INK, PAPER = QColor(30, 30, 30), QColor(250, 250, 250)
 LABEL_BACK = QColor(250, 250, 250, 215)
