@@ -425,6 +425,10 @@ def test_the_speed_and_accuracy_dock_measures_this_scene_only_while_shown(qtbot,
     assert chart.current() == "float64 robust" and any(r["method"] == "float64 robust" for r in chart.rows)
     assert all(r["ms"] > 0 and r["rmse"] >= 0 for r in chart.rows)
     assert len(chart.figure.axes) == 2
+    from rayscope.app.widgets.labels import overlaps
+    boxes = [box for _, box in chart.named]                         # each point named, no name over another
+    assert {"robust float64", "textbook float32"} <= {name for name, _ in chart.named}
+    assert not any(overlaps(a, b) for k, a in enumerate(boxes) for b in boxes[k + 1:])
     window.document.set_value("sphere[0].radius", 12.0)
     assert chart.note.text().startswith("Stale")
     qtbot.waitUntil(lambda: not chart._stale(), timeout=WAIT_MS)

@@ -36,6 +36,13 @@ def ray_key(kind):
     return {RayKind.MIRROR: "mirror", RayKind.TOTAL_INTERNAL_REFLECTION: "tir"}.get(kind, "refracted")
 
 
+def light_of_view(name):
+    """The light a "light k alone" view shows (its overlay draws only that light's L, R and shadow
+    ray), or None for every other view."""
+    parts = (name or "").split()
+    return int(parts[1]) if len(parts) == 3 and parts[0] == "light" and parts[2] == "alone" and parts[1].isdigit() else None
+
+
 def hit_rays(ray, whole):
     """The rays whose hits get vectors: the primary ray, or with `whole` every ray of the tree."""
     return [r for r in (ray.walk() if whole else [ray]) if r.hit is not None]

@@ -5,7 +5,9 @@ bench` charts its fixed scenes, with the window's current method marked.
 The numbers come from core.lab.bench.scene_sweep at 64 x 64, measured in a background thread once
 the scene has been still for SETTLE_MS (never while a slider is held), and only while the dock is
 shown: no work for a chart nobody looks at. Until a new measurement is in, the chart says it is
-stale. The chart is matplotlib's own Qt canvas.
+stale. The chart is matplotlib's own Qt canvas. Each point is named beside it ("textbook
+float32", "aa 4x4", ...), the names placed by labels.py as every drawing's labels are: none over
+another or over a point, inside the axes, a thin leader where a name had to move.
 """
 import threading
 import time
@@ -16,6 +18,7 @@ from matplotlib.ticker import NullFormatter
 from PySide6.QtCore import QThread, QTimer, Signal
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
+from rayscope.app.widgets import labels as placer
 from rayscope.app.widgets.plots import on_screen
 from rayscope.core.lab.bench import scene_sweep
 from rayscope.core.lab.bench_report import ERROR_FLOOR
@@ -114,6 +117,7 @@ class Tradeoff(QWidget):
 
     def draw(self):
         self.figure.clear()
+        self.figure.set_layout_engine("constrained")
         top, bottom = self.figure.subplots(2, 1)
         panels = ((top, "rmse", "RMSE against float64 robust\n8x8 samples, depth 8", self.rows),
                   (bottom, "rmse_vs_default", "RMSE against the default\n(float64 robust, 1 sample)",
@@ -134,4 +138,54 @@ class Tradeoff(QWidget):
             ax.tick_params(labelsize=7)
             ax.grid(True, which="both", alpha=0.25)
         top.legend(fontsize=7, loc="lower left")
+        self.figure.canvas.draw()                  # the layout settles: the points' places are known
+        self.figure.set_layout_engine("none")      # and stay where they are while the names are added
+        self.named = []
+        for ax, key, title, rows in panels:
+            self.named += name_points(ax, [(point_name(r["method"]), r["ms"], max(r[key], ERROR_FLOOR), COLORS[r["group"]])
+                                           for r in rows])
         self.canvas.draw_idle()
+
+
+def point_name(method):
+    """A method's name as the window's Method menu says it: "float32 naive" is "textbook float32"."""
+    parts = method.split()
+    if len(parts) == 2 and parts[1] in ("robust", "naive"):
+        return f"{'textbook' if parts[1] == 'naive' else 'robust'} {parts[0]}"
+    return method
+
+
+def name_points(ax, points, fontsize=6.5):
+    """Each point's name beside it, placed by labels.place in the figure's pixels (y down there);
+    a name that finds no room is left out. Returns [(name, (x, y, w, h) in figure pixels)]."""
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    height = fig.bbox.height
+    box = ax.get_window_extent(renderer)
+    view = (box.x0, height - box.y1, box.width, box.height)
+    legend = ax.get_legend()
+    clear = []
+    if legend is not None:
+        lb = legend.get_window_extent(renderer)
+        clear.append((lb.x0, height - lb.y1, lb.width, lb.height))
+    anchors, sizes = [], []
+    for name, x, y, _ in points:
+        px, py = ax.transData.transform((x, y))
+        anchors.append((px, height - py))
+        clear.append(placer.point_box((px, height - py), 4))
+        probe = ax.text(0, 0, name, fontsize=fontsize)
+        extent = probe.get_window_extent(renderer)
+        probe.remove()
+        sizes.append((extent.width + 2, extent.height + 1))
+    labels = [placer.Label(w, h, a, prefer=(1, -1), gap=4) for (w, h), a in zip(sizes, anchors)]
+    out = []
+    for (name, x, y, color), spot in zip(points, placer.place(labels, view, clear)):
+        if spot is None:
+            continue
+        bx, by, bw, bh = spot.box
+        centre = (bx + bw / 2, height - (by + bh / 2))
+        arrow = dict(arrowstyle="-", color=color, lw=0.6, shrinkA=0, shrinkB=3) if spot.leader else None
+        ax.annotate(name, (x, y), xytext=centre, textcoords="figure pixels", fontsize=fontsize, ha="center",
+                    va="center", color="black", arrowprops=arrow, zorder=5)
+        out.append((name, spot.box))
+    return out
