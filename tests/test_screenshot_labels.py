@@ -124,7 +124,7 @@ def test_shadows_blocked_and_reaching_with_the_side_view_and_the_derivation(qtbo
     window = open_scene("shadows")
     report = shoot(qtbot, window, *find(window, blocked), "side")
     assert problems(report) == []
-    assert any(t.startswith("shadow ray to light 0 blocked by sphere") for t in texts(report, "image"))
+    assert any(t.startswith("light 0 blocked by sphere") for t in texts(report, "image"))
     side = texts(report, "side")
     assert any(t.startswith("t0 = ") for t in side) and any(t.startswith("t1 = ") for t in side)
     assert any(t.startswith("sphere 1") for t in side)                 # the blocker, cut or not by the plane
@@ -162,6 +162,19 @@ def test_secondary_rays_in_the_whole_tree_mark_each_hit(qtbot, open_scene, name,
     if name == "total_internal_reflection":
         assert "totally reflected ray (total internal reflection)" in image
         assert "refracted ray" not in image
+
+
+def test_the_pixel_grid_at_the_corner_pixels(qtbot, open_scene):
+    window = open_scene("lecture_40")
+    window.marks.grid.setChecked(True)
+    for pixel in ((0, 0), (DENSITY - 1, DENSITY - 1), (DENSITY - 1, 0), (0, DENSITY - 1)):
+        report = shoot(qtbot, window, *pixel)
+        assert problems(report) == [], pixel
+        image = texts(report, "image")
+        assert any(t.endswith("corner of pixel (0, 0)") for t in image)
+        assert any(t.startswith(f"P({pixel[0]}, {pixel[1]})") for t in image)
+        assert "miss: the background" in image or "N" in image
+    window.marks.grid.setChecked(False)
 
 
 def test_the_screenshot_command_writes_the_labels_it_drew(tmp_path):

@@ -203,7 +203,7 @@ def draw_shadow(p, layer, view, scene, Q, light, font, pen=1.0):
             path.lineTo(view.to_widget(x, y))
         p.setPen(QPen(COLORS["blocked"], 2, Qt.DotLine))
         p.drawPath(path)
-    layer.text(f"shadow ray to light {light.light} blocked by sphere {light.blocked_by}", b, COLORS["blocked"],
+    layer.text(f"light {light.light} blocked by sphere {light.blocked_by}", b, COLORS["blocked"],
                font, prefer=QPointF(1, -1), gap=c + 3)
     return "blocked"
 
