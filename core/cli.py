@@ -87,10 +87,12 @@ def wait_for_kernels(kernels):
 
 
 def say_preview(what):
-    """A first run's line: what answers instead of the compiled kernels, and the compile's state."""
+    """A first run's line: what answered instead of the compiled kernels, and the compile's state;
+    the missing kernels are compiled in the background from now on (once the answer is out, so
+    that they do not take the cores from it)."""
     from rayscope.core.render import prepare
-    prepare.start_missing()
     ready = len(prepare.KERNELS) - len(prepare.missing())
+    prepare.start_missing()
     print(f"rayscope: first run: {what}; {prepare.progress_line(ready)} (they compile in the background, "
           f"{prepare.FIRST_COMPILE}; `rayscope prepare` waits for them)", file=sys.stderr, flush=True)
 
@@ -156,11 +158,11 @@ def numpy_render(scene, args):
 
     from rayscope.core.render.numpy_renderer import render_numpy
     from rayscope.core.render.png import save_png
-    say_preview("this image comes from the numpy renderer (the same model in float64, within 1/255 of the kernels)")
     start = time.perf_counter()
     image = render_numpy(scene, args.aa)
     seconds = time.perf_counter() - start
     save_png(image, args.output)
+    say_preview("this image comes from the numpy renderer (the same model in float64, within 1/255 of the kernels)")
     if args.stats:
         d = scene.camera.density
         print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {seconds * 1000:.1f} ms with the numpy renderer "
@@ -211,11 +213,12 @@ def cmd_inspect(args):
     check_aa(args.aa)
     options(args.method, args.precision)
     from rayscope.core.render.inspect_now import compiled_ready
-    if not compiled_ready():
-        say_preview("this answer is the inspector kernel's own code run uncompiled (the same numbers)")
+    uncompiled = not compiled_ready()
     tree = inspect_pixel(scene, args.i, args.j, aa=args.aa, sample=None,
                          method=args.method, precision=args.precision)
-    print(tree_to_json(tree) if args.json else format_tree(tree))
+    print(tree_to_json(tree) if args.json else format_tree(tree), flush=True)
+    if uncompiled:
+        say_preview("this answer is the inspector kernel's own code run uncompiled (the same numbers)")
 
 
 def cmd_accuracy(args):

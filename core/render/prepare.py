@@ -26,7 +26,7 @@ CHILD_NICE = 10          # the compiling children yield the cores to the window
 STALE_SECONDS = 900      # a compile takes one to three minutes
 # The first compile of every kernel, measured on an idle 2-core machine (docs/performance.md):
 # what the README, the status bar and the command line say
-FIRST_COMPILE = "about 2 minutes"
+FIRST_COMPILE = "about 80 s"
 POLL_SECONDS = 0.5
 
 
