@@ -24,6 +24,7 @@ def runs(tmp):
         "bench": (["bench", "--quick", "--out", str(tmp / "bench")], tmp / "bench" / "bench.png"),
         "export-pov": (["export-pov", "--default", str(tmp / "lecture.pov")], tmp / "lecture.pov"),
         "examples": (["examples"], None),
+        "prepare": (["prepare"], None),
     }
 
 
