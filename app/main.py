@@ -125,8 +125,8 @@ def drawn_labels(window):
     views = []
     for name, widget_of in LABELLED:
         widget = widget_of(window)
-        if not widget.isVisible() or widget.visibleRegion().isEmpty():
-            continue
+        if not widget.isVisible() or widget.visibleRegion().isEmpty() or widget.window() is not window:
+            continue                               # hidden, behind a tab, or floating outside the screenshot
         at = widget.mapTo(window, QPoint(0, 0))
         labels = [{"text": text, "box": [round(box.x() + at.x(), 2), round(box.y() + at.y(), 2),
                                          round(box.width(), 2), round(box.height(), 2)]}

@@ -18,6 +18,7 @@ from rayscope.app.widgets.overlay import COLORS
 from rayscope.core.explain.constructions import construction
 
 INK, PAPER, BACK = QColor(30, 30, 30), QColor(250, 250, 250), QColor(250, 250, 250, 215)
+TEXT_SHARE = 0.45         # the formulas take at most this share of the panel's height
 THETA, ALPHA = QColor(90, 0, 140), QColor(200, 80, 0)       # the two angles' arcs, told apart
 
 
@@ -57,7 +58,11 @@ class Derivation(QWidget):
                  f"α = angle(R, V) = {c['alpha']:.1f}°,  (R·V)^n = {c['RdotV']:.3f}^{c['n']:g} = {c['phong']:.3g}"]
         top = 6
         p.setFont(font)
-        for text in lines:                        # wrapped to the panel's width
+        for text in lines:                        # wrapped to the panel's width, in its upper part
+            need = p.fontMetrics().boundingRect(QRectF(8, top, self.width() - 16, 1000).toRect(),
+                                                int(Qt.TextWordWrap), text)
+            if need.bottom() > TEXT_SHARE * self.height():
+                break                             # a small panel: the drawing keeps its room
             box = layer.fixed_text(p, QRectF(8, top, self.width() - 16, 1000), text, INK, font)
             top = box.bottom() + 2
         m = p.fontMetrics()

@@ -86,6 +86,9 @@ class LabelLayer:
         p.setFont(font)
         box = p.fontMetrics().boundingRect(rect.toRect(), int(flags), text)
         box = QRectF(box).intersected(rect)
+        if not QRectF(p.window()).contains(box):       # a panel too small for it: left out, not cut
+            p.restore()
+            return box
         if background is not None:
             p.fillRect(box, background)
         p.setPen(color)
