@@ -6,15 +6,17 @@ and undone later: switching builds the other layout from the table, with its own
 the normal layout the user arranged (docks moved, resized, closed) comes back as it was. What is
 saved at quit is always the normal layout, so no start inherits presentation mode.
 
-The functions below work on a QMainWindow through Qt's own API only.
+The functions below work on a QMainWindow through Qt's own API only; Layouts is the part of the
+main window that switches between them.
 """
 from dataclasses import dataclass
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QApplication, QMenu, QToolBar, QWidget
 
 STATE_VERSION = 3          # saveState's version: a state saved by an older window is not restored
+FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
 
 
 @dataclass(frozen=True)
@@ -55,8 +57,9 @@ def arrange(main, layout, docks, stacks):
     """Place every dock as `layout` says; stacks: panel name -> its stack in this layout (None: hidden)."""
     for dock in docks.values():
         main.removeDockWidget(dock)
-    for column in layout.columns:
-        above = None
+    groups = []
+    for column in layout.columns:         # each stack's first dock placed, before any is tabbed:
+        above = None                      # Qt adds a dock split off a tabbed one as a tab instead
         for stack, _share in column.stacks:
             group = [docks[name] for name, s in stacks.items() if s == stack]
             if not group:
@@ -65,12 +68,14 @@ def arrange(main, layout, docks, stacks):
                 main.addDockWidget(column.area, group[0])
             else:
                 main.splitDockWidget(above, group[0], Qt.Vertical)
-            for dock in group[1:]:
-                main.tabifyDockWidget(group[0], dock)
-            for dock in group:
-                dock.show()
-            group[0].raise_()
+            group[0].show()
+            groups.append(group)
             above = group[0]
+    for group in groups:
+        for dock in group[1:]:
+            main.tabifyDockWidget(group[0], dock)
+            dock.show()
+        group[0].raise_()
     for dock in docks.values():
         dock.setTitleBarWidget(None if layout.bars else QWidget())     # an empty widget: no title bar
     set_font(main, font(layout))
@@ -108,3 +113,61 @@ def fit(main, layout, docks, stacks):
         widths.append(int(column.width * width) if column.width else max(320, width - image_side - 8))
         main.resizeDocks([d for d, _ in heads], [int(share * image_side) for _, share in heads], Qt.Vertical)
     main.resizeDocks(firsts, widths, Qt.Horizontal)
+
+
+class Layouts:
+    """What the main window (a QMainWindow) does with its layouts: build one, fit its shares to the
+    window's size for a moment after a switch or the first show (full screen and the window
+    manager resize later), and keep the normal one for the next start."""
+
+    def keep_layouts(self, docks, panels, menu_button):
+        self.layout_docks, self.layout_panels, self.menu_button = docks, panels, menu_button
+        self.layout_now, self.normal_saved = NORMAL, None
+        self.fitting = None                   # (layout, stacks) whose shares the next resizes fit
+        self.fit_time = QTimer(self)
+        self.fit_time.setSingleShot(True)
+
+    def set_layout(self, layout):
+        """Build `layout` from the table of panels; leaving the normal one keeps how it was arranged."""
+        if self.layout_now is NORMAL and layout is not NORMAL:
+            self.normal_saved = (self.saveGeometry(), self.saveState(STATE_VERSION), self.windowState())
+        stacks = {name: getattr(p, layout.name) for name, p in self.layout_panels.items()}
+        arrange(self, layout, self.layout_docks, stacks)
+        self.menu_button.setVisible(not layout.bars)
+        self.layout_now, self.fitting = layout, (layout, stacks)
+        self.fit_time.start(FIT_MS)
+        if layout.full_screen:
+            self.showFullScreen()
+        elif self.normal_saved is not None:            # back to the normal layout as it was arranged
+            geometry, state, window_state = self.normal_saved
+            self.normal_saved, self.fitting = None, None
+            self.setWindowState(window_state)
+            self.restoreGeometry(geometry)
+            self.restoreState(state, STATE_VERSION)
+        QTimer.singleShot(0, self.fit_layout)
+
+    def fit_layout(self):
+        if self.fitting is not None:
+            layout, stacks = self.fitting
+            fit(self, layout, self.layout_docks, stacks)
+
+    def resizeEvent(self, event):
+        super().resizeEvent(event)
+        if self.fit_time.isActive():
+            QTimer.singleShot(0, self.fit_layout)
+
+    def shown_first(self):
+        if self.fitting is not None:
+            self.fit_time.start(FIT_MS)        # the window manager may size it once it is mapped
+
+    def restore_layout(self, settings):
+        geometry, state = settings.value("geometry"), settings.value("state")
+        if geometry is not None:
+            self.restoreGeometry(geometry)
+        if state is not None and self.restoreState(state, STATE_VERSION):
+            self.fitting = None                # the user's own arrangement
+
+    def save_layout(self, settings):
+        geometry, state, _ = self.normal_saved or (self.saveGeometry(), self.saveState(STATE_VERSION), None)
+        settings.setValue("geometry", geometry)
+        settings.setValue("state", state)

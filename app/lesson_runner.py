@@ -6,6 +6,7 @@ asks where to keep it) and says `stepShown`; the window sets the step's state (t
 method, antialiasing, whole tree, pixel, pin, presentation). Back to this step opens it again.
 """
 from PySide6.QtCore import QObject, Signal
+from PySide6.QtGui import QAction, QKeySequence
 
 from rayscope.core.errors import RayscopeError, SceneError
 from rayscope.core.lesson import LECTURE_LESSON, read_lesson, step_scene_text
@@ -65,3 +66,24 @@ class LessonRunner(QObject):
     def leave(self):
         self.lesson = None
         self.lessonChanged.emit(None)
+
+
+def lesson_actions(runner, open_file, parent):
+    """The Lesson menu: start, open (enabled while no lesson runs), next and previous (PageDown
+    and PageUp, a presenter's remote), back, leave (enabled while one runs)."""
+    def action(text, slot, shortcut=None, running=True):
+        a = QAction(text, parent)
+        a.triggered.connect(slot)
+        if shortcut:
+            a.setShortcut(QKeySequence(shortcut))
+        a.setEnabled(not running)
+        return a, running
+    actions = [action("Start the lecture's lesson", lambda: runner.start(), running=False),
+               action("Open a lesson file…", open_file, running=False),
+               action("Next step", runner.next, "PgDown"),
+               action("Previous step", runner.previous, "PgUp"),
+               action("Back to this step", runner.again, "Ctrl+B"),
+               action("Leave the lesson", runner.leave)]
+    runner.lessonChanged.connect(lambda lesson: [a.setEnabled((lesson is not None) == running)
+                                                 for a, running in actions])
+    return [a for a, _ in actions]

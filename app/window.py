@@ -17,7 +17,7 @@ from rayscope.app.image_display import ImageDisplay
 from rayscope.app.image_drag import ImageDrag
 from rayscope.app.image_marks import ImageMarks
 from rayscope.app.inspected import InspectedPixel
-from rayscope.app.lesson_runner import LessonRunner
+from rayscope.app.lesson_runner import LessonRunner, lesson_actions
 from rayscope.app.menus import menu_bar
 from rayscope.app.panels import PANELS, Models
 from rayscope.app.pass_status import PassStatus
@@ -29,10 +29,9 @@ from rayscope.app.widgets.methods import Methods
 from rayscope.core.explain.term_views import FULL
 
 DEFAULT_SIZE = (1400, 860)
-FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
 
 
-class MainWindow(QMainWindow):
+class MainWindow(layouts.Layouts, QMainWindow):
     def __init__(self, document: Document, settings: QSettings = None, recovery_folder=None):
         super().__init__()
         self.document = document
@@ -66,7 +65,7 @@ class MainWindow(QMainWindow):
         self.presentation.setShortcut(QKeySequence("F11"))
         self.presentation.setIconText("Presentation")
         self.pass_status = PassStatus(self.statusBar(), self.render, self)
-        self.lesson_actions = self._lesson_actions()
+        self.lesson_actions = lesson_actions(self.lesson, self._open_lesson, self)
         self.menus = menu_bar(self.menuBar(), self.files, document.undo_stack,
                               [self.presentation, self.marks.grid, self.marks.vectors], self.docks.values(),
                               self.methods, self.lesson_actions, self.close, self)
@@ -75,15 +74,12 @@ class MainWindow(QMainWindow):
         self.tools, self.menu_button = toolbar(self.display, self.aa, self.pin, self.marks, self.methods,
                                                self.presentation, self.menus.all())
         self.addToolBar(self.tools)
-        self.layout_now, self.normal_saved = layouts.NORMAL, None
-        self.fitting = None                   # (layout, stacks) whose shares the next resizes fit
-        self.fit_time = QTimer(self)          # for a moment after a switch (full screen comes later)
-        self.fit_time.setSingleShot(True)
+        self.keep_layouts(self.docks, {p.name: p for p in PANELS}, self.menu_button)
         self._wire()
         self._title()
         self.resize(*self._fit_screen(DEFAULT_SIZE))
         self.set_layout(layouts.NORMAL)
-        self.restore_layout()
+        self.restore_layout(self.settings)
         self.render.request()
         self.render.start()
         spheres = [k for k in self.objects.keys() if k.startswith("sphere")]
@@ -103,26 +99,6 @@ class MainWindow(QMainWindow):
             widget = self.panels[panel.name]
             dock.visibilityChanged.connect(lambda visible: panel.on_screen(widget, self.models, visible))
         return dock
-
-    def _lesson_actions(self):
-        """Start, open, next and previous (PageDown and PageUp while a lesson runs), back, leave."""
-        def action(text, slot, shortcut=None, running=True):
-            a = QAction(text, self)
-            a.triggered.connect(slot)
-            if shortcut:
-                a.setShortcut(QKeySequence(shortcut))
-            a.setEnabled(not running)
-            a.setData(running)
-            return a
-        actions = [action("Start the lecture's lesson", lambda: self.lesson.start(), running=False),
-                   action("Open a lesson file…", self._open_lesson, running=False),
-                   action("Next step", self.lesson.next, "PgDown"),
-                   action("Previous step", self.lesson.previous, "PgUp"),
-                   action("Back to this step", self.lesson.again, "Ctrl+B"),
-                   action("Leave the lesson", self.lesson.leave)]
-        self.lesson.lessonChanged.connect(lambda lesson: [a.setEnabled((lesson is not None) == a.data())
-                                                          for a in actions])
-        return actions
 
     def _open_lesson(self):
         from PySide6.QtWidgets import QFileDialog
@@ -175,7 +151,7 @@ class MainWindow(QMainWindow):
         self.lesson.stepShown.connect(self.show_step)
         self.lesson.failed.connect(lambda line: say(line, 15000))
         self.panels["lesson"].openRequested.connect(self._open_lesson)
-        self.presentation.toggled.connect(lambda on: self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL))
+        self.presentation.toggled.connect(self._presentation)
         self.render.status.connect(lambda text: say(text, 6000 if text.startswith("Renderer ready") else 0))
         self.render.readyChanged.connect(self._ready)
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
@@ -188,43 +164,10 @@ class MainWindow(QMainWindow):
         self.properties.sliderPressed.connect(lambda path, value: self.render.record_ahead(d.scene_with(path, value)))
 
     # -- layouts ----------------------------------------------------------------------
-    def set_layout(self, layout):
-        """Build `layout` from the table of panels; leaving the normal one keeps how it was arranged."""
-        if self.layout_now is layouts.NORMAL and layout is not layouts.NORMAL:
-            self.normal_saved = (self.saveGeometry(), self.saveState(layouts.STATE_VERSION), self.windowState())
-        stacks = {p.name: getattr(p, layout.name) for p in PANELS}
-        layouts.arrange(self, layout, self.docks, stacks)
-        self.menu_button.setVisible(not layout.bars)
-        if self.pixel.tree is not None:
-            self.raise_panel("inspector")
-        self.layout_now, self.fitting = layout, (layout, stacks)
-        self.fit_time.start(FIT_MS)
-        if layout.full_screen:
-            self.showFullScreen()
-        elif self.normal_saved is not None:            # back to the normal layout as it was arranged
-            geometry, state, window_state = self.normal_saved
-            self.normal_saved, self.fitting = None, None
-            self.setWindowState(window_state)
-            self.restoreGeometry(geometry)
-            self.restoreState(state, layouts.STATE_VERSION)
-        QTimer.singleShot(0, self._fit)
-
-    def _fit(self):
-        if self.fitting is not None:
-            layout, stacks = self.fitting
-            layouts.fit(self, layout, self.docks, stacks)
-
-    def resizeEvent(self, event):
-        super().resizeEvent(event)
-        if self.fit_time.isActive():
-            QTimer.singleShot(0, self._fit)
-
-    def restore_layout(self):
-        geometry, state = self.settings.value("geometry"), self.settings.value("state")
-        if geometry is not None:
-            self.restoreGeometry(geometry)
-        if state is not None and self.restoreState(state, layouts.STATE_VERSION):
-            self.fitting = None                        # the user's own arrangement
+    def _presentation(self, on):
+        self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL)
+        if on and self.pixel.tree is not None:
+            self.raise_panel("inspector")           # the column's tab that explains the pixel
 
     def raise_panel(self, name):
         self.docks[name].show()
@@ -235,8 +178,7 @@ class MainWindow(QMainWindow):
 
     def showEvent(self, event):
         super().showEvent(event)
-        if self.fitting is not None and not event.spontaneous():
-            self.fit_time.start(FIT_MS)               # the window manager may size it once it is mapped
+        self.shown_first()
         for bar in self.findChildren(QTabBar):   # whole titles, with scroll buttons when they do not all fit
             bar.setElideMode(Qt.ElideNone)
             bar.setUsesScrollButtons(True)
@@ -292,9 +234,7 @@ class MainWindow(QMainWindow):
             event.ignore()
             return
         self.recovery.close()                 # saved or discarded on purpose: nothing to recover
-        geometry, state, _ = self.normal_saved or (self.saveGeometry(), self.saveState(layouts.STATE_VERSION), None)
-        self.settings.setValue("geometry", geometry)          # always the normal layout
-        self.settings.setValue("state", state)
+        self.save_layout(self.settings)       # always the normal layout
         self.render.stop()
         self.panels["speed"].stop()
         gc.unfreeze()                         # (see _ready) this window's objects can go

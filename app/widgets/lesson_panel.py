@@ -6,7 +6,7 @@ import html
 import re
 
 from PySide6.QtCore import Qt, Signal
-from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QPushButton, QTextBrowser, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QComboBox, QGridLayout, QLabel, QPushButton, QTextBrowser, QVBoxLayout, QWidget
 
 
 def markdown_html(text):
@@ -31,6 +31,8 @@ class LessonPanel(QWidget):
         self.heading = QLabel()
         self.heading.setWordWrap(True)
         self.steps = QComboBox()
+        self.steps.setSizeAdjustPolicy(QComboBox.AdjustToMinimumContentsLengthWithIcon)
+        self.steps.setMinimumContentsLength(10)
         self.steps.activated.connect(lambda k: runner.go(k))
         self.text = QTextBrowser()
         self.text.setOpenLinks(False)
@@ -38,18 +40,20 @@ class LessonPanel(QWidget):
         self.back = QPushButton("Back to this step")
         self.back.setToolTip("The step's scene and state again, after dragging, clicking or editing")
         self.leave = QPushButton("Leave")
-        self.start = QPushButton("Start the lecture's lesson")
-        self.open = QPushButton("Open a lesson file…")
+        self.start = QPushButton("Start the lecture")
+        self.start.setToolTip("The lecture's lesson, from its first step")
+        self.open = QPushButton("Open a lesson…")
+        self.open.setToolTip("A lesson file of your own (docs/lesson-format.md)")
         self.previous.clicked.connect(runner.previous)
         self.next.clicked.connect(runner.next)
         self.back.clicked.connect(runner.again)
         self.leave.clicked.connect(runner.leave)
         self.start.clicked.connect(lambda: runner.start())
         self.open.clicked.connect(self.openRequested.emit)
-        buttons = QHBoxLayout()
-        for b in (self.previous, self.next, self.back, self.leave, self.start, self.open):
-            buttons.addWidget(b)
-        buttons.addStretch(1)
+        buttons = QGridLayout()             # two a row: the panel stays as narrow as its column
+        for k, b in enumerate((self.previous, self.next, self.back, self.leave, self.start, self.open)):
+            buttons.addWidget(b, k // 2, k % 2)
+        self.text.setMinimumWidth(120)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
         layout.addWidget(self.heading)
