@@ -150,6 +150,7 @@ def test_presentation_mode_enlarges_the_type_and_never_shrinks_the_image(qtbot, 
         assert not window.docks["inspector"].isHidden() and not window.docks["properties"].isHidden()
         assert window.view.image_rect().height() >= image
         window.presentation.setChecked(False)
+        window.setGeometry(screen)                 # (the offscreen platform does not give it back itself)
         qtbot.wait(100)
         assert _fonts(window) == fonts and not window.docks["editor"].isHidden()
         assert {d.objectName(): d.width() for d in (window.docks["properties"], window.docks["editor"])} == widths
@@ -192,13 +193,15 @@ def test_a_panel_is_made_from_the_models_alone(qtbot):
     """No window: the document, the inspected pixel and the render control are all a panel needs."""
     from rayscope.app.image_display import ImageDisplay
     from rayscope.app.inspected import InspectedPixel
+    from rayscope.app.lesson_runner import LessonRunner
     from rayscope.app.panels import PANELS, Models
     from rayscope.app.render_control import RenderControl
     from rayscope.app.widgets.image_view import ImageView
     document = Document(SCENE, "t.pov")
     render = RenderControl(document)
     pixel = InspectedPixel(document, render)
-    models = Models(document, pixel, render, ImageDisplay(ImageView(), document, render))
+    models = Models(document, pixel, render, ImageDisplay(ImageView(), document, render),
+                    LessonRunner(document, lambda: True))
     panels = {p.name: p.make(models) for p in PANELS}
     board = panels["inspector"]
     qtbot.addWidget(board)
