@@ -196,3 +196,15 @@ def test_the_screenshot_command_writes_the_labels_it_drew(tmp_path):
     for view in report["views"]:                                # in the screenshot's pixels
         x, y, w, h = view["rect"]
         assert 0 <= x and 0 <= y and x + w <= width and y + h <= height
+
+
+def test_light_k_alone_labels_only_light_ks_vectors(qtbot, open_scene):
+    from rayscope.app.widgets.overlay import Overlay
+    window = open_scene("lights")
+    pixel = find(window, lambda t: t.ray.hit is not None and sum(lt.reaches for lt in t.ray.lights) >= 2)
+    every = shoot(qtbot, window, *pixel)
+    assert {"L0", "L1"} <= set(texts(every, "image"))
+    window.view.overlay = Overlay(window.document.scene, window.pixel.tree, light=1)   # what "light 1 alone" shows
+    window.grab()
+    drawn = {text for text, _ in window.view.drawn_labels}
+    assert "L1" in drawn and not {"L0", "R0", "L2", "R2"} & drawn
