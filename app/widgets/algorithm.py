@@ -6,7 +6,7 @@ from PySide6.QtCore import QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFont, QKeySequence, QPen, QShortcut
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QListWidget, QPushButton, QVBoxLayout, QWidget
 
-from rayscope.app.widgets.overlay import (COLORS, arrows, draw_arrow, draw_point, draw_shadow, label_font, legend,
+from rayscope.app.widgets.overlay import (COLORS, MIN_SHOWN, arrows, draw_arrow, draw_point, draw_shadow, label_font, legend,
                                           ray_key, scale)
 from rayscope.core.explain.constructions import CODE, steps
 from rayscope.core.explain.projection import to_pixel
@@ -49,7 +49,8 @@ class StepOverlay:
                     p.setPen(QPen(COLORS[key], 2.5 * k))
                     p.drawLine(a, b)
                     layer.line(a, b)
-                    keys.add(key)
+                    if abs(b.x() - a.x()) + abs(b.y() - a.y()) >= MIN_SHOWN:    # not seen end-on
+                        keys.add(key)
         if hit is not None and "Q" in self.names:
             Q = to_pixel(cam, hit.Q)
             if Q is not None:

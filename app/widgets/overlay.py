@@ -285,6 +285,7 @@ class Overlay:
                 p.setBrush(color)
                 p.drawEllipse(b, 3, 3)
                 p.setBrush(Qt.NoBrush)
-                keys.add(key)
+                if math.hypot(b.x() - a.x(), b.y() - a.y()) >= MIN_SHOWN:     # not seen end-on: in the legend
+                    keys.add(key)
             keys |= self._secondary(p, view, child, layer, width)
         return keys

@@ -242,7 +242,8 @@ class SideView(QWidget):
                 p.drawLine(P(*a), end)
             layer.line(P(*a), end)
         for i, (a, b), off in g["lights"]:
-            label = f"light {i}" + (f" ({off:+.0f} off the plane)" if abs(off) > 1e-6 else "")
+            plane = f" ({off:+.0f} off the plane)" if abs(off) > 1e-6 else ""
+            label = f"light {i}" + (plane if i in near else " out of the frame" + plane)
             if i in near:
                 p.setPen(QPen(INK, 1))
                 p.setBrush(COLORS["L"])
@@ -312,4 +313,4 @@ class SideView(QWidget):
         p.drawPolygon(QPolygonF([tip, tip - u * 18 + w * 8, tip - u * 18 - w * 8]))
         p.setBrush(Qt.NoBrush)
         layer.avoid_point(tip - u * 9, 10)
-        layer.text(label + " (out of the frame)", tip - u * 9, INK, font, LABEL_BACK, -u, gap=11)
+        layer.text(label, tip - u * 9, INK, font, LABEL_BACK, -u, gap=11)
