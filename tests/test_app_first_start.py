@@ -35,7 +35,12 @@ def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_
     assert info.preview and info.step == 1
     assert not window.render.is_ready                       # the kernels are still compiling
     assert any(c.poll() is None for c in window.render.worker._children)
-    assert "numpy preview" in window.pass_label.text()
+    assert "numpy preview" in window.pass_status.label.text()
+    assert window.render.compile_text.startswith("compiling: ") and " of 5 kernels ready" in window.render.compile_text
+    # a click is answered while the kernels compile (the inspector's own code, uncompiled)
+    assert window.render.can_inspect()
+    tree = window.pixel.inspect(24, 24)
+    assert tree is not None and window.pixel.hit() is not None
     assert np.abs(image.astype(int) - reference.astype(int)).max() <= 1
     # a slider's edit is answered at once, by the preview too
     shown.clear()
@@ -52,10 +57,10 @@ def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_
 
 def test_file_examples_lists_every_bundled_scene_and_opens_one_as_a_copy(qtbot, tmp_path):
     window = make_window(qtbot, tmp_path)
-    actions = [a for a in window.examples_menu.actions() if not a.isSeparator()]
+    actions = [a for a in window.menus.examples.actions() if not a.isSeparator()]
     names = [a.text() for a in actions]
     assert names == [name for _, name, _, _ in examples()]
-    sections = [a.text() for a in window.examples_menu.actions() if a.isSeparator()]
+    sections = [a.text() for a in window.menus.examples.actions() if a.isSeparator()]
     assert sections == ["The lecture's ideas", "Where methods fail", "Large scenes"]
     mirror = actions[names.index("mirror")]
     assert "kr" in mirror.toolTip()
