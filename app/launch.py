@@ -13,8 +13,9 @@ from rayscope.core.cli import main as core_main
 from rayscope.core.errors import RayscopeError
 
 # Qt's warnings that are no fault of the user's and that nothing can be done about: the offscreen
-# platform's (every --screenshot) and the font database's on a machine with few fonts
-QT_NOISE = ("This plugin does not support", "propagateSizeHints", "QFont::", "Populating font family aliases")
+# platform's ("This plugin does not support propagateSizeHints()", every --screenshot) and the
+# font database's on a machine with few fonts
+QT_NOISE = ("This plugin does not support", "Populating font family aliases")
 
 
 def screenshot_target(argv):
