@@ -8,7 +8,7 @@ from PySide6.QtGui import QAction, QKeySequence
 from rayscope.core.explain.projection import sphere_outline
 from rayscope.core.scene import paths
 from rayscope.app.widgets.canvas_grid import CanvasGrid
-from rayscope.app.widgets.overlay import Overlay
+from rayscope.app.widgets.overlay import Overlay, light_of_view
 from rayscope.app.widgets.plots import on_screen
 
 
@@ -23,9 +23,11 @@ def _toggle(parent, text, tip, checked=False, shortcut=None):
 
 
 class ImageMarks(QObject):
-    def __init__(self, view, document, pixel, algorithm, side, parent=None):
+    def __init__(self, view, document, pixel, display, algorithm, side, parent=None):
         super().__init__(parent)
         self.view, self.document, self.pixel = view, document, pixel
+        self.display = display           # its "light k alone" draws only light k's vectors
+        display.views.currentTextChanged.connect(lambda name: self.draw_vectors())
         self.algorithm, self.side = algorithm, side
         self.selected = None             # the object key chosen in the list
         self.outline_shape = None        # (camera, centre, radius) of the outline shown
@@ -56,7 +58,8 @@ class ImageMarks(QObject):
         if tree is None or not self.vectors.isChecked():
             self.view.overlay = None
         else:
-            self.view.overlay = step or Overlay(self.document.scene, tree, self.whole.isChecked())
+            light = light_of_view(self.display.current())
+            self.view.overlay = step or Overlay(self.document.scene, tree, self.whole.isChecked(), light)
         self.side.highlight = step.names if step else None
         self.view.update()
         self.side.update()

@@ -38,7 +38,7 @@ class Layout:
 
 NORMAL = Layout("normal", (
     Column(Qt.LeftDockWidgetArea, (("objects", 0.26), ("properties", 0.74)), width=0.22),
-    Column(Qt.RightDockWidgetArea, (("text", 0.48), ("pixel", 0.52)), width=0.27)))
+    Column(Qt.RightDockWidgetArea, (("text", 0.60), ("pixel", 0.40)), width=0.25)))
 # The image as tall as the screen allows and square; one column beside it, the sliders and the
 # inspected pixel's board and side view as its tabs (in 18-point type a 1280 x 800 screen has no
 # room for ka to kr above 12 lines of the board). The menus are in the toolbar's Menu button.

@@ -203,10 +203,10 @@ def _run(args, text, name, path):
 
     def final_pass():
         """Shoot the first final image that shows what was asked: on a first start the numpy
-        preview's full-resolution image will do, unless a pixel is to be inspected (that needs
-        the inspector's kernel)."""
+        preview's full-resolution image will do, unless a term view is shown (that needs the
+        terms' kernel); a pixel is inspected at once either way."""
         info = window.render.last_info
-        needs_kernels = args.inspect or window.display.showing_terms()     # numpy previews have neither
+        needs_kernels = window.display.showing_terms()   # numpy previews have no terms; the inspector runs uncompiled
         if result.get("shot") or (needs_kernels and not window.render.is_ready) or info.step != 1:
             return
         result["shot"] = True

@@ -146,8 +146,8 @@ def speed(m):
 PANELS = (
     Panel("objects", "Objects", lambda m: ObjectPanel(m.document), "objects", None, view=False),
     Panel("properties", "Properties", properties, "properties", "column", view=False),
+    Panel("lesson", "Lesson", lambda m: LessonPanel(m.lesson), "objects", "column", view=False),
     Panel("editor", "Scene text", scene_text, "text", None, view=False),
-    Panel("lesson", "Lesson", lambda m: LessonPanel(m.lesson), "text", "column", view=False),
     # the inspected pixel's panels, tabbed in this order; then the scene's speed chart
     Panel("inspector", "Inspector", inspector, "pixel", "column"),
     Panel("side", "Side view", side_view, "pixel", "column"),

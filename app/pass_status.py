@@ -1,9 +1,9 @@
-"""The status bar's right end: the pass on screen (its name, the method, its time, Mrays/s) and,
-for a long render only, a progress bar."""
+"""The status bar's right end: while the kernels compile, how many are ready; the pass on screen
+(its name, the method, its time, Mrays/s); for a long render only, a progress bar."""
 import time
 
 from PySide6.QtCore import QObject
-from PySide6.QtWidgets import QProgressBar
+from PySide6.QtWidgets import QLabel, QProgressBar
 
 from rayscope.app.widgets.fixed_label import FixedLabel
 from rayscope.app.widgets.methods import REFERENCE, label
@@ -19,10 +19,18 @@ class PassStatus(QObject):
         self.progress = QProgressBar()
         self.progress.setMaximumWidth(220)
         self.progress.setRange(0, 0)          # busy until the renderer is ready
+        self.compiling = QLabel()             # "compiling: k of 5 kernels ready": no message erases it
+        self.compiling.hide()
+        status_bar.addPermanentWidget(self.compiling)
         status_bar.addPermanentWidget(self.label)
         status_bar.addPermanentWidget(self.progress)
         render.imageReady.connect(self.shown)
+        render.compileProgress.connect(self.compile_progress)
         render.readyChanged.connect(lambda ready: self.progress.hide())
+
+    def compile_progress(self, text):
+        self.compiling.setText(text)
+        self.compiling.setVisible(bool(text))
 
     def shown(self, image, info):
         rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and info.rays and not info.preview else ""

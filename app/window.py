@@ -53,7 +53,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.properties, self.objects = self.panels["properties"], self.panels["objects"].list
         self.drag = ImageDrag(self.view, document, self)
         self.models.dragging = self.render.dragging = lambda: self.properties.dragging() or self.drag.active()
-        self.marks = ImageMarks(self.view, document, self.pixel, self.panels["algorithm"], self.panels["side"], self)
+        self.marks = ImageMarks(self.view, document, self.pixel, self.display, self.panels["algorithm"],
+                                self.panels["side"], self)
         self.recovery = Recovery(document, recovery_folder, self)
         self.file_watch = FileWatch(document, self)
         self.methods = Methods(self)
@@ -74,7 +75,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.tools, self.menu_button = toolbar(self.display, self.aa, self.pin, self.marks, self.methods,
                                                self.presentation, self.menus.all())
         self.addToolBar(self.tools)
-        self.keep_layouts(self.docks, {p.name: p for p in PANELS}, self.menu_button)
+        self.panel_rows = {p.name: p for p in PANELS}
+        self.keep_layouts(self.docks, self.panel_rows, self.menu_button)
         self._wire()
         self._title()
         self.resize(*self._fit_screen(DEFAULT_SIZE))
@@ -152,7 +154,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.lesson.failed.connect(lambda line: say(line, 15000))
         self.panels["lesson"].openRequested.connect(self._open_lesson)
         self.presentation.toggled.connect(self._presentation)
-        self.render.status.connect(lambda text: say(text, 6000 if text.startswith("Renderer ready") else 0))
+        self.render.status.connect(self._render_status)
         self.render.readyChanged.connect(self._ready)
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
             f"Preparing the renderer…\n{k} of {n} kernels ready"))
@@ -170,11 +172,15 @@ class MainWindow(layouts.Layouts, QMainWindow):
             self.raise_panel("inspector")           # the column's tab that explains the pixel
 
     def raise_panel(self, name):
-        self.docks[name].show()
-        self.docks[name].raise_()
+        """Bring a panel forward; in a layout that does not place it, as a tab beside the inspector."""
+        dock = self.docks[name]
+        if getattr(self.panel_rows[name], self.layout_now.name) is None and not dock.isVisible():
+            self.tabifyDockWidget(self.docks["inspector"], dock)
+        dock.show()
+        dock.raise_()
 
     def panel_drawn(self, name):
-        return next(p for p in PANELS if p.name == name).drawn(self.panels[name])
+        return self.panel_rows[name].drawn(self.panels[name])
 
     def showEvent(self, event):
         super().showEvent(event)
@@ -192,6 +198,10 @@ class MainWindow(layouts.Layouts, QMainWindow):
         pixel_docks = [self.docks[p.name] for p in PANELS if p.normal == "pixel" and p.name != "speed"]
         if not any(d.isVisible() and not d.widget().visibleRegion().isEmpty() for d in pixel_docks):
             self.raise_panel("inspector")
+
+    def _render_status(self, text):
+        if not text.startswith(("Renderer: compiling", "Preparing")):   # the compile's own label says it
+            self.statusBar().showMessage(text, 6000 if text.startswith("Renderer ready") else 0)
 
     def _pinnable(self, ok):
         self.pin.setEnabled(ok)

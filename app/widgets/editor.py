@@ -38,7 +38,7 @@ class CodeEdit(QPlainTextEdit):
     def __init__(self, parent=None):
         super().__init__(parent)
         font = QFontDatabase.systemFont(QFontDatabase.FixedFont)
-        font.setPointSize(12)
+        font.setPointSize(11)
         self.setFont(font)
         self.setLineWrapMode(QPlainTextEdit.WidgetWidth)
         self.setUndoRedoEnabled(False)

@@ -13,8 +13,9 @@ from rayscope.app.widgets.label_paint import LabelLayer
 
 OUTLINE = QColor(255, 200, 0)
 BACKGROUND = QColor(32, 33, 36)
-ROOM = 0.05               # the image leaves this share of the view's smaller side free around it,
-ROOM_PX = (16, 48)        # within these bounds: room for the arrows and labels of a pixel at its edge
+ROOM = 0.02               # the image leaves this share of the view's smaller side free around it,
+ROOM_PX = (8, 16)         # within these bounds: room for an arrow's head at its edge (an arrow that
+                          # points further out is drawn shorter; the image keeps the room a class needs)
 
 
 def to_qimage(array):

@@ -48,12 +48,15 @@ class Inspector(QWidget):
         self.text.header().sectionResized.connect(lambda index, old, new: self._wrap_all())
         top = QHBoxLayout()
         top.addWidget(self.swatch)
-        top.addWidget(self.heading, 1)
-        top.addWidget(self.copy)
+        top.addWidget(self.heading, 1)          # the heading has the panel's width: fewer lines
+        bottom = QHBoxLayout()
+        bottom.addStretch(1)
+        bottom.addWidget(self.copy)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
         layout.addLayout(top)
         layout.addWidget(self.text, 1)
+        layout.addLayout(bottom)
 
     def show_tree(self, tree):
         self.tree = tree

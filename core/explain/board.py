@@ -32,8 +32,16 @@ def format_tree(tree):
     return "\n".join(lines)
 
 
+RAY_NAMES = {"total internal reflection": "totally reflected ray (total internal reflection)"}
+
+
+def ray_name(kind):
+    """What a ray of this kind is called on the board and in the drawings."""
+    return RAY_NAMES.get(kind.value, f"{kind.value} ray")
+
+
 def _format_ray(ray, lines, pad):
-    lines.append(f"{pad}{ray.kind.value} ray, depth {ray.depth}, weight {num(ray.weight)}: "
+    lines.append(f"{pad}{ray_name(ray.kind)}, depth {ray.depth}, weight {num(ray.weight)}: "
                  f"from {vec(ray.origin)} along {vec(ray.direction)}")
     pad2 = pad + "  "
     hit = ray.hit

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from rayscope.core.explain.projection import canvas_point
-from rayscope.core.explain.board import num, vec
+from rayscope.core.explain.board import num, ray_name, vec
 from rayscope.core.explain.term_views import TERMS
 
 
@@ -55,16 +55,6 @@ CODE = ["For each pixel P in the canvas:",
         "        compute intensity for S: IS = Diffuse + Specular",
         "    Itotal = Ambient + Sum IS (+ kt·T + kr·M: the secondary rays)",
         "    set pixel P to Itotal"]
-
-
-RAY_NAMES = {"primary": "primary ray", "refracted": "refracted ray",
-             "total internal reflection": "totally reflected ray (total internal reflection)",
-             "mirror": "mirror ray"}
-
-
-def ray_name(kind):
-    """What a ray of this kind is called where it is drawn and written ('totally reflected ray ...')."""
-    return RAY_NAMES[kind.value]
 
 
 def factor(ray, child):
