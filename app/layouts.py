@@ -96,8 +96,10 @@ def set_font(main, f):
         menu.setFont(f)
 
 
-def fit(main, layout, docks, stacks):
-    """The columns' widths and their stacks' heights as the layout shares them out."""
+def fit(main, layout, docks, stacks, shares=None):
+    """The columns' widths and their stacks' heights as the layout shares them out (`shares`: a
+    stack's share of its column's height where the window gives it another one)."""
+    shares = shares or {}
     width, height = main.width(), main.height()
     bars = sum(w.height() for w in (main.menuBar(), main.statusBar()) if w.isVisible())
     bars += sum(bar.height() for bar in main.findChildren(QToolBar) if bar.isVisible()
@@ -106,7 +108,7 @@ def fit(main, layout, docks, stacks):
     firsts, widths = [], []
     for column in layout.columns:
         groups = [[docks[n] for n, s in stacks.items() if s == stack] for stack, _ in column.stacks]
-        heads = [(g[0], share) for g, (_, share) in zip(groups, column.stacks) if g]
+        heads = [(g[0], shares.get(stack, share)) for g, (stack, share) in zip(groups, column.stacks) if g]
         if not heads:
             continue
         firsts.append(heads[0][0])
@@ -124,6 +126,7 @@ class Layouts:
         self.layout_docks, self.layout_panels, self.menu_button = docks, panels, menu_button
         self.layout_now, self.normal_saved = NORMAL, None
         self.fitting = None                   # (layout, stacks) whose shares the next resizes fit
+        self.stack_shares = {}                # stack -> its share, where the window gives it another
         self.fit_time = QTimer(self)
         self.fit_time.setSingleShot(True)
 
@@ -149,7 +152,17 @@ class Layouts:
     def fit_layout(self):
         if self.fitting is not None:
             layout, stacks = self.fitting
-            fit(self, layout, self.layout_docks, stacks)
+            fit(self, layout, self.layout_docks, stacks, self.stack_shares)
+
+    def share_stack(self, stack, share):
+        """Give a stack of the normal layout another share of its column (None: the layout's own)."""
+        if share is None:
+            self.stack_shares.pop(stack, None)
+        else:
+            self.stack_shares[stack] = share
+        if self.layout_now is NORMAL:
+            stacks = {name: p.normal for name, p in self.layout_panels.items()}
+            fit(self, NORMAL, self.layout_docks, stacks, self.stack_shares)
 
     def resizeEvent(self, event):
         super().resizeEvent(event)

@@ -37,7 +37,26 @@ def parse_args(argv):
                    "pixel's tree (the toolbar's Whole tree)")
     p.add_argument("--labels", metavar="LABELS.json", help="with --screenshot: write every text label drawn, "
                    "with its box in the screenshot's pixels, one entry per view drawn")
+    p.add_argument("--aa", type=int, metavar="A", help="antialiasing: A x A samples per pixel (1: off; "
+                   "default: as the time allows)")
+    p.add_argument("--lesson", type=int, metavar="K", help="run the lecture's lesson from step K "
+                   "(`rayscope lesson` lists its steps)")
+    p.add_argument("--lesson-file", metavar="FILE", help="run a lesson of your own (docs/lesson-format.md), "
+                   "from step --lesson K or 1")
     return p.parse_args(argv)
+
+
+def check_lesson(args):
+    """The lesson asked for, read and checked before the window opens: (path, step) or None."""
+    if args.lesson is None and args.lesson_file is None:
+        return None
+    from rayscope.core.lesson import LECTURE_LESSON, read_lesson
+    path = args.lesson_file or LECTURE_LESSON
+    steps = len(read_lesson(path).steps)
+    number = args.lesson if args.lesson is not None else 1
+    if not 1 <= number <= steps:
+        raise RayscopeError(f"--lesson {number}: the lesson has steps 1 to {steps}")
+    return path, number
 
 
 def load_document_text(path):
@@ -68,6 +87,9 @@ def run_app(argv):
                 raise RayscopeError(f"--screenshot needs a .png file name, found {args.screenshot!r}")
         elif args.labels:
             raise RayscopeError("--labels needs --screenshot")
+        if args.aa is not None and not 1 <= args.aa <= 4:
+            raise RayscopeError(f"--aa must be 1, 2, 3 or 4, found {args.aa}")
+        args.lesson_at = check_lesson(args)
     except (SceneError, RayscopeError) as e:
         print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
         return 2
@@ -159,6 +181,8 @@ def _run(args, text, name, path):
     if args.screenshot:
         from rayscope.app.window import DEFAULT_SIZE
         window.resize(*DEFAULT_SIZE)          # whatever the screen, a handout has the same size
+    if args.lesson_at:
+        window.lesson.start(*args.lesson_at)      # its step's scene and state; the options below over it
     if args.presentation:
         window.presentation.setChecked(True)
     if (args.method, args.precision) != REFERENCE:
@@ -167,6 +191,8 @@ def _run(args, text, name, path):
         window.display.show(args.show)
     if args.whole_tree:
         window.marks.whole.setChecked(True)
+    if args.aa is not None:
+        window.aa.combo.setCurrentText("off" if args.aa == 1 else f"{args.aa}×{args.aa}")
     window.show()
     if not args.screenshot:
         from rayscope.app.recovery import offer

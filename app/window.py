@@ -102,6 +102,10 @@ class MainWindow(layouts.Layouts, QMainWindow):
             dock.visibilityChanged.connect(lambda visible: panel.on_screen(widget, self.models, visible))
         return dock
 
+    def _lesson_room(self, lesson):
+        """While a lesson runs its panel (with the object list) has half the left column."""
+        self.share_stack("objects", 0.5 if lesson is not None else None)
+
     def _open_lesson(self):
         from PySide6.QtWidgets import QFileDialog
         from rayscope.app.files import documents_folder
@@ -123,7 +127,9 @@ class MainWindow(layouts.Layouts, QMainWindow):
             self.pixel.clear()
         if step.presentation:
             self.presentation.setChecked(True)
-        self.raise_panel(step.view or ("inspector" if step.pixel is not None else "lesson"))
+        self.raise_panel("lesson")                 # the step's text (behind the view in presentation's column)
+        if step.view or step.pixel is not None:
+            self.raise_panel(step.view or "inspector")
         if step.algorithm_step:
             self.panels["algorithm"].go(step.algorithm_step - 1)
 
@@ -151,6 +157,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.methods.changed.connect(self.pixel.set_method)
         self.methods.changed.connect(lambda *method: self.panels["speed"].rows is not None and self.panels["speed"].draw())
         self.lesson.stepShown.connect(self.show_step)
+        self.lesson.lessonChanged.connect(self._lesson_room)
         self.lesson.failed.connect(lambda line: say(line, 15000))
         self.panels["lesson"].openRequested.connect(self._open_lesson)
         self.presentation.toggled.connect(self._presentation)

@@ -35,6 +35,11 @@ the window:
   --method M               ray-sphere intersection: robust (default) or naive (the textbook one)
   --precision P            geometry precision: float64 (default) or float32
   --presentation           start in presentation mode (large, full screen)
+  --aa A                   antialiasing: A x A samples per pixel (1: off; default: as time allows)
+  --whole-tree             draw the vectors at every hit (the toolbar's Whole tree)
+  --labels LABELS.json     with --screenshot: every text label drawn, with its box
+  --lesson K               run the lecture's lesson from step K (`rayscope lesson` lists them)
+  --lesson-file FILE       run a lesson of your own (docs/lesson-format.md), from --lesson K or 1
 """
 
 
@@ -228,7 +233,7 @@ def cmd_accuracy(args):
 
 def cmd_bench(args):
     from rayscope.core.lab.bench import run
-    run(args.out)
+    run(args.out, quick=args.quick)
 
 
 def cmd_prepare(args):

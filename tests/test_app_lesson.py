@@ -61,6 +61,7 @@ def test_every_step_of_the_lecture_opens_its_scene_and_state(qtbot, window):
         if step.pixel is not None:
             assert window.pixel.tree is not None and window.pixel.tree.pixel == tuple(step.pixel)
         assert "Step %d of %d" % (step.number, len(lesson.steps)) in window.panels["lesson"].heading.text()
+        assert window.panels["lesson"].steps.currentText().startswith(f"{step.number}. {step.title}")
         window.lesson.next()
     assert window.lesson.step.number == len(lesson.steps)        # Next at the last step stays
 

@@ -4,9 +4,8 @@ and per term, each ray collapsible, a term's row with a swatch of its color; lin
 width, so nothing needs a horizontal scroll bar. The unclamped and displayed color above; Copy as
 text copies the board."""
 import re
-import textwrap
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QEvent, Qt
 from PySide6.QtGui import QColor, QGuiApplication, QPixmap
 from PySide6.QtWidgets import (QHBoxLayout, QHeaderView, QLabel, QPushButton, QTreeWidget, QTreeWidgetItem,
                                QVBoxLayout, QWidget)
@@ -15,6 +14,20 @@ from rayscope.core.explain.board import format_tree, vec
 
 # a term's line ends in "= (r, g, b)": its row gets a swatch of that color
 TERM = re.compile(r"^(?:ambient|diffuse|specular|I)\b.* = (\([^()]*\))$")
+
+
+def wrap(text, metrics, width):
+    """The text's words in lines no wider than `width` pixels; lines after the first indented."""
+    lines, line = [], ""
+    for word in text.split(" "):
+        candidate = f"{line} {word}" if line else word
+        if line and metrics.horizontalAdvance(("  " if lines else "") + candidate) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = candidate
+    lines.append(line)
+    return "\n  ".join(lines)
 
 
 def board_rows(text):
@@ -93,23 +106,27 @@ class Inspector(QWidget):
         self._wrap_all()
 
     def _wrap_all(self):
-        """Each row's text wrapped to its column, so that no line needs a horizontal scroll bar."""
-        average = max(1, self.text.fontMetrics().averageCharWidth())
-        indent = self.text.indentation()
+        """Each row's text wrapped to its column, so that no line needs a horizontal scroll bar
+        (measured in the board's own font: no line is cut at the panel's edge)."""
+        metrics, indent = self.text.fontMetrics(), self.text.indentation()
+        column = self.text.viewport().width()
 
         def walk(item, depth):
             icon = 20 if not item.icon(0).isNull() else 0
-            chars = max(16, (self.text.columnWidth(0) - indent * (depth + 1) - icon - 8) // average)
-            item.setText(0, textwrap.fill(item.data(0, Qt.UserRole), chars, subsequent_indent="  "))
+            width = max(80, column - indent * (depth + 1) - icon - 12)
+            item.setText(0, wrap(item.data(0, Qt.UserRole), metrics, width))
             for k in range(item.childCount()):
                 walk(item.child(k), depth + 1)
         for k in range(self.text.topLevelItemCount()):
             walk(self.text.topLevelItem(k), 0)
 
-    def set_points(self, points):
-        font = self.text.font()
-        font.setPointSize(points)
-        self.text.setFont(font)
+    def changeEvent(self, event):
+        super().changeEvent(event)
+        if event.type() == QEvent.FontChange:      # presentation mode's type: wrapped again
+            self._wrap_all()
+
+    def resizeEvent(self, event):
+        super().resizeEvent(event)
         self._wrap_all()
 
     def board_text(self):

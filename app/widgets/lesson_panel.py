@@ -84,8 +84,7 @@ class LessonPanel(QWidget):
     def show_step(self, step):
         lesson = self.runner.lesson
         slides = f" · slides {step.slides}" if step.slides else ""
-        self.heading.setText(f"<b>Step {step.number} of {len(lesson.steps)}</b>{slides}<br>"
-                             f"<span style='font-size: large'><b>{html.escape(step.title)}</b></span>")
+        self.heading.setText(f"<b>Step {step.number} of {len(lesson.steps)}</b>{slides}")   # its title: the list
         self.steps.setCurrentIndex(step.number - 1)
         body = ""
         if step.do:
