@@ -38,6 +38,7 @@ LECTURE_LESSON = str(Path(rayscope.__file__).parent / "scenes" / "lecture.lesson
 # the panels a step may raise (the window's --view names; app/panels.py has the same list)
 VIEWS = ("inspector", "side", "algorithm", "derivation", "profile", "lobe", "speed")
 METHODS = ("robust", "naive")
+MAX_AA = 4                       # the window's antialiasing goes to 4 x 4
 PRECISIONS = ("float64", "float32")
 SECTIONS = ("lesson", "step")
 LESSON_KEYS = ("title", "intro")
@@ -75,7 +76,7 @@ class Step:
     algorithm_step: int = None   # with view = algorithm: the step shown, from 1 (the file's `step`)
     method: str = "robust"
     precision: str = "float64"
-    aa: int = 1
+    aa: int = 1                  # antialiasing A x A, 1 to 4 (the window's choices; 1 is the default)
     whole_tree: bool = False
     pixel: tuple = None          # (I, J) to click: column, row from the top left
     pin: bool = False            # Pin Q at the clicked pixel
@@ -351,7 +352,7 @@ def _state(given, scene, error):
                 raise error(f"unknown {key} {e.value!r} (choose {' or '.join(choices)})", e)
             out[key] = e.value
     if "aa" in given:
-        out["aa"] = _integer(given["aa"], error, 1, 16)
+        out["aa"] = _integer(given["aa"], error, 1, MAX_AA)
     for key in ("whole_tree", "pin", "presentation"):
         if key in given:
             e = given[key]

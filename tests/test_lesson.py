@@ -84,8 +84,8 @@ def test_every_step_opens_a_valid_scene_in_a_valid_state(step):
         assert 1 <= step.algorithm_step <= len(steps(scene, tree))
     args = parse_args(screenshot_argv(step, "out.png"))          # a command the window takes
     assert args.screenshot == "out.png" and tuple(args.inspect or ()) == (step.pixel or ())
-    assert (args.show, args.view, args.step, args.presentation) == \
-        (step.show, step.view, step.algorithm_step, step.presentation)
+    assert (args.show, args.view, args.step, args.presentation, args.aa or 1, args.whole_tree) == \
+        (step.show, step.view, step.algorithm_step, step.presentation, step.aa, step.whole_tree)
 
 
 def test_no_two_steps_give_the_same_picture():
@@ -156,7 +156,7 @@ ERRORS = [
     ("[step]\ntitle = A\nshow = specularr\n", "my.lesson:3:8: show: no single view called 'specularr'"),
     ("[step]\ntitle = A\npixel = 1 1\nstep = 3\n", "my.lesson:4:1: step K is a step of the algorithm panel"),
     ("[step]\ntitle = A\npin = yes\n", "my.lesson:3:1: pin needs a pixel to click"),
-    ("[step]\ntitle = A\naa = 17\n", "my.lesson:3:6: aa is a whole number from 1 to 16, found '17'"),
+    ("[step]\ntitle = A\naa = 5\n", "my.lesson:3:6: aa is a whole number from 1 to 4, found '5'"),
     ("[step]\ntitle = A\nmethod = fast\n", "my.lesson:3:10: unknown method 'fast' (choose robust or naive)"),
     ("[step]\ntitle = A\ncamera.density = 2.5\n", "my.lesson:3:18: camera.density is an integer, found '2.5'"),
     ("  title = A\n", "my.lesson:1:3: an indented line continues nothing"),
