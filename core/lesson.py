@@ -416,12 +416,14 @@ def scene_argument(step, relative_to=None):
 
 
 def screenshot_argv(step, out, relative_to=None):
-    """The window's options (after `rayscope`) that open this step's state and save it to `out`.
-    A step with `set` lines has no such command (its scene is not a file): RayscopeError."""
-    if step.settings:
-        raise RayscopeError(f"{step.source}:{step.line}:1: step {step.number} sets values in its scene: "
-                            "its picture needs the window's lesson option, not a scene file")
+    """The window's options (after `rayscope`) that open this step's state and save it to `out`:
+    the state's own options, or for a step with `set` lines (its scene is no file) the window's
+    `--lesson K` (with `--lesson-file` for a lesson other than the lecture's)."""
     argv = ["--screenshot", out]
+    if step.settings:
+        if os.path.abspath(step.source) != os.path.abspath(LECTURE_LESSON):
+            argv += ["--lesson-file", os.path.relpath(step.source, relative_to) if relative_to else step.source]
+        return argv + ["--lesson", str(step.number)]
     scene = scene_argument(step, relative_to)
     if scene:
         argv.append(scene)

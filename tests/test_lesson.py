@@ -130,8 +130,10 @@ def test_a_teachers_lesson_with_its_own_scene_and_settings(tmp_path):
     assert paths.value(s, "light_source[0].rgb") == (1, 0.5, 0.25)
     assert text.replace("phong_size 5 ", "") != before and scene.read_text() == before     # the file is untouched
     assert step_scene_text(second) == (LECTURE_TEXT, "lecture.pov", "")
-    with pytest.raises(RayscopeError, match="sets values"):
-        screenshot_argv(first, "x.png")                          # its scene is not a file
+    argv = screenshot_argv(first, "x.png")                      # its scene is no file: the window's lesson option
+    assert argv == ["--screenshot", "x.png", "--lesson-file", str(lesson), "--lesson", "1"]
+    args = parse_args(argv)
+    assert (args.lesson_file, args.lesson) == (str(lesson), 1)
 
 
 ERRORS = [
