@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QFont
-from PySide6.QtWidgets import QApplication, QMenu, QToolBar, QWidget
+from PySide6.QtWidgets import QApplication, QMenu, QTabBar, QToolBar, QWidget
 
 STATE_VERSION = 3          # saveState's version: a state saved by an older window is not restored
 FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
@@ -31,7 +31,7 @@ class Layout:
     name: str                  # the panels' field that names their stack ("normal", "presentation")
     columns: tuple
     points: int = 0            # the window's type size; 0: the application's
-    toolbar_points: int = 0    # the toolbar's, where it differs (one row must fit the screen's width)
+    toolbar_points: int = 0    # the toolbar's and the tab bars', where it differs (one row must fit)
     full_screen: bool = False
     bars: bool = True          # the menu bar, the status bar and the docks' title bars
 
@@ -79,13 +79,27 @@ def arrange(main, layout, docks, stacks):
     for dock in docks.values():
         dock.setTitleBarWidget(None if layout.bars else QWidget())     # an empty widget: no title bar
     set_font(main, font(layout))
-    bar_font = font(layout)
-    if layout.toolbar_points:
-        bar_font.setPointSize(layout.toolbar_points)
     for bar in main.findChildren(QToolBar):
-        bar.setFont(bar_font)
+        bar.setFont(bar_font(layout))
     main.menuBar().setVisible(layout.bars)
     main.statusBar().setVisible(layout.bars)
+
+
+def bar_font(layout):
+    """The type of the toolbar and the docks' tab bars: one row of each fits the screen."""
+    f = font(layout)
+    if layout.toolbar_points:
+        f.setPointSize(layout.toolbar_points)
+    return f
+
+
+def whole_tab_titles(main, layout):
+    """Tabbed docks show their whole titles, with scroll buttons when they do not all fit (Qt's
+    default cuts every title to a few letters); the tab bars are made anew by each arrangement."""
+    for bar in main.findChildren(QTabBar):
+        bar.setElideMode(Qt.ElideNone)
+        bar.setUsesScrollButtons(True)
+        bar.setFont(bar_font(layout))
 
 
 def set_font(main, f):
@@ -142,12 +156,12 @@ class Layouts:
         if layout.full_screen:
             self.showFullScreen()
         elif self.normal_saved is not None:            # back to the normal layout as it was arranged
-            geometry, state, window_state = self.normal_saved
+            _geometry, state, window_state = self.normal_saved
             self.normal_saved, self.fitting = None, None
-            self.setWindowState(window_state)
-            self.restoreGeometry(geometry)
+            self.setWindowState(window_state)          # Qt gives back the geometry it had before
             self.restoreState(state, STATE_VERSION)
         QTimer.singleShot(0, self.fit_layout)
+        QTimer.singleShot(0, lambda: whole_tab_titles(self, layout))
 
     def fit_layout(self):
         if self.fitting is not None:
@@ -170,6 +184,7 @@ class Layouts:
             QTimer.singleShot(0, self.fit_layout)
 
     def shown_first(self):
+        whole_tab_titles(self, self.layout_now)
         if self.fitting is not None:
             self.fit_time.start(FIT_MS)        # the window manager may size it once it is mapped
 

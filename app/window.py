@@ -7,7 +7,7 @@ import os
 
 from PySide6.QtCore import QSettings, Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import QDockWidget, QMainWindow, QTabBar
+from PySide6.QtWidgets import QDockWidget, QMainWindow
 
 from rayscope.app import layouts
 from rayscope.app.document import Document
@@ -192,9 +192,6 @@ class MainWindow(layouts.Layouts, QMainWindow):
     def showEvent(self, event):
         super().showEvent(event)
         self.shown_first()
-        for bar in self.findChildren(QTabBar):   # whole titles, with scroll buttons when they do not all fit
-            bar.setElideMode(Qt.ElideNone)
-            bar.setUsesScrollButtons(True)
 
     # -- reacting -------------------------------------------------------------------
     def _clicked(self, tree):
