@@ -1,4 +1,4 @@
-"""The explained pixel as records: the ray tree behind one pixel (SPEC section 6), typed.
+"""The explained pixel as records: the ray tree behind one pixel (docs/inspect-json.md), typed.
 
 ray_tree builds these from the kernel's recorder; the board (board.py), the widgets and
 `rayscope inspect --json` read them. Names follow the lecture: Q the hit point, N the normal,

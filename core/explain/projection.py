@@ -1,4 +1,4 @@
-"""Points of the scene onto the image, through the eye onto the canvas (SPEC section 2).
+"""Points of the scene onto the image, through the eye onto the canvas (docs/scene-language.md, "The camera and the canvas").
 
 Pixel coordinates are floats: pixel (i, j) covers [i, i+1) x [j, j+1), its centre at (i+0.5, j+0.5).
 No Qt here: the overlay and the image view draw what these functions return.
@@ -19,7 +19,7 @@ def to_pixel(camera, X):
 
 
 def canvas_point(camera, i, j):
-    """P(i, j), the centre of pixel (i, j) on the canvas (SPEC section 2, slide 25)."""
+    """P(i, j), the centre of pixel (i, j) on the canvas (docs/scene-language.md, "Pixels"; slide 25)."""
     s, d = camera.screen_size, camera.density
     dw = s / d
     return (-s / 2 + (i + 0.5) * dw, s / 2 - (j + 0.5) * dw, 0.0)

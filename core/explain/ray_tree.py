@@ -1,4 +1,4 @@
-"""The ray tree behind one pixel (SPEC section 6), from the renderer's own arithmetic.
+"""The ray tree behind one pixel (docs/inspect-json.md), from the renderer's own arithmetic.
 
 The kernel's trace_sample runs once more for the pixel with its recorder on; this module only
 reads the recorder's rows back into the records of pixel_tree (a PixelTree), whose JSON is

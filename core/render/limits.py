@@ -15,7 +15,10 @@ def available_memory():
                     return int(line.split()[1]) * 1024
     except OSError:
         pass
-    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (AttributeError, ValueError, OSError):      # no sysconf (Windows): nothing to refuse on
+        return float("inf")
 
 
 def check_image_fits(density, bytes_per_pixel=BYTES_PER_PIXEL):

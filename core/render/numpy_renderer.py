@@ -3,7 +3,7 @@ first start its first images while the numba kernels compile (within 1/255 of th
 checks on every bundled scene); and it is the yardstick of the benchmark's "numpy ratio".
 
 Whole arrays of rays at a time, one generation of the ray tree after the other, float64,
-the robust roots and the same offset of spawned rays as the kernels (SPEC sections 2 to 4).
+the robust roots and the same offset of spawned rays as the kernels (docs/scene-language.md).
 """
 import numpy as np
 
@@ -141,7 +141,7 @@ def colors(P, x, y):
 
 def render_numpy(scene, aa=1):
     """The uint8 image of `scene`, each pixel the mean of aa x aa clamped samples at the kernels'
-    sub-sample centres (SPEC section 4)."""
+    sub-sample centres (docs/scene-language.md, "Pixels")."""
     P = pack(scene, bvh=False)
     image = np.zeros((P.density, P.density, 3), np.uint8)
     if aa == 1:
