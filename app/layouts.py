@@ -110,7 +110,7 @@ def set_font(main, f):
         menu.setFont(f)
 
 
-def fit(main, layout, docks, stacks, shares=None):
+def fit(main, layout, docks, stacks, shares=None, widths=True):
     """The columns' widths and their stacks' heights as the layout shares them out (`shares`: a
     stack's share of its column's height where the window gives it another one)."""
     shares = shares or {}
@@ -119,16 +119,17 @@ def fit(main, layout, docks, stacks, shares=None):
     bars += sum(bar.height() for bar in main.findChildren(QToolBar) if bar.isVisible()
                 and main.toolBarArea(bar) in (Qt.TopToolBarArea, Qt.BottomToolBarArea))
     image_side = height - bars
-    firsts, widths = [], []
+    firsts, column_widths = [], []
     for column in layout.columns:
         groups = [[docks[n] for n, s in stacks.items() if s == stack] for stack, _ in column.stacks]
         heads = [(g[0], shares.get(stack, share)) for g, (stack, share) in zip(groups, column.stacks) if g]
         if not heads:
             continue
         firsts.append(heads[0][0])
-        widths.append(int(column.width * width) if column.width else max(320, width - image_side - 8))
+        column_widths.append(int(column.width * width) if column.width else max(320, width - image_side - 8))
         main.resizeDocks([d for d, _ in heads], [int(share * image_side) for _, share in heads], Qt.Vertical)
-    main.resizeDocks(firsts, widths, Qt.Horizontal)
+    if widths:
+        main.resizeDocks(firsts, column_widths, Qt.Horizontal)
 
 
 class Layouts:
@@ -176,7 +177,7 @@ class Layouts:
             self.stack_shares[stack] = share
         if self.layout_now is NORMAL:
             stacks = {name: p.normal for name, p in self.layout_panels.items()}
-            fit(self, NORMAL, self.layout_docks, stacks, self.stack_shares)
+            fit(self, NORMAL, self.layout_docks, stacks, self.stack_shares, widths=False)   # the user's widths kept
 
     def resizeEvent(self, event):
         super().resizeEvent(event)

@@ -29,6 +29,7 @@ from rayscope.app.widgets.methods import Methods
 from rayscope.core.explain.term_views import FULL
 
 DEFAULT_SIZE = (1400, 860)
+CHARTS = ("profile", "lobe", "speed")      # the panels that are matplotlib charts
 
 
 class MainWindow(layouts.Layouts, QMainWindow):
@@ -102,6 +103,10 @@ class MainWindow(layouts.Layouts, QMainWindow):
             dock.visibilityChanged.connect(lambda visible: panel.on_screen(widget, self.models, visible))
         return dock
 
+    def _chart_room(self):
+        shown = any(self.docks[c].isVisible() and not self.panels[c].visibleRegion().isEmpty() for c in CHARTS)
+        self.share_stack("pixel", 0.7 if shown else None)
+
     def _lesson_room(self, lesson):
         """While a lesson runs its panel (with the object list) has half the left column."""
         self.share_stack("objects", 0.5 if lesson is not None else None)
@@ -156,6 +161,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.methods.changed.connect(self.render.set_method)
         self.methods.changed.connect(self.pixel.set_method)
         self.methods.changed.connect(lambda *method: self.panels["speed"].rows is not None and self.panels["speed"].draw())
+        for chart in CHARTS:                  # a chart on screen has most of the right column
+            self.docks[chart].visibilityChanged.connect(lambda visible: QTimer.singleShot(0, self._chart_room))
         self.lesson.stepShown.connect(self.show_step)
         self.lesson.lessonChanged.connect(self._lesson_room)
         self.lesson.failed.connect(lambda line: say(line, 15000))
