@@ -8,6 +8,9 @@
     rayscope export-pov SCENE OUT.pov         the scene in POV-Ray's language
     rayscope examples                         the bundled scenes, and what each teaches
     rayscope prepare                          compile every kernel now (once, before a class)
+    rayscope lesson [--file FILE]             a lesson's steps (the lecture's by default)
+    rayscope sweep SCENE PARAM ...            one image per value of a parameter: GIF, filmstrip, frames
+    rayscope presets [--show NAME]            the material presets (render --preset, --compare: A/B)
 
 Every failure is one line on stderr and a non-zero exit; never a traceback.
 """
@@ -17,7 +20,8 @@ import sys
 
 from rayscope.core.errors import RayscopeError, SceneError
 
-COMMANDS = ("render", "inspect", "accuracy", "bench", "export-pov", "examples", "prepare")
+COMMANDS = ("render", "inspect", "accuracy", "bench", "export-pov", "examples", "prepare", "lesson", "sweep",
+            "presets")
 # A first render whose work (samples x (spheres + 1) x (lights + 1)) is at most this comes from the
 # numpy renderer while the kernels compile in the background: about 10 s at most, against the
 # compile's minutes; a larger one waits for the render kernel.
@@ -113,28 +117,49 @@ def numpy_first_run(scene, args):
 
 
 def cmd_render(args):
+    from rayscope.core import materials_cli as M
     from rayscope.core.render import renderer as R
     from rayscope.core.render.png import save_png
     from rayscope.core.render.limits import check_image_fits
-    scene = density_override(load(args), args.density)
+    M.check_render_args(args)
+    scene = density_override(M.load_with_presets(args, load), args.density)
+    other = None if args.compare is None else density_override(M.compare_scene(args, load), args.density)
+    M.check_same_density(scene, other, args)
     R.check_aa(args.aa)
     R.options(args.method, args.precision)
     check_image_fits(scene.camera.density)
     check_writable(args.output)
     if args.show:
+        if other is not None:
+            raise RayscopeError("--show and --compare: give one of them")
         return show_view(scene, args)
+    image, seconds, rays = render_image(scene, args)
+    if other is not None:
+        image = M.compare_image(image, render_image(other, args)[0], args.split)
+    save_png(image, args.output)
+    if rays is None:
+        say_preview("this image comes from the numpy renderer (the same model in float64, within 1/255 of the kernels)")
+    if args.stats:
+        d = scene.camera.density
+        if rays is None:
+            print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {seconds * 1000:.1f} ms with the numpy "
+                  f"renderer (the kernels were not compiled yet)")
+        else:
+            mrays = rays / seconds / 1e6 if seconds > 0 else float("inf")
+            print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {seconds * 1000:.1f} ms, {mrays:.1f} Mrays/s "
+                  f"({rays} rays)")
+
+
+def render_image(scene, args):
+    """(image, seconds, rays) of `scene` as `rayscope render` draws it: the render kernel, or on a
+    first run of a small scene the numpy renderer (rays None) while the kernels compile."""
+    from rayscope.core.render import renderer as R
     if numpy_first_run(scene, args):
         return numpy_render(scene, args)
     wait_for_kernels(["render_rows"])
     R.warm_up(args.method, args.precision)          # compile (or load) before the clock starts
     result = R.render(scene, args.aa, args.method, args.precision)
-    save_png(result.image, args.output)
-    if args.stats:
-        d = scene.camera.density
-        ms = result.seconds * 1000
-        mrays = result.rays / result.seconds / 1e6 if result.seconds > 0 else float("inf")
-        print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {ms:.1f} ms, {mrays:.1f} Mrays/s "
-              f"({result.rays} rays)")
+    return result.image, result.seconds, result.rays
 
 
 def show_view(scene, args):
@@ -162,16 +187,9 @@ def numpy_render(scene, args):
     import time
 
     from rayscope.core.render.numpy_renderer import render_numpy
-    from rayscope.core.render.png import save_png
     start = time.perf_counter()
     image = render_numpy(scene, args.aa)
-    seconds = time.perf_counter() - start
-    save_png(image, args.output)
-    say_preview("this image comes from the numpy renderer (the same model in float64, within 1/255 of the kernels)")
-    if args.stats:
-        d = scene.camera.density
-        print(f"{d}x{d} pixels, {args.aa * args.aa} samples/pixel, {seconds * 1000:.1f} ms with the numpy renderer "
-              f"(the kernels were not compiled yet)")
+    return image, time.perf_counter() - start, None
 
 
 def cmd_examples(args):
@@ -263,9 +281,10 @@ class _Parser(argparse.ArgumentParser):
 
 def parser():
     from rayscope import __version__
+    from rayscope.core import lesson_cli, materials_cli as M, sweep
     p = _Parser(prog="rayscope", description="A ray tracer for teaching photorealistic shading.",
                 usage="rayscope [SCENE] [--screenshot OUT.png [--inspect I J]] [--view PANEL] [--show VIEW] ...\n"
-                      "       rayscope {render,inspect,accuracy,bench,export-pov,examples,prepare} ...",
+                      "       rayscope {" + ",".join(COMMANDS) + "} ...",
                 epilog=WINDOW_USAGE, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"rayscope {__version__}")
     sub = p.add_subparsers(dest="command", parser_class=_Parser, title="commands")
@@ -275,6 +294,7 @@ def parser():
     r.add_argument("--stats", action="store_true", help="print size, samples, kernel time and Mrays/s")
     r.add_argument("--show", metavar="TERM", help="write one view instead: ambient, diffuse, specular, transmitted, "
                    "mirror, background, light0 ..., normals, shadows, depth, or difference (to float64 robust)")
+    M.add_render_args(r)
     r.set_defaults(run=cmd_render)
     i = sub.add_parser("inspect", help="the ray tree behind one pixel",
                        usage="rayscope inspect (SCENE | --default) I J [--aa A] [--json]")
@@ -299,6 +319,9 @@ def parser():
     x.set_defaults(run=cmd_examples)
     c = sub.add_parser("prepare", help="compile every kernel now, with a progress line (once, before a class)")
     c.set_defaults(run=cmd_prepare)
+    lesson_cli.add_parser(sub)
+    sweep.add_parser(sub)
+    M.add_presets_parser(sub)
     return p
 
 

@@ -11,7 +11,6 @@ import sys
 import pytest
 
 from rayscope.app.main import VIEWS as WINDOW_VIEWS, parse_args
-from rayscope.core import lesson_cli
 from rayscope.core.errors import RayscopeError, SceneError
 from rayscope.core.explain.term_views import view_names
 from rayscope.core.lesson import (LECTURE_LESSON, STEP_KEYS, VIEWS, read_lesson, read_lesson_text, screenshot_argv,
@@ -30,20 +29,9 @@ FORMAT = open(os.path.join(ROOT, "docs", "lesson-format.md"), encoding="utf-8").
 
 
 def rayscope(*argv):
-    """`rayscope ARGV` in this process: (exit code); the command as core/cli.py registers it, or
-    as lesson_cli mounts it where cli.py does not have it yet."""
+    """`rayscope ARGV` in this process: its exit code."""
     from rayscope.core import cli
-    if "lesson" in cli.COMMANDS:
-        return cli.main(list(argv))
-    p = cli._Parser(prog="rayscope")
-    lesson_cli.add_parser(p.add_subparsers(dest="command", parser_class=cli._Parser))
-    try:
-        args = p.parse_args(list(argv))
-        args.run(args)
-        return 0
-    except (SceneError, RayscopeError) as e:
-        print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
-        return 2
+    return cli.main(list(argv))
 
 
 # -- the lecture's lesson ---------------------------------------------------------------------

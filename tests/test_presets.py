@@ -58,18 +58,6 @@ def render(tmp_path, name, text, *flags):
     return np.asarray(Image.open(out))
 
 
-def cli_has_material_flags():
-    try:
-        cli.parser().parse_args(["render", "s.pov", "-o", "x.png", "--preset", "sphere[0]=glass"])
-        return True
-    except RayscopeError:
-        return False
-
-
-needs_cli = pytest.mark.skipif(not cli_has_material_flags(),
-                               reason="core/cli.py does not register render --preset/--compare yet")
-
-
 # -- the shipped file ---------------------------------------------------------------------------
 
 def test_the_shipped_file_parses_with_every_required_preset_and_a_description_each():
@@ -139,7 +127,6 @@ def test_apply_renders_as_the_show_text_written_into_sphere_0(tmp_path, name):
     assert not np.array_equal(shown, render(tmp_path, "own", scene()))   # the preset did change the image
 
 
-@needs_cli
 @pytest.mark.parametrize("name", P.names())
 def test_render_preset_equals_the_show_text_written_into_sphere_0(tmp_path, capsys, name):
     assert cli.main(["presets", "--show", name]) == 0
@@ -150,7 +137,6 @@ def test_render_preset_equals_the_show_text_written_into_sphere_0(tmp_path, caps
     assert not np.array_equal(flagged, render(tmp_path, "own", scene()))
 
 
-@needs_cli
 def test_render_preset_is_repeatable_for_several_spheres(tmp_path):
     flagged = render(tmp_path, "two", scene(), "--preset", "sphere[0]=mirror", "--preset", "sphere[2]=chalk")
     by_text = P.apply(P.apply(scene(), 0, "mirror"), 2, "chalk")
@@ -175,7 +161,6 @@ def test_a_bad_preset_spec_is_one_line_with_the_nearest(spec, message):
     assert f"rayscope: {e.value}" == message
 
 
-@needs_cli
 def test_bad_names_through_the_commands_are_one_line(tmp_path, capsys):
     path = tmp_path / "s.pov"
     path.write_text(scene())
@@ -328,7 +313,6 @@ def test_a_bad_split_is_one_line(split):
     assert str(e.value) == f"--split must be a fraction of the width from 0 to 1, found {split}"
 
 
-@needs_cli
 @pytest.mark.parametrize("split", [None, "0.5", "0.3"])
 def test_render_compare_is_each_scenes_own_render_either_side(tmp_path, split):
     a_text, b_text = scene(), M.apply_presets(scene(), ["sphere[0]=chrome"])
@@ -342,7 +326,6 @@ def test_render_compare_is_each_scenes_own_render_either_side(tmp_path, split):
     assert not np.array_equal(a[:, c1:], b[:, c1:])                     # the two sides do differ
 
 
-@needs_cli
 def test_compare_with_another_density_is_one_line(tmp_path, capsys):
     (tmp_path / "a.pov").write_text(scene())
     (tmp_path / "b.pov").write_text(scene().replace("density 48", "density 40"))

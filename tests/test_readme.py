@@ -25,6 +25,10 @@ def runs(tmp):
         "export-pov": (["export-pov", "--default", str(tmp / "lecture.pov")], tmp / "lecture.pov"),
         "examples": (["examples"], None),
         "prepare": (["prepare"], None),
+        "lesson": (["lesson"], None),
+        "sweep": (["sweep", "mirror", "sphere[0].finish.phong_size", "--values", "5,50", "--density", "24",
+                   "-o", str(tmp / "sweep.gif")], tmp / "sweep.gif"),
+        "presets": (["presets"], None),
     }
 
 
@@ -42,10 +46,14 @@ def test_a_readme_command_runs(command, tmp_path):
     assert "Traceback" not in result.stderr
     if leaves is not None:
         assert leaves.stat().st_size > 0
-        if leaves.suffix == ".png":
+        if leaves.suffix in (".png", ".gif"):
             Image.open(leaves).verify()
     if command == "examples":
         assert len(result.stdout.splitlines()) >= 20 and "lecture" in result.stdout
+    if command == "lesson":
+        assert len(result.stdout.splitlines()) >= 12 + 2 and "lecture" in result.stdout
+    if command == "presets":
+        assert {"glass", "water", "diamond", "mirror", "chrome"} <= {line.split()[0] for line in result.stdout.splitlines()}
     if command == "inspect":
         assert '"ray"' in result.stdout
 

@@ -3,14 +3,13 @@ writes for the scene with that value written in; the GIF and the filmstrip; the 
 --from/--to/--steps/--log; a bad PARAM or value is one line before anything is rendered."""
 import math
 import os
-import sys
 
 import numpy as np
 import pytest
 from PIL import Image
 
 from rayscope.core import cli, sweep
-from rayscope.core.errors import RayscopeError, SceneError
+from rayscope.core.errors import RayscopeError
 from rayscope.core.scene import paths
 from rayscope.core.scene.edit import set_value
 from rayscope.core.scene.reader import read_file, read_scene
@@ -27,19 +26,8 @@ sphere { <-14, 4, -25>, 11  color { rgb <0.2, 0.4, 0.9> }  finish { diffuse 0.6 
 
 
 def rayscope(*argv):
-    """`rayscope ARGV` in this process: its exit code (the sweep as core/cli.py registers it, or
-    as sweep.add_parser mounts it where cli.py does not have it yet)."""
-    if "sweep" in cli.COMMANDS:
-        return cli.main(list(argv))
-    p = cli._Parser(prog="rayscope")
-    sweep.add_parser(p.add_subparsers(dest="command", parser_class=cli._Parser))
-    try:
-        args = p.parse_args(list(argv))
-        args.run(args)
-        return 0
-    except (SceneError, RayscopeError) as e:
-        print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
-        return 2
+    """`rayscope ARGV` in this process: its exit code."""
+    return cli.main(list(argv))
 
 
 @pytest.fixture
