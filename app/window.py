@@ -23,6 +23,7 @@ from rayscope.app.panels import PANELS, Models
 from rayscope.app.pass_status import PassStatus
 from rayscope.app.recovery import Recovery
 from rayscope.app.render_control import RenderControl
+from rayscope.app.sweeps import Sweeps
 from rayscope.app.toolbar import Antialiasing, toolbar
 from rayscope.app.widgets.image_view import ImageView
 from rayscope.app.widgets.methods import Methods
@@ -48,6 +49,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.display = ImageDisplay(self.view, document, self.render, self)
         self.files = Files(document, self.settings, self.view.array, self)
         self.lesson = LessonRunner(document, self.files.maybe_save, self)
+        self.sweeps = Sweeps(document, self)
         self.models = Models(document, self.pixel, self.render, self.display, self.lesson)
         self.panels = {p.name: p.make(self.models) for p in PANELS}
         self.docks = {p.name: self._dock(p) for p in PANELS}
@@ -178,6 +180,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.recovery.failed.connect(lambda line: say(line, 15000))
         # a slider pressed: its drag's rays recorded before the first move, where it shades only
         self.properties.sliderPressed.connect(lambda path, value: self.render.record_ahead(d.scene_with(path, value)))
+        self.properties.sweepRequested.connect(self.sweeps.ask)
+        self.sweeps.said.connect(say)
 
     # -- layouts ----------------------------------------------------------------------
     def _presentation(self, on):
@@ -257,6 +261,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.recovery.close()                 # saved or discarded on purpose: nothing to recover
         self.save_layout(self.settings)       # always the normal layout
         self.render.stop()
+        self.sweeps.cancel()                  # a sweep in flight stops before its next frame, writing nothing
         self.panels["speed"].stop()
         gc.unfreeze()                         # (see _ready) this window's objects can go
         event.accept()

@@ -8,8 +8,8 @@ import math
 
 from PySide6.QtCore import QEvent, Qt, Signal
 from PySide6.QtGui import QColor, QKeySequence, QValidator
-from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QMessageBox,
-                               QPushButton, QScrollArea, QSlider, QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QMenu,
+                               QMessageBox, QPushButton, QScrollArea, QSlider, QVBoxLayout, QWidget)
 
 from rayscope.app.widgets.params import TABLE, kind_of, scene_size, title, value_at
 from rayscope.core.render.limits import BYTES_PER_PIXEL
@@ -85,6 +85,7 @@ class NumberRow(QWidget):
     edited = Signal(float, object)
     pressed = Signal(float)
     historyRequested = Signal(bool)      # Ctrl+Z (True) or its redo in the field: the document's
+    sweepRequested = Signal()            # the slider's context menu: "Sweep this parameter..."
 
     def __init__(self, param, path="", span=None, parent=None):
         super().__init__(parent)
@@ -117,7 +118,14 @@ class NumberRow(QWidget):
         self.slider.sliderReleased.connect(self._released)
         self.slider.valueChanged.connect(self._slid)
         self.spin.valueChanged.connect(self._spun)
+        self.slider.setContextMenuPolicy(Qt.CustomContextMenu)
+        self.slider.customContextMenuRequested.connect(self._menu)
         self.setToolTip(param.tip)
+
+    def _menu(self, at):
+        menu = QMenu(self)
+        menu.addAction("Sweep this parameter…", self.sweepRequested.emit)
+        menu.exec(self.slider.mapToGlobal(at))
 
     def _fit_spin(self):
         """Every number field the same width (so every slider the same length), fitting -999.999."""
@@ -252,6 +260,7 @@ class ColorButton(QPushButton):
 
 class Properties(QScrollArea):
     sliderPressed = Signal(str, float)   # path, the value one step away (NumberRow.pressed)
+    sweepRequested = Signal(str, float, float, bool, bool)   # path, the slider's ends, log, integer
 
     def __init__(self, document, parent=None):
         super().__init__(parent)
@@ -293,6 +302,8 @@ class Properties(QScrollArea):
                 else:
                     widget.edited.connect(lambda v, drag, path=path: self._edit(path, v, drag))
                     widget.pressed.connect(lambda v, path=path: self.sliderPressed.emit(path, v))
+                    widget.sweepRequested.connect(lambda path=path, row=widget: self.sweepRequested.emit(
+                        path, row.lo, row.hi, row.param.log, row.param.integer))
                     widget.historyRequested.connect(lambda undo: self.document.undo_stack.undo() if undo
                                                     else self.document.undo_stack.redo())
                 label = QLabel(param.label)

@@ -1,0 +1,106 @@
+"""The dialog of a slider's "Sweep this parameter...": the values (from, to, how many, spaced
+evenly or geometrically) and the files to write (an animated GIF, a filmstrip PNG, a folder of
+frames), as `rayscope sweep` takes them. It checks nothing of the scene: the sweep does."""
+import os
+from dataclasses import dataclass
+
+from PySide6.QtWidgets import (QCheckBox, QDialog, QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
+                               QLabel, QLineEdit, QPushButton, QSpinBox, QVBoxLayout, QWidget)
+
+from rayscope.app.widgets.properties import NumberField
+
+STEPS = 8                     # a slide's worth of frames
+
+
+@dataclass(frozen=True)
+class SweepRequest:
+    path: str                 # the parameter path, as the undo names it: sphere[0].finish.phong_size
+    start: float
+    stop: float
+    steps: int
+    log: bool
+    gif: str = ""             # "" for none
+    filmstrip: str = ""
+    frames: str = ""
+
+
+class FileRow(QWidget):
+    """A checkbox, a path and Browse: one output of the sweep."""
+
+    def __init__(self, label, path, folder=False, parent=None):
+        super().__init__(parent)
+        self.folder = folder
+        self.check = QCheckBox(label)
+        self.check.setChecked(not folder)
+        self.edit = QLineEdit(path)
+        self.edit.setMinimumWidth(self.edit.fontMetrics().horizontalAdvance("x" * 56))
+        browse = QPushButton("Browse…")
+        browse.clicked.connect(self._browse)
+        layout = QHBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.check)
+        layout.addWidget(self.edit, 1)
+        layout.addWidget(browse)
+
+    def path(self):
+        return self.edit.text().strip() if self.check.isChecked() else ""
+
+    def _browse(self):
+        if self.folder:
+            chosen = QFileDialog.getExistingDirectory(self, "The frames' folder", self.edit.text())
+        else:
+            chosen, _ = QFileDialog.getSaveFileName(self, "Write the sweep as", self.edit.text())
+        if chosen:
+            self.edit.setText(chosen)
+            self.check.setChecked(True)
+
+
+class SweepDialog(QDialog):
+    def __init__(self, path, lo, hi, log, integer, folder, stem, parent=None):
+        super().__init__(parent)
+        self.path = path
+        self.setWindowTitle(f"Sweep {path}")
+        decimals = 0 if integer else 3
+        self.start, self.stop = NumberField(decimals), NumberField(decimals)
+        for field, value in ((self.start, lo), (self.stop, hi)):
+            field.setRange(-1e9, 1e9)
+            field.setValue(value)
+        self.steps = QSpinBox()
+        self.steps.setRange(1, 200)
+        self.steps.setValue(STEPS)
+        self.log = QCheckBox("spaced geometrically (for n, η)")
+        self.log.setChecked(log)
+        base = os.path.join(folder, stem)
+        self.gif = FileRow("Animated GIF", base + ".gif")
+        self.filmstrip = FileRow("Filmstrip PNG", base + ".png")
+        self.frames = FileRow("Frames folder", base + "-frames", folder=True)
+        form = QFormLayout()
+        form.addRow("From", self.start)
+        form.addRow("To", self.stop)
+        form.addRow("Frames", self.steps)
+        form.addRow("", self.log)
+        note = QLabel("Each frame is the image `rayscope render` writes for the scene with that value; "
+                      "the scene text is not changed.")
+        note.setWordWrap(True)
+        buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel)
+        buttons.button(QDialogButtonBox.Ok).setText("Sweep")
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        layout = QVBoxLayout(self)
+        layout.addLayout(form)
+        rows = (self.gif, self.filmstrip, self.frames)
+        for row in rows:                           # the paths one under the other
+            row.check.setMinimumWidth(max(r.check.sizeHint().width() for r in rows))
+            layout.addWidget(row)
+        layout.addWidget(note)
+        layout.addWidget(buttons)
+
+    def request(self):
+        return SweepRequest(self.path, self.start.value(), self.stop.value(), self.steps.value(),
+                            self.log.isChecked(), self.gif.path(), self.filmstrip.path(), self.frames.path())
+
+
+def ask(path, lo, hi, log, integer, folder, stem, parent=None):
+    """The user's SweepRequest, or None when they cancel."""
+    dialog = SweepDialog(path, lo, hi, log, integer, folder, stem, parent)
+    return dialog.request() if dialog.exec() == QDialog.Accepted else None
