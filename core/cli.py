@@ -128,6 +128,7 @@ def cmd_render(args):
     R.check_aa(args.aa)
     R.options(args.method, args.precision)
     check_image_fits(scene.camera.density)
+    check_scale(args, scene.camera.density)
     check_writable(args.output)
     if args.show:
         if other is not None:
@@ -164,23 +165,39 @@ def render_image(scene, args):
 
 def show_view(scene, args):
     """`render --show TERM`: one view of the window's Show list, made by the kernels with the
-    chosen method; `difference` against float64 robust's image, with --stats its count."""
+    chosen method; `difference` against float64 robust's image, with --stats its count. --scale
+    enlarges it by whole pixels and --legend writes its key under it."""
     from rayscope.core.explain import difference as D
-    from rayscope.core.explain.term_views import DIFFERENCE, resolve_view, terms_of, view
+    from rayscope.core.explain.legend_image import scaled, with_legend
+    from rayscope.core.explain.term_views import DIFFERENCE, legend, resolve_view, terms_of, view
     from rayscope.core.render import renderer as R
     from rayscope.core.render.png import save_png
     name = resolve_view(args.show, len(scene.lights))
     wait_for_kernels(["render_rows"] if name == DIFFERENCE else ["render_terms"])
+    title = name
     if name != DIFFERENCE:
-        save_png(view(terms_of(scene, args.method, args.precision), name, scene.max_trace_level), args.output)
-        return
-    chosen = R.render(scene, args.aa, args.method, args.precision).image
-    reference = R.render(scene, args.aa).image
-    diff = D.difference(chosen, reference)
-    save_png(D.heat(diff), args.output)
-    if args.stats:
+        image = view(terms_of(scene, args.method, args.precision), name, scene.max_trace_level)
+    else:
+        diff = D.difference(R.render(scene, args.aa, args.method, args.precision).image, R.render(scene, args.aa).image)
+        image = D.heat(diff)
         n, total, worst = D.off(diff)
-        print(f"pixels off by more than 1/255: {n} of {total} (the largest difference {worst}/255)")
+        title = f"{args.method} {args.precision} against float64 robust: {n} of {total} pixels off by more than 1/255"
+        if args.stats:
+            print(f"pixels off by more than 1/255: {n} of {total} (the largest difference {worst}/255)")
+    image = scaled(image, args.scale)
+    if args.legend:
+        image = with_legend(image, title, legend(name, scene.max_trace_level))
+    save_png(image, args.output)
+
+
+def check_scale(args, density):
+    """--scale K: a whole number from 1, the enlarged image within the largest density."""
+    from rayscope.core.scene.keywords import MAX_DENSITY
+    if args.scale < 1 or density * args.scale > MAX_DENSITY:
+        raise RayscopeError(f"--scale must be a whole number from 1 to {max(1, MAX_DENSITY // density)} "
+                            f"for a {density} x {density} image, found {args.scale}")
+    if (args.scale > 1 or args.legend) and not args.show:
+        raise RayscopeError(f"--{'scale' if args.scale > 1 else 'legend'} needs --show VIEW (the view it enlarges or keys)")
 
 
 def numpy_render(scene, args):
@@ -294,6 +311,9 @@ def parser():
     r.add_argument("--stats", action="store_true", help="print size, samples, kernel time and Mrays/s")
     r.add_argument("--show", metavar="TERM", help="write one view instead: ambient, diffuse, specular, transmitted, "
                    "mirror, background, light0 ..., normals, shadows, depth, or difference (to float64 robust)")
+    r.add_argument("--legend", action="store_true", help="with --show: write the view's key under it")
+    r.add_argument("--scale", type=int, default=1, metavar="K",
+                   help="with --show: each pixel a K x K block (a 40 x 40 map for a slide)")
     M.add_render_args(r)
     r.set_defaults(run=cmd_render)
     i = sub.add_parser("inspect", help="the ray tree behind one pixel",

@@ -24,11 +24,11 @@ core (numba prange), so frames side by side would only share the same cores.
 import io
 import math
 import os
-import re
 import sys
 import time
 
 from rayscope.core.errors import RayscopeError, SceneError
+from rayscope.core.render.typeface import fitted
 
 MAX_FRAMES = 500
 FRAME_NAME = "frame-{:03d}.png"
@@ -160,33 +160,6 @@ def write_frames(folder, images):
     return paths
 
 
-def _font(size):
-    """DejaVu Sans (matplotlib's copy, or the system's) at `size` pixels; Pillow's own otherwise."""
-    from PIL import ImageFont
-    import importlib.util
-    places = []
-    spec = importlib.util.find_spec("matplotlib")
-    if spec and spec.submodule_search_locations:
-        places.append(os.path.join(list(spec.submodule_search_locations)[0], "mpl-data", "fonts", "ttf", "DejaVuSans.ttf"))
-    places += ["/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/dejavu/DejaVuSans.ttf"]
-    for place in places:
-        if os.path.isfile(place):
-            try:
-                return ImageFont.truetype(place, size)
-            except OSError:
-                pass
-    return ImageFont.load_default(size)
-
-
-def _fitted(draw, text, width, size):
-    """The largest font, at most `size`, in which `text` fits `width` pixels."""
-    while True:
-        font = _font(size)
-        if size <= 8 or draw.textlength(text, font=font) <= width:
-            return font
-        size -= 1
-
-
 def _labelled(image, label, strip, size=None, background=(255, 255, 255), ink=(20, 20, 20)):
     """The image (scaled to `size` pixels square, each pixel a block, when given: a sweep of the
     density) with a strip of `strip` pixels under it, `label` centred in it."""
@@ -198,7 +171,7 @@ def _labelled(image, label, strip, size=None, background=(255, 255, 255), ink=(2
     out = Image.new("RGB", (w, h + strip), background)
     out.paste(picture, (0, 0))
     draw = ImageDraw.Draw(out)
-    font = _fitted(draw, label, w - 4, max(9, int(strip * 0.62)))
+    font = fitted(draw, label, w - 4, max(9, int(strip * 0.62)))
     draw.text((w / 2, h + strip / 2), label, fill=ink, font=font, anchor="mm")
     return out
 
@@ -241,7 +214,7 @@ def write_filmstrip(path, images, labels, title="", columns=None, gap=8):
     sheet = Image.new("RGB", (width, head + rows * (h + strip) + (rows + 1) * gap), (255, 255, 255))
     if title:
         draw = ImageDraw.Draw(sheet)
-        font = _fitted(draw, title, width - 2 * gap, max(10, int(strip * 0.7)))
+        font = fitted(draw, title, width - 2 * gap, max(10, int(strip * 0.7)))
         draw.text((width / 2, gap + strip / 2), title, fill=(20, 20, 20), font=font, anchor="mm")
     for k, (image, label) in enumerate(zip(images, labels)):
         r, c = divmod(k, cols)
