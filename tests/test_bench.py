@@ -134,3 +134,28 @@ def test_bench_inspect_times_a_grid_of_pixels_of_each_scene(capsys):
     bench_inspect.main(["lecture"])
     lines = capsys.readouterr().out.splitlines()
     assert lines[0].startswith("machine: ") and lines[1].startswith("lecture ") and "rays per tree" in lines[1]
+
+
+def test_the_charts_labels_cover_no_other_nor_leave_their_axes():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from rayscope.core.lab.bench_report import place_labels
+    fig, ax = plt.subplots(figsize=(5, 4))
+    points = [((0.05 + 0.002 * k, 0.016), f"method number {k}") for k in range(12)] + \
+             [((0.03, 0.1), "pass 1/8"), ((0.031, 0.09), "pass 1/4"), ((5.0, 1e-5), "aa 8x8")]
+    ax.scatter([p[0] for p, _ in points], [p[1] for p, _ in points])
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.legend(["points"], loc="best")
+    fig.tight_layout()
+    place_labels(ax, points)
+    renderer = fig.canvas.get_renderer()
+    boxes = [t.get_window_extent(renderer) for t in ax.texts]
+    inside = ax.get_window_extent(renderer)
+    assert len(boxes) >= 5                                   # the crowded row keeps some, the lone points all
+    assert {"pass 1/8", "pass 1/4", "aa 8x8"} <= {t.get_text() for t in ax.texts}
+    for k, a in enumerate(boxes):
+        assert inside.x0 <= a.x0 and a.x1 <= inside.x1 and inside.y0 <= a.y0 and a.y1 <= inside.y1
+        assert not any(a.overlaps(b) for b in boxes[k + 1:])
+    plt.close(fig)

@@ -72,11 +72,42 @@ def table(rows, goals, cross, povray_runs):
     return "\n".join(out) + "\n"
 
 
+# where a label may go from its point, in points: beside it first, then further out
+OFFSETS = [(4, 3), (4, -9), (-4, 3), (-4, -9), (0, 8), (0, -14)] + \
+    [(dx * k, dy * k) for k in (2, 3, 4) for dx, dy in ((4, 5), (4, -7), (-4, 5), (-4, -7), (0, 6), (0, -8))]
+
+
+def place_labels(ax, items, fontsize=6.5):
+    """Each (point, text) labelled where its box covers no other label, the legend nor a point,
+    inside the axes; moved away from its point with a thin leader line. A label with no free
+    place is left out (the table has every method)."""
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    inside = ax.get_window_extent(renderer)
+    legend = ax.get_legend()
+    taken = [legend.get_window_extent(renderer)] if legend is not None else []
+    dots = [ax.transData.transform(xy) for xy, _ in items]
+    for (xy, text), dot in zip(items, dots):
+        for dx, dy in OFFSETS:
+            far = abs(dx) > 4 or abs(dy) > 14
+            label = ax.annotate(text, xy, fontsize=fontsize, xytext=(dx, dy), textcoords="offset points",
+                                ha="left" if dx > 0 else "right" if dx < 0 else "center",
+                                arrowprops=dict(arrowstyle="-", lw=0.5, color="0.4") if far else None)
+            box = label.get_window_extent(renderer).expanded(1.04, 1.15)
+            clear = (inside.x0 <= box.x0 and box.x1 <= inside.x1 and inside.y0 <= box.y0 and box.y1 <= inside.y1
+                     and not any(box.overlaps(t) for t in taken)
+                     and not any(box.contains(*d) for d in dots))
+            if clear:
+                taken.append(box)
+                break
+            label.remove()
+
+
 def chart(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.ticker import NullFormatter
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
     fig, axes = plt.subplots(2, len(scenes), figsize=(6.5 * len(scenes), 11), squeeze=False)
     groups = list(dict.fromkeys(r["group"] for r in rows))
@@ -91,20 +122,26 @@ def chart(rows, path):
                 pts = [r for r in mine if r["group"] == g]
                 ax.scatter([r["ms"] for r in pts], [max(r[key], ERROR_FLOOR) for r in pts],
                            color=colors[g], label=g, s=22, zorder=3)
-            for (x, y), names in label_groups(mine, key):
-                text = ", ".join(names[:2]) + (f" +{len(names) - 2} more (see the table)" if len(names) > 2 else "")
-                ax.annotate(text, (x, y), fontsize=6.5, xytext=(3, 2), textcoords="offset points")
             front = pareto([dict(r, rmse=r[key]) for r in mine])
             ax.step([r["ms"] for r in front], [max(r["rmse"], ERROR_FLOOR) for r in front], where="post",
                     color="black", lw=1, alpha=0.6, label="Pareto front", zorder=2)
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.xaxis.set_minor_formatter(NullFormatter())   # a span under a decade labels its minor ticks, overlapping
+            lo, hi = ax.get_xlim()
+            if hi < 10 * lo:                                # so it gets majors at 1, 2 and 5 instead
+                ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+                ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
             ax.set_xlabel("kernel time, ms (median, after compilation)")
             ax.set_ylabel(ylabel + f"\n(0 drawn at {ERROR_FLOOR:g})", fontsize=8)
             ax.set_title(f"{scene}, {mine[0]['density']} x {mine[0]['density']}")
             ax.grid(True, which="both", alpha=0.25)
-        axrow[0].legend(fontsize=8, loc="lower left")
+        axrow[0].legend(fontsize=8, loc="best")
     fig.tight_layout()
+    for axrow, (key, _, shown) in zip(axes, panels):   # once the axes are where they stay
+        for ax, scene in zip(axrow, scenes):
+            mine = [r for r in rows if r["scene"] == scene and r["group"] in shown]
+            place_labels(ax, [((x, y), ", ".join(names[:2]) + (f" +{len(names) - 2} more" if len(names) > 2 else ""))
+                              for (x, y), names in label_groups(mine, key)])
     fig.savefig(path, dpi=110)
     plt.close(fig)
