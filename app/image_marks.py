@@ -1,13 +1,14 @@
 """What is drawn over the image: the inspected pixel's vectors N, L, R, V (or, while the algorithm's
 tab is on screen, only its step's, in the side view too), the pixel grid of slide 25, and the
 selected sphere's outline. Its controls: Whole tree, Pixel grid, and Vectors (hide the drawing,
-the pixel stays inspected)."""
+the pixel stays inspected; it hides the lights' markers too)."""
 from PySide6.QtCore import QObject, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 
 from rayscope.core.explain.projection import sphere_outline
 from rayscope.core.scene import paths
 from rayscope.app.widgets.canvas_grid import CanvasGrid
+from rayscope.app.widgets.light_marks import LightMarks
 from rayscope.app.widgets.overlay import Overlay, light_of_view
 from rayscope.app.widgets.plots import on_screen
 
@@ -35,14 +36,16 @@ class ImageMarks(QObject):
                              "tree (refracted, totally reflected and mirror hits too), each labelled with its depth")
         self.grid = _toggle(self, "Pixel grid", "Slide 25: the canvas window, its pixels, P(i, j) and Δw (Ctrl+G)",
                             shortcut="Ctrl+G")
-        self.vectors = _toggle(self, "Vectors", "Show or hide the vectors drawn over the image; the pixel stays "
-                               "inspected (Ctrl+H)", checked=True, shortcut="Ctrl+H")
+        self.vectors = _toggle(self, "Vectors", "Show or hide the vectors and the lights' markers drawn over the "
+                               "image; the pixel stays inspected (Ctrl+H)", checked=True, shortcut="Ctrl+H")
         for action in (self.whole, self.vectors):
             action.toggled.connect(lambda on: self.draw_vectors())
+        self.vectors.toggled.connect(lambda on: self.draw_lights())
         self.grid.toggled.connect(lambda on: self.draw_grid())
         pixel.changed.connect(lambda tree: (self.draw_vectors(), self.draw_grid()))
-        document.sceneChanged.connect(lambda scene: (self.draw_grid(), self.draw_outline()))
+        document.sceneChanged.connect(lambda scene: (self.draw_grid(), self.draw_outline(), self.draw_lights()))
         algorithm.stepChanged.connect(self.draw_vectors)
+        self.draw_lights()
 
     def stepping(self):
         """The algorithm's tab is on screen (a tab behind another still says isVisible)."""
@@ -70,6 +73,12 @@ class ImageMarks(QObject):
         self.view.grid = CanvasGrid(scene.camera, self.pixel.pixel) if self.grid.isChecked() and scene else None
         if had or self.view.grid is not None:     # a paint less per slider event with the grid off
             self.view.update()
+
+    def draw_lights(self):
+        scene = self.document.scene
+        marks = LightMarks(scene) if scene is not None and self.vectors.isChecked() else None
+        self.view.lights = marks if marks is not None and marks.places else None
+        self.view.update()
 
     def select(self, key):
         self.selected = key

@@ -161,6 +161,14 @@ def test_dragging_a_sphere_and_a_light_in_the_image_moves_them_as_one_undo_step(
             qtbot.mouseMove(view, pos=(start + QPointF(dx * k / 5, dy * k / 5)).toPoint())
         qtbot.mouseRelease(view, Qt.LeftButton, pos=(start + QPointF(dx, dy)).toPoint())
 
+    view.repaint()                                             # the light the eye sees has its marker
+    assert [text for text, _ in view.drawn_labels] == ["light 0"]
+    marker = next(box for text, box in view.drawn_labels if text == "light 0")
+    assert marker.left() >= view.to_widget(*to_pixel(scene.camera, scene.lights[0].P)).x()   # beside the sun
+    window.marks.vectors.setChecked(False)                     # Ctrl+H hides it with the vectors
+    view.repaint()
+    assert view.drawn_labels == []
+    window.marks.vectors.setChecked(True)
     before = window.document.text
     x, y = to_pixel(scene.camera, scene.spheres[1].center)
     drag(x, y, 60, 0)
@@ -175,3 +183,13 @@ def test_dragging_a_sphere_and_a_light_in_the_image_moves_them_as_one_undo_step(
     P = window.document.scene.lights[0].P
     assert P[1] < scene.lights[0].P[1] and P[0] == pytest.approx(scene.lights[0].P[0], abs=1e-3)
     window.close()
+
+
+def test_only_a_light_in_front_of_the_eye_and_inside_the_image_has_a_marker():
+    from rayscope.app.widgets.light_marks import LightMarks
+    from rayscope.core.scene.reader import read_scene
+    text = TIR.replace("light_source { <-100, 125, 150>, rgb <1, 1, 1> }",
+                       "light_source { <-100, 125, 150>, rgb <1, 1, 1> }\n"    # behind the eye
+                       "light_source { <-8, 8, 40>, rgb <1, 1, 1> }\n"         # seen
+                       "light_source { <900, 0, -10>, rgb <1, 1, 1> }")        # in front, far outside the image
+    assert [k for k, _, _ in LightMarks(read_scene(text).scene).places] == [1]

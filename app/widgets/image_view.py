@@ -38,6 +38,7 @@ class ImageView(QWidget):
         self.outline = []             # pixel points of the selected sphere's silhouette
         self.overlay = None           # object with paint(painter, view) or None
         self.grid = None              # the canvas grid of slide 25 (same interface), or None
+        self.lights = None            # the lights' markers (light_marks.LightMarks), or None
         self.legend = []              # what a term view's colors mean: [(rgb 0..1 or None, text)]
         self.message = ""             # shown centred when there is no image yet
         self.labels = LabelLayer()    # the labels of the paint under way
@@ -114,6 +115,8 @@ class ImageView(QWidget):
         if self.grid is not None:
             self.grid.paint(p, self)
         p.setClipping(False)                    # the whole view: arrows at the image's border stay visible
+        if self.lights is not None:
+            self.lights.paint(p, self)
         if self.overlay is not None:
             self.overlay.paint(p, self)
         if self.legend:
