@@ -138,5 +138,7 @@ class ImageDisplay(QObject):
         scene = self.render.scene
         level = scene.max_trace_level if scene else 5
         factor = normalizing_factor(self.terms, name) if self.normalize.isChecked() and scalable(name) else 1.0
-        self.view.legend = legend(name, level, factor)
+        # the terms are one sample per pixel (render_terms): said where the image is antialiased
+        sampled = [(None, "one sample per pixel: the terms are not antialiased")] if self.render.aa() != 1 else []
+        self.view.legend = legend(name, level, factor) + sampled
         self.view.set_array(view(self.terms, name, level, factor))

@@ -116,6 +116,10 @@ class RenderControl(QObject):
         self.worker.method = self.method
         self.request(self.scene)
 
+    def aa(self):
+        """None (as the time budget allows), 1 (off) or n."""
+        return self.worker.schedule.aa
+
     def set_aa(self, aa):
         """Antialiasing: None as the time budget allows, 1 off, n an n x n pass after the full one."""
         self.worker.schedule.aa = aa

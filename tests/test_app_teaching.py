@@ -119,6 +119,8 @@ def test_term_views_sum_to_the_full_image(qtbot, window):
         expected = inspect_pixel(scene, i, j).unclamped
         assert np.allclose(unclamped(terms)[j, i], expected, atol=1e-5)
     assert np.array_equal(window.view.array(), view(terms, "diffuse term"))
+    said = "one sample per pixel: the terms are not antialiased"
+    assert (said in [text for _, text in window.view.legend]) == (window.render.aa() != 1)   # the image's are
     window.display.views.setCurrentText("shadow mask")
     mask = window.view.array()
     assert mask.max() == 255 and mask[0, 0].sum() == 0            # lit by both somewhere; a miss is black
