@@ -93,6 +93,7 @@ def inspector(m):
 def side_view(m):
     side = SideView()
     m.pixel.changed.connect(lambda tree: tree is not None and side.show_tree(m.document.scene, tree))
+    side.dragMoved.connect(m.document.set_value)          # a sphere or a light dragged in the plane
     return side
 
 

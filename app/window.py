@@ -55,7 +55,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.docks = {p.name: self._dock(p) for p in PANELS}
         self.properties, self.objects = self.panels["properties"], self.panels["objects"].list
         self.drag = ImageDrag(self.view, document, self)
-        self.models.dragging = self.render.dragging = lambda: self.properties.dragging() or self.drag.active()
+        self.models.dragging = self.render.dragging = lambda: (self.properties.dragging() or self.drag.active()
+                                                             or self.panels["side"].dragging())
         self.marks = ImageMarks(self.view, document, self.pixel, self.display, self.panels["algorithm"],
                                 self.panels["side"], self)
         self.recovery = Recovery(document, recovery_folder, self)

@@ -193,3 +193,33 @@ def test_only_a_light_in_front_of_the_eye_and_inside_the_image_has_a_marker():
                        "light_source { <-8, 8, 40>, rgb <1, 1, 1> }\n"         # seen
                        "light_source { <900, 0, -10>, rgb <1, 1, 1> }")        # in front, far outside the image
     assert [k for k, _, _ in LightMarks(read_scene(text).scene).places] == [1]
+
+
+def test_dragging_a_sphere_in_the_side_view_moves_it_in_the_drawn_plane_as_one_undo_step(qtbot):
+    from PySide6.QtCore import QPointF
+    from rayscope.app.widgets.side_view import SideView
+    from rayscope.core.explain.ray_tree import inspect_pixel
+    document = Document(TIR, "t.pov")
+    side = SideView()
+    qtbot.addWidget(side)
+    side.resize(600, 400)
+    side.dragMoved.connect(document.set_value)
+    scene = document.scene
+    side.show_tree(scene, inspect_pixel(scene, 14, 18))
+    side.show()
+    side.grab()                                     # painted: its frame is known
+    (k, (a, b), r) = next(c for c in side.geometry["circles"] if c[0] == 0)
+    centre, scale, ca, cb = side.frame_now
+    at = QPointF(centre.x() + (a - ca) * scale, centre.y() - (b - cb) * scale).toPoint()
+    before, C = document.text, scene.spheres[0].center
+    qtbot.mousePress(side, Qt.LeftButton, pos=at)
+    for step in range(1, 6):
+        qtbot.mouseMove(side, pos=at + QPointF(8 * step, 0).toPoint())
+    assert side.dragging()
+    qtbot.mouseRelease(side, Qt.LeftButton, pos=at + QPointF(40, 0).toPoint())
+    moved = document.scene.spheres[0].center
+    depth = 40 / scale                              # to the right is deeper: along -z, in the ray's plane
+    assert moved[2] == pytest.approx(C[2] - depth, abs=0.01)
+    assert moved[:2] == pytest.approx(C[:2], abs=0.01) and not side.dragging()
+    document.undo_stack.undo()
+    assert document.text == before                  # the drag was one step

@@ -7,10 +7,14 @@ lights, the secondary and the shadow rays are projected onto it, and so is a blo
 misses (its outline dashed, where the shadow ray meets it crossed). The frame holds the eye, the
 canvas, every circle and the rays, and the lights when that leaves the drawing a readable scale;
 a light farther out is a marker at the border pointing at it. Labels are placed by label_paint.
+
+A sphere's circle or a light's disc can be dragged: it moves in the drawn plane, under the
+pointer (the frame held still while the drag lasts); dragMoved says where, one merge key a drag.
 """
+import itertools
 import math
 
-from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFont, QPainter, QPen, QPolygonF
 from PySide6.QtWidgets import QWidget
 
@@ -23,6 +27,9 @@ VECTOR_FRACTION = 0.25   # N, L, R are this fraction of the drawing's smaller si
 VECTOR_MIN_PX = 45       # and never shorter than this (where the view has the room)
 INK, PAPER = QColor(30, 30, 30), QColor(250, 250, 250)
 LABEL_BACK = QColor(250, 250, 250, 215)
+START_PX = 4             # the pointer moves this far before a press becomes a drag
+LIGHT_REACH_PX = 10
+_drags = itertools.count(1)
 
 
 def _dot(a, b):
@@ -152,16 +159,70 @@ def frame(g):
 
 
 class SideView(QWidget):
+    dragMoved = Signal(str, object, object)    # the path (sphere[k].center, ...), the new point, the merge key
+
     def __init__(self, parent=None):
         super().__init__(parent)
         self.geometry = None
+        self.scene, self.axes = None, None
         self.highlight = None            # the algorithm's step: only its vectors stand out, or None
         self.drawn_labels = []           # [(text, QRectF)] of the last paint
+        self.frame_now = None            # (centre, scale, ca, cb) of the last paint: P(a, b) below
+        self.held = None                 # the frame held while a drag lasts
+        self.press = None                # (point, path, start position) of a press on a circle or a light
+        self.key = None                  # the drag's merge key, while dragging
+        self.shown_lights = []           # (i, a, b) of the lights drawn in the frame
         self.setMinimumSize(240, 180)
 
     def show_tree(self, scene, tree):
+        self.scene, self.axes = scene, plane_axes(tree.ray.direction)
         self.geometry = side_geometry(scene, tree)
         self.update()
+
+    def dragging(self):
+        return self.key is not None
+
+    def _to_view(self, a, b):
+        centre, scale, ca, cb = self.held or self.frame_now
+        return QPointF(centre.x() + (a - ca) * scale, centre.y() - (b - cb) * scale)
+
+    def mousePressEvent(self, event):
+        self.press = None
+        if event.button() != Qt.LeftButton or self.geometry is None or self.frame_now is None:
+            return
+        at, scale = event.position(), self.frame_now[1]
+        for i, a, b in self.shown_lights:
+            if math.dist(self._xy(self._to_view(a, b)), self._xy(at)) <= LIGHT_REACH_PX:
+                self.press = (at, f"light_source[{i}].position", self.scene.lights[i].P)
+                return
+        for k, (a, b), r in self.geometry["circles"]:
+            if math.dist(self._xy(self._to_view(a, b)), self._xy(at)) <= r * scale:
+                self.press = (at, f"sphere[{k}].center", self.scene.spheres[k].center)
+                return
+
+    @staticmethod
+    def _xy(point):
+        return point.x(), point.y()
+
+    def mouseMoveEvent(self, event):
+        if self.press is None or not event.buttons() & Qt.LeftButton:
+            return
+        at, path, start = self.press
+        delta = event.position() - at
+        if self.key is None and abs(delta.x()) + abs(delta.y()) < START_PX:
+            return
+        if self.key is None:
+            self.key, self.held = ("side drag", path, next(_drags)), self.frame_now
+        scale = self.held[1]
+        da, db = delta.x() / scale, -delta.y() / scale
+        (u, w) = self.axes
+        moved = tuple(round(start[c] + da * u[c] + db * w[c], 3) for c in range(3))
+        self.dragMoved.emit(path, moved, self.key)
+
+    def mouseReleaseEvent(self, event):
+        if event.button() == Qt.LeftButton:
+            self.press, self.key, self.held = None, None, None
+            self.update()
 
     def _fonts(self):
         points = max(11, self.window().font().pointSize())
@@ -195,9 +256,10 @@ class SideView(QWidget):
         scale = max(scale, 1e-9)
         ca, cb = (lo_a + hi_a) / 2, (lo_b + hi_b) / 2
         centre = area.center()
-
-        def P(a, b):
-            return QPointF(centre.x() + (a - ca) * scale, centre.y() - (b - cb) * scale)
+        self.frame_now = (centre, scale, ca, cb)
+        if self.held is not None:                  # a drag: the frame stays where the press found it
+            centre, scale, ca, cb = self.held
+        P = self._to_view
         border = QRectF(self.rect()).adjusted(6, head.bottom() + 6, -6, -6)
         grey = QColor(120, 120, 120)
         for kk, (a, b), r in g["circles"]:
@@ -241,6 +303,7 @@ class SideView(QWidget):
                 p.setPen(QPen(QColor(200, 160, 0), 1.5, Qt.DotLine))
                 p.drawLine(P(*a), end)
             layer.line(P(*a), end)
+        self.shown_lights = [(i, a, b) for i, (a, b), off in g["lights"] if i in near]
         for i, (a, b), off in g["lights"]:
             plane = f" ({off:+.0f} off the plane)" if abs(off) > 1e-6 else ""
             label = f"light {i}" + (plane if i in near else " out of the frame" + plane)
