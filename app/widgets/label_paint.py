@@ -14,6 +14,7 @@ from PySide6.QtGui import QColor, QFont, QFontMetricsF, QPen
 from rayscope.app.widgets import labels as placer
 
 PAD = 3                  # text to its box's edge
+LEGEND_SMALLEST = 8       # pt: a legend is made smaller to fit a narrow view, down to this
 
 
 def rect_tuple(r):
@@ -131,18 +132,27 @@ class LabelLayer:
         return self.drawn
 
     def _paint_legend(self, p, legend, view, anchors):
-        m = QFontMetricsF(legend.font)
-        row_h = m.height() + 2
-        swatch = m.height() * 0.7
-        width = max(m.horizontalAdvance(text) + (swatch + 6 if color is not None else 0)
-                    for color, text, _ in legend.rows) + 2 * PAD + 6
-        height = row_h * len(legend.rows) + 8
-        spot = placer.place_legend(width, height, view, self.clear + anchors, self.lines)
+        """The legend where it covers nothing: in its own type, or smaller where a narrow view
+        (presentation's type in a small window) has no room for it (down to LEGEND_SMALLEST pt)."""
+        font = QFont(legend.font)
+        size = font.pointSizeF()
+        while True:
+            font.setPointSizeF(size)
+            m = QFontMetricsF(font)
+            row_h = m.height() + 2
+            swatch = m.height() * 0.7
+            width = max(m.horizontalAdvance(text) + (swatch + 6 if color is not None else 0)
+                        for color, text, _ in legend.rows) + 2 * PAD + 6
+            height = row_h * len(legend.rows) + 8
+            spot = placer.place_legend(width, height, view, self.clear + anchors, self.lines)
+            if spot is not None or size <= LEGEND_SMALLEST:
+                break
+            size = max(LEGEND_SMALLEST, size * 0.85)
         if spot is None:
             return
         box = qrect(spot)
         p.fillRect(box, legend.background)
-        p.setFont(legend.font)
+        p.setFont(font)
         y = box.top() + 4
         for color, text, text_color in legend.rows:
             x = box.left() + PAD + 3
