@@ -1,5 +1,6 @@
 """The menu bar: File (open, recent, examples, save, export, quit), Edit (the document's undo),
-View (presentation mode, the drawings over the image, one entry per panel), Method, Lesson and Help."""
+View (presentation mode, the drawings over the image, holding a look to compare, one entry per
+panel), Materials (app/presets_menu.py), Method, Lesson and Help."""
 from dataclasses import dataclass
 
 from PySide6.QtGui import QAction, QKeySequence
@@ -19,9 +20,11 @@ class Menus:
     help: QMenu
     recent: QMenu
     examples: QMenu
+    materials: QMenu = None
 
     def all(self):
-        return self.file, self.edit, self.view, self.method, self.lesson, self.help
+        return tuple(m for m in (self.file, self.edit, self.view, self.materials, self.method, self.lesson, self.help)
+                     if m is not None)
 
 
 def _action(menu, text, slot, shortcut=None):
@@ -55,8 +58,8 @@ def _fill_examples(menu, files):
     menu.setToolTipsVisible(True)
 
 
-def menu_bar(bar, files, undo_stack, view_actions, docks, methods, lesson_actions, quit, parent):
-    """Fill the QMenuBar `bar`; `parent` is the dialogs' parent (Help)."""
+def menu_bar(bar, files, undo_stack, view_actions, docks, methods, lesson_actions, quit, parent, materials=None):
+    """Fill the QMenuBar `bar`; `parent` is the dialogs' parent (Help); `materials` the Materials menu."""
     f = bar.addMenu("&File")
     _action(f, "&Open…", files.open, QKeySequence.Open)
     recent = f.addMenu("Open &Recent")
@@ -75,10 +78,13 @@ def menu_bar(bar, files, undo_stack, view_actions, docks, methods, lesson_action
     redo.setShortcut(QKeySequence.Redo)
     e.addActions([undo, redo])
     v = bar.addMenu("&View")
-    v.addActions(view_actions)
+    for action in view_actions:            # None: a separator; a QMenu: a submenu
+        v.addSeparator() if action is None else v.addMenu(action) if isinstance(action, QMenu) else v.addAction(action)
     v.addSeparator()
     for dock in docks:
         v.addAction(dock.toggleViewAction())
+    if materials is not None:
+        bar.addMenu(materials)
     m = bar.addMenu("&Method")
     methods.fill(m)
     lesson = bar.addMenu("&Lesson")
@@ -86,4 +92,4 @@ def menu_bar(bar, files, undo_stack, view_actions, docks, methods, lesson_action
     h = bar.addMenu("&Help")
     _action(h, "Rayscope &Help", lambda: show_help(parent), QKeySequence.HelpContents)
     _action(h, "&About Rayscope", lambda: show_about(parent))
-    return Menus(f, e, v, m, lesson, h, recent, examples_menu)
+    return Menus(f, e, v, m, lesson, h, recent, examples_menu, materials)

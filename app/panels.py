@@ -34,6 +34,8 @@ class Models:
     render: object                 # app.render_control.RenderControl
     display: object                # app.image_display.ImageDisplay
     lesson: object = None          # app.lesson_runner.LessonRunner
+    hold: object = None            # app.hold.Hold: the held look A, or None
+    presets: object = None         # app.presets_menu.PresetsMenu, or None
     dragging: Callable[[], bool] = lambda: False     # a slider is held down
 
 
@@ -87,6 +89,9 @@ def inspector(m):
     board = Inspector()
     m.pixel.changed.connect(lambda tree: tree is not None and board.show_tree(tree))
     m.pixel.cleared.connect(board.clear)
+    if m.hold is not None:                      # A's tree beside B's while a look is held
+        m.hold.changed.connect(board.set_holding)
+        m.hold.heldTree.connect(board.show_held)
     return board
 
 
@@ -144,7 +149,7 @@ def speed(m):
 
 
 PANELS = (
-    Panel("objects", "Objects", lambda m: ObjectPanel(m.document), "objects", None, view=False),
+    Panel("objects", "Objects", lambda m: ObjectPanel(m.document, m.presets), "objects", None, view=False),
     Panel("properties", "Properties", properties, "properties", "column", view=False),
     Panel("lesson", "Lesson", lambda m: LessonPanel(m.lesson), "objects", "column", view=False),
     Panel("editor", "Scene text", scene_text, "text", None, view=False),

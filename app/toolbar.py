@@ -1,6 +1,6 @@
 """The toolbar: what the image shows (Show, Normalize, antialiasing), what is drawn over it (Pin Q,
-Whole tree, Vectors, Pixel grid), the method, and presentation mode. Built once; its controls
-belong to the objects they steer."""
+Whole tree, Vectors, Pixel grid), the method, a held look A to compare, and presentation mode.
+Built once; its controls belong to the objects they steer."""
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtWidgets import QComboBox, QLabel, QToolBar, QToolButton
 
@@ -23,8 +23,9 @@ class Antialiasing(QObject):
         return None if text == AA_CHOICES[0] else 1 if text == "off" else int(text[0])
 
 
-def toolbar(display, aa, pin, marks, methods, presentation, menus):
-    """One toolbar row, and the action of its Menu button (`menus`, for while the menu bar is hidden)."""
+def toolbar(display, aa, pin, marks, methods, presentation, menus, hold=None):
+    """One toolbar row, and the action of its Menu button (`menus`, for while the menu bar is hidden);
+    `hold` (app/hold.py) adds Hold A, how A and B are shown, and Release A."""
     bar = QToolBar("Tools")
     bar.setObjectName("tools")
     bar.setMovable(False)
@@ -47,5 +48,10 @@ def toolbar(display, aa, pin, marks, methods, presentation, menus):
     bar.addSeparator()
     bar.addWidget(methods.combo())
     bar.addSeparator()
+    if hold is not None:
+        bar.addAction(hold.hold)
+        bar.addWidget(hold.modes)
+        bar.addAction(hold.release)
+        bar.addSeparator()
     bar.addAction(presentation)
     return bar, menu_action

@@ -13,6 +13,7 @@ from rayscope.app import layouts
 from rayscope.app.document import Document
 from rayscope.app.file_watch import FileWatch
 from rayscope.app.files import Files
+from rayscope.app.hold import Hold
 from rayscope.app.image_display import ImageDisplay
 from rayscope.app.image_drag import ImageDrag
 from rayscope.app.image_marks import ImageMarks
@@ -21,8 +22,10 @@ from rayscope.app.lesson_runner import LessonRunner, lesson_actions
 from rayscope.app.menus import menu_bar
 from rayscope.app.panels import PANELS, Models
 from rayscope.app.pass_status import PassStatus
+from rayscope.app.presets_menu import PresetsMenu
 from rayscope.app.recovery import Recovery
 from rayscope.app.render_control import RenderControl
+from rayscope.app.swatches import Swatches
 from rayscope.app.toolbar import Antialiasing, toolbar
 from rayscope.app.widgets.image_view import ImageView
 from rayscope.app.widgets.methods import Methods
@@ -48,11 +51,13 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.display = ImageDisplay(self.view, document, self.render, self)
         self.files = Files(document, self.settings, self.view.array, self)
         self.lesson = LessonRunner(document, self.files.maybe_save, self)
-        self.models = Models(document, self.pixel, self.render, self.display, self.lesson)
+        self.drag = ImageDrag(self.view, document, self)
+        self.hold = Hold(self.view, document, self.render, self.pixel, self.display, self)   # after drag: its split line first
+        self.presets = PresetsMenu(document, Swatches(parent=self), self)
+        self.models = Models(document, self.pixel, self.render, self.display, self.lesson, self.hold, self.presets)
         self.panels = {p.name: p.make(self.models) for p in PANELS}
         self.docks = {p.name: self._dock(p) for p in PANELS}
         self.properties, self.objects = self.panels["properties"], self.panels["objects"].list
-        self.drag = ImageDrag(self.view, document, self)
         self.models.dragging = self.render.dragging = lambda: self.properties.dragging() or self.drag.active()
         self.marks = ImageMarks(self.view, document, self.pixel, self.display, self.panels["algorithm"],
                                 self.panels["side"], self)
@@ -69,12 +74,13 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.pass_status = PassStatus(self.statusBar(), self.render, self)
         self.lesson_actions = lesson_actions(self.lesson, self._open_lesson, self)
         self.menus = menu_bar(self.menuBar(), self.files, document.undo_stack,
-                              [self.presentation, self.marks.grid, self.marks.vectors], self.docks.values(),
-                              self.methods, self.lesson_actions, self.close, self)
+                              [self.presentation, self.marks.grid, self.marks.vectors, None, self.hold.hold,
+                               self.hold.release, self.hold.mode_menu()], self.docks.values(),
+                              self.methods, self.lesson_actions, self.close, self, self.presets.menu)
         for menu in self.menus.all():         # their shortcuts work while the menu bar is hidden too
             self.addActions(menu.actions())
         self.tools, self.menu_button = toolbar(self.display, self.aa, self.pin, self.marks, self.methods,
-                                               self.presentation, self.menus.all())
+                                               self.presentation, self.menus.all(), self.hold)
         self.addToolBar(self.tools)
         self.panel_rows = {p.name: p for p in PANELS}
         self.keep_layouts(self.docks, self.panel_rows, self.menu_button)
@@ -173,6 +179,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
             f"Preparing the renderer…\n{k} of {n} kernels ready"))
         self.display.status.connect(say)
+        self.hold.status.connect(say)
+        self.presets.said.connect(lambda line: say(line, 10000))
         for source in (self.files, self.file_watch):
             source.said.connect(say)
         self.recovery.failed.connect(lambda line: say(line, 15000))

@@ -1,9 +1,10 @@
 """The rendered image, scaled to fit with its aspect kept, crisp pixels when enlarged.
 
 It draws, over the image, the outline of the selected sphere and whatever the overlay paints
-(the vectors at a clicked pixel); a click reports the pixel under the mouse. The grid's, the
-overlay's and the legend's labels are placed together, last (label_paint.py): `drawn_labels`
-holds what the last paint wrote, [(text, QRectF)] in the view's coordinates.
+(the vectors at a clicked pixel), and a held look A beside or over it (compare_view.py); a
+click reports the pixel under the mouse. The grid's, the overlay's and the legend's labels are
+placed together, last (label_paint.py): `drawn_labels` holds what the last paint wrote,
+[(text, QRectF)] in the view's coordinates.
 """
 from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFont, QImage, QPainter, QPainterPath, QPainterPathStroker
@@ -26,6 +27,7 @@ def to_qimage(array):
 
 class ImageView(QWidget):
     pixelClicked = Signal(float, float)      # pixel coordinates (x, y) of the click
+    arrayChanged = Signal()                  # a new image is shown
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -42,6 +44,7 @@ class ImageView(QWidget):
         self.message = ""             # shown centred when there is no image yet
         self.labels = LabelLayer()    # the labels of the paint under way
         self.drawn_labels = []        # the labels the last paint drew
+        self.compare = None           # a held look A shown with this image (compare_view.Compare), or None
         # paintEvent covers every pixel, so Qt need not erase the view first: at every frame of a
         # drag that was one more fill of the whole view
         self.setAttribute(Qt.WA_OpaquePaintEvent)
@@ -51,6 +54,7 @@ class ImageView(QWidget):
         # converted once here, not at every paint: the raster engine scales RGB32 fastest
         self._image = to_qimage(array).convertToFormat(QImage.Format_RGB32)
         self.update()
+        self.arrayChanged.emit()
 
     def array(self):
         return self._array
@@ -58,6 +62,11 @@ class ImageView(QWidget):
     def set_outline(self, points):
         self.outline = points
         self._outline_cache = None
+        self.update()
+
+    def set_compare(self, compare):
+        self.compare = compare
+        self._outline_cache = None            # B's place may have moved
         self.update()
 
     def set_message(self, text):
@@ -71,14 +80,25 @@ class ImageView(QWidget):
         return min(max(ROOM * min(self.width(), self.height()), ROOM_PX[0]), ROOM_PX[1])
 
     def image_rect(self):
-        """Where the image is drawn: the largest square-aspect fit inside the room band, centred."""
+        """Where the image is drawn: the largest square-aspect fit inside the room band, centred
+        (beside a held look A, the right half's)."""
         if self._image is None:
             return QRectF()
         w, h = self._image.width(), self._image.height()
         room = self.room()
+        if self.compare is not None:
+            return self.compare.rects(self.width(), self.height(), room, (w, h))[1]
         scale = max(1e-6, min((self.width() - 2 * room) / w, (self.height() - 2 * room) / h))
         dw, dh = w * scale, h * scale
         return QRectF((self.width() - dw) / 2, (self.height() - dh) / 2, dw, dh)
+
+    def held_rect(self):
+        """Where the held look A is drawn: beside B side by side, over B's rect otherwise (empty
+        without a hold)."""
+        if self._image is None or self.compare is None:
+            return QRectF()
+        return self.compare.rects(self.width(), self.height(), self.room(),
+                                  (self._image.width(), self._image.height()))[0]
 
     def to_widget(self, x, y):
         """Image pixel coordinates -> widget point."""
@@ -107,6 +127,8 @@ class ImageView(QWidget):
             p.fillRect(margin, BACKGROUND)            # around the image only: it covers the rest
         p.setRenderHint(QPainter.SmoothPixmapTransform, False)
         p.drawImage(r, self._image)
+        if self.compare is not None:
+            self.compare.paint_images(p, self.held_rect(), r)
         p.setRenderHint(QPainter.Antialiasing, True)
         p.setClipRect(r)
         if self.outline:
@@ -116,6 +138,8 @@ class ImageView(QWidget):
         p.setClipping(False)                    # the whole view: arrows at the image's border stay visible
         if self.overlay is not None:
             self.overlay.paint(p, self)
+        if self.compare is not None:
+            self.compare.paint_marks(p, self.labels, self._label_font(), self.held_rect(), r)
         if self.legend:
             self._paint_legend(p)
         self.drawn_labels = self.labels.paint(p, QRectF(self.rect()))
@@ -150,13 +174,21 @@ class ImageView(QWidget):
 
     def _paint_legend(self, p):
         """The term view's legend (a swatch and a line per entry), placed where it covers no label."""
-        font = QFont(self.font())
-        font.setPointSize(max(11, self.window().font().pointSize() - 1))
+        font = self._label_font()
         rows = [(None if rgb is None else QColor.fromRgbF(*rgb), text, QColor(240, 240, 240)) for rgb, text in self.legend]
         self.labels.legend(rows, font, QColor(0, 0, 0, 190))
+
+    def _label_font(self):
+        font = QFont(self.font())
+        font.setPointSize(max(11, self.window().font().pointSize() - 1))
+        return font
 
     def mousePressEvent(self, event):
         if self._image is None or event.button() != Qt.LeftButton:
             return
         if self.image_rect().contains(event.position()):
             self.pixelClicked.emit(*self.to_image(event.position()))
+        elif self.held_rect().contains(event.position()):       # A beside B: the same canvas point
+            a, at = self.held_rect(), event.position()
+            self.pixelClicked.emit((at.x() - a.left()) * self._image.width() / a.width(),
+                                   (at.y() - a.top()) * self._image.height() / a.height())

@@ -2,13 +2,14 @@
 board.format_tree, the one text of the numbers) nested as the board indents them, one row per ray
 and per term, each ray collapsible, a term's row with a swatch of its color; lines wrap at the panel's
 width, so nothing needs a horizontal scroll bar. The unclamped and displayed color above; Copy as
-text copies the board."""
+text copies the board. Beside a held look A (app/hold.py) the same pixel's tree in A is a column of
+its own on the left: A's and B's terms side by side."""
 import re
 
 from PySide6.QtCore import QEvent, Qt
 from PySide6.QtGui import QColor, QGuiApplication, QPixmap
-from PySide6.QtWidgets import (QHBoxLayout, QHeaderView, QLabel, QPushButton, QTreeWidget, QTreeWidgetItem,
-                               QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (QHBoxLayout, QHeaderView, QLabel, QPushButton, QSplitter, QTreeWidget,
+                               QTreeWidgetItem, QVBoxLayout, QWidget)
 
 from rayscope.core.explain.board import format_tree, vec
 
@@ -40,17 +41,17 @@ def board_rows(text):
     return rows
 
 
-class Inspector(QWidget):
-    def __init__(self, parent=None):
+class Board(QWidget):
+    """One ray tree: its heading (the pixel, what it sees, its color) and its rows."""
+
+    def __init__(self, caption="", parent=None):
         super().__init__(parent)
+        self.caption = caption          # "A (held)", "B (live)" beside a held look, else ""
         self.tree = None
         self.heading = QLabel("Click a pixel of the image to see the ray tree behind its color.")
         self.heading.setWordWrap(True)
         self.swatch = QLabel()
         self.swatch.setFixedSize(48, 28)
-        self.copy = QPushButton("Copy as text")
-        self.copy.setEnabled(False)
-        self.copy.clicked.connect(self.copy_text)
         self.text = QTreeWidget()
         self.text.setHeaderHidden(True)
         self.text.setUniformRowHeights(False)
@@ -62,23 +63,28 @@ class Inspector(QWidget):
         top = QHBoxLayout()
         top.addWidget(self.swatch)
         top.addWidget(self.heading, 1)          # the heading has the panel's width: fewer lines
-        bottom = QHBoxLayout()
-        bottom.addStretch(1)
-        bottom.addWidget(self.copy)
         layout = QVBoxLayout(self)
-        layout.setContentsMargins(4, 4, 4, 4)
+        layout.setContentsMargins(0, 0, 0, 0)
         layout.addLayout(top)
         layout.addWidget(self.text, 1)
-        layout.addLayout(bottom)
 
-    def show_tree(self, tree):
-        self.tree = tree
+    def set_caption(self, caption):
+        self.caption = caption
+        if self.tree is not None:
+            self._heading(self.tree)
+
+    def _heading(self, tree):
         i, j = tree.pixel
         hit = tree.ray.hit
         what = f"sphere {hit.sphere}" if hit else "no sphere (the background)"
-        self.heading.setText(f"<b>pixel ({i}, {j})</b> sees {what}<br>"
+        caption = f"<b>{self.caption}</b>: " if self.caption else ""
+        self.heading.setText(f"{caption}<b>pixel ({i}, {j})</b> sees {what}<br>"
                              f"unclamped {vec(tree.unclamped)} → displayed {vec(tree.clamped)} "
                              f"= 8-bit {tuple(tree.rgb8)}")
+
+    def show_tree(self, tree):
+        self.tree = tree
+        self._heading(tree)
         c = QColor(*tree.rgb8)
         self.swatch.setStyleSheet(f"background: {c.name()}; border: 1px solid #888;")
         scroll = self.text.verticalScrollBar().value()
@@ -89,7 +95,6 @@ class Inspector(QWidget):
             item = self.text.topLevelItem(k)
             item.setExpanded(item.data(0, Qt.UserRole) not in collapsed)
         self.text.verticalScrollBar().setValue(scroll)
-        self.copy.setEnabled(True)
 
     def _fill(self, board):
         self.text.clear()
@@ -143,14 +148,76 @@ class Inspector(QWidget):
 
     def clear(self, message="Click a pixel of the image to see the ray tree behind its color."):
         self.tree = None
-        self.heading.setText(message)
+        self.heading.setText(f"<b>{self.caption}</b>: {message}" if self.caption else message)
         self.swatch.setStyleSheet("")
         self.text.clear()
+
+
+class Inspector(QWidget):
+    """The live tree; beside a held look A (app/hold.py), A's tree of the same pixel on its left."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.live = Board()
+        self.held = Board("A (held)")
+        self.held.hide()
+        self.heading, self.swatch, self.text = self.live.heading, self.live.swatch, self.live.text
+        self.copy = QPushButton("Copy as text")
+        self.copy.setEnabled(False)
+        self.copy.clicked.connect(self.copy_text)
+        self.columns = QSplitter(Qt.Horizontal)
+        self.columns.setChildrenCollapsible(False)
+        self.columns.addWidget(self.held)
+        self.columns.addWidget(self.live)
+        bottom = QHBoxLayout()
+        bottom.addStretch(1)
+        bottom.addWidget(self.copy)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(self.columns, 1)
+        layout.addLayout(bottom)
+
+    @property
+    def tree(self):
+        return self.live.tree
+
+    def show_tree(self, tree):
+        self.live.show_tree(tree)
+        self.copy.setEnabled(True)
+
+    def set_holding(self, on):
+        """A's column shown (beside a held look) or not; the live one is called B while it is."""
+        self.held.setVisible(on)
+        self.live.set_caption("B (live)" if on else "")
+        if on:
+            self.columns.setSizes([1, 1])
+            if self.held.tree is None:
+                self.held.clear("click a pixel to see its tree in A")
+        if not on and self.live.tree is None:
+            self.live.clear()
+
+    def show_held(self, tree):
+        if tree is None:
+            self.held.clear("click a pixel to see its tree in A" if self.live.tree is None
+                            else "the clicked point is outside A's image")
+        else:
+            self.held.show_tree(tree)
+
+    def board_text(self):
+        return self.live.board_text()
+
+    def clear(self, message="Click a pixel of the image to see the ray tree behind its color."):
+        self.live.clear(message)
         self.copy.setEnabled(False)
 
     def copy_text(self):
-        if self.tree is not None:
-            QGuiApplication.clipboard().setText(format_tree(self.tree))
+        if self.live.tree is None:
+            return
+        if self.held.isVisible() and self.held.tree is not None:
+            QGuiApplication.clipboard().setText(f"A (held)\n{format_tree(self.held.tree)}\n\n"
+                                                f"B (live)\n{format_tree(self.live.tree)}")
+        else:
+            QGuiApplication.clipboard().setText(format_tree(self.live.tree))
 
 
 def _swatch(color_text):

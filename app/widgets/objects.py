@@ -57,9 +57,10 @@ class ObjectList(QListWidget):
 
 
 class ObjectPanel(QWidget):
-    """The list, and under it: + Sphere, + Light, Duplicate, Delete."""
+    """The list, and under it: + Sphere, + Light, Duplicate, Delete; with the Materials menu
+    (app/presets_menu.py), a row more: Material preset and Save as preset, also on a right click."""
 
-    def __init__(self, document, parent=None):
+    def __init__(self, document, presets=None, parent=None):
         super().__init__(parent)
         self.document = document
         self.list = ObjectList(document)
@@ -82,9 +83,28 @@ class ObjectPanel(QWidget):
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.list, 1)
         layout.addLayout(buttons)
+        if presets is not None:
+            self.list.addActions([presets.menu.menuAction(), presets.save_action])
+            layout.addLayout(self._preset_row(presets))
+            self.list.selected.connect(presets.select)
         self.list.selected.connect(lambda key: self._enable())
         document.errorChanged.connect(lambda error: self._enable())
         self._enable()
+
+    def _preset_row(self, presets):
+        self.preset_button = QToolButton()
+        self.preset_button.setText("Material preset")
+        self.preset_button.setToolTip("Give the selected sphere the color and finish of a preset (one undo step)")
+        self.preset_button.setMenu(presets.menu)
+        self.preset_button.setPopupMode(QToolButton.InstantPopup)
+        save = QToolButton()
+        save.setDefaultAction(presets.save_action)
+        row = QHBoxLayout()
+        row.setContentsMargins(0, 0, 0, 0)
+        row.addWidget(self.preset_button)
+        row.addWidget(save)
+        row.addStretch(1)
+        return row
 
     def _action(self, text, tip, slot):
         action = QAction(text, self)
