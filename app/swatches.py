@@ -94,7 +94,10 @@ class Swatches(QObject):
                 except Exception as e:          # a swatch is decoration: its failure is a tooltip, never a crash
                     self.failed[text] = str(e)
                     image = None
-            self._loaded.emit(name, text, image)
+            try:
+                self._loaded.emit(name, text, image)
+            except RuntimeError:                # the object is gone (its window closed): so is the work
+                return
 
     def _arrived(self, name, text, image):
         if image is not None and not image.isNull():
