@@ -45,7 +45,13 @@ class Hold(QObject):
         self.release.setShortcut(QKeySequence(RELEASE_KEY))
         self.release.setToolTip(f"Let go of the held look A: the view shows the live image alone ({RELEASE_KEY})")
         self.release.triggered.connect(self.let_go)
+        self.toggle = QAction("Hold A", self)          # the toolbar's: on holds, off releases
+        self.toggle.setCheckable(True)
+        self.toggle.setToolTip(f"Hold this look as A to compare with what you change ({HOLD_KEY}); "
+                               f"again to release it ({RELEASE_KEY})")
+        self.toggle.triggered.connect(lambda on: self.take() if on else self.let_go())
         self.modes = QComboBox()
+        self.modes.setSizeAdjustPolicy(QComboBox.AdjustToContents)
         self.modes.setToolTip("How A and B are shown: side by side, split by a line you drag, or where they differ")
         self.mode_group = QActionGroup(self)
         self.mode_actions = {}
@@ -167,6 +173,7 @@ class Hold(QObject):
 
     def _enable(self):
         held = self.held()
+        self.toggle.setChecked(held)
         self.release.setEnabled(held)
         self.modes.setEnabled(held)
         for action in self.mode_actions.values():

@@ -7,12 +7,23 @@ The same menu is the Objects panel's "Material preset" button and its right-clic
 filled again each time it opens, so a preset saved (here or by hand in the file) is in it."""
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QAction, QColor, QIcon, QPixmap
-from PySide6.QtWidgets import QMenu, QWidget
+from PySide6.QtWidgets import QMenu, QProxyStyle, QStyle, QWidget
 
 from rayscope.app.swatches import SIZE
 from rayscope.app.widgets.save_preset import SavePresetDialog
 from rayscope.core.errors import RayscopeError, SceneError
 from rayscope.core.scene import paths, presets as P
+
+ICON = 32           # px: a swatch's side in the menu (rendered at SIZE, so it stays sharp)
+
+
+class SwatchIcons(QProxyStyle):
+    """The app's style, with menu icons of ICON px."""
+
+    def pixelMetric(self, metric, option=None, widget=None):
+        if metric == QStyle.PM_SmallIconSize:
+            return ICON
+        return super().pixelMetric(metric, option, widget)
 
 
 class PresetsMenu(QObject):
@@ -28,6 +39,8 @@ class PresetsMenu(QObject):
         self.user_error = None          # the user's file's mistake (one line), when it does not read
         self.menu = QMenu("Ma&terials", parent if isinstance(parent, QWidget) else None)
         self.menu.setToolTipsVisible(True)
+        self.menu_style = SwatchIcons()             # a swatch a class can see (a menu's icons are 16 px)
+        self.menu.setStyle(self.menu_style)
         self.menu.aboutToShow.connect(self.fill)
         self.save_action = QAction("Save as preset…", self)
         self.save_action.setToolTip("Keep the selected sphere's color and finish as a preset of your own")

@@ -48,10 +48,11 @@ def toolbar(display, aa, pin, marks, methods, presentation, menus, hold=None):
     bar.addSeparator()
     bar.addWidget(methods.combo())
     bar.addSeparator()
-    if hold is not None:
-        bar.addAction(hold.hold)
-        bar.addWidget(hold.modes)
-        bar.addAction(hold.release)
+    if hold is not None:                  # Hold A on and off, and how A and B are shown while held
+        bar.addAction(hold.toggle)
+        modes = bar.addWidget(hold.modes)
+        modes.setVisible(False)
+        hold.changed.connect(modes.setVisible)
         bar.addSeparator()
     bar.addAction(presentation)
     return bar, menu_action

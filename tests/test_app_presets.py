@@ -106,8 +106,9 @@ def test_the_preset_menu_is_in_the_menu_bar_and_on_the_objects_panel(window):
     assert "Ma&terials" in titles
     objects = window.panels["objects"]
     assert objects.preset_button.menu() is window.presets.menu
-    assert window.presets.menu.menuAction() in objects.list.actions()          # the right click's submenu
-    assert window.presets.save_action in objects.list.actions()
+    context = objects.context_menu().actions()                # the right click's: the list's, then the presets
+    assert [a.text() for a in context[:4]] == ["+ Sphere", "+ Light", "Duplicate", "Delete"]
+    assert window.presets.menu.menuAction() in context and window.presets.save_action in context
     names = [a.data() for a in window.presets.preset_actions()]
     assert names == P.names()
     window.objects.select_key("camera")                      # not a sphere: nothing to apply to

@@ -12,8 +12,8 @@ from PySide6.QtGui import QColor, QFont, QImage, QPen
 
 SIDE, SPLIT, DIFFERENCE = "side", "split", "difference"
 MODES = {SIDE: ("A | B", "A and B side by side"),
-         SPLIT: ("A / B split", "A and B over each other, A left of a line you drag"),
-         DIFFERENCE: ("|A − B|", "where A and B differ, in steps of 1/255 (black: the same)")}
+         SPLIT: ("A/B", "A and B over each other, A left of a line you drag"),
+         DIFFERENCE: ("|A−B|", "where A and B differ, in steps of 1/255 (black: the same)")}
 GAP = 12            # px between A and B side by side
 GRAB_PX = 10        # a press this near the split line takes the line
 CAPTION = QColor(255, 255, 255)
@@ -60,6 +60,13 @@ class Compare:
         b.moveLeft(b_box.left())
         shift = (inner.width() - (b.right() - a.left())) / 2 - (a.left() - inner.left())
         return a.translated(shift, 0), b.translated(shift, 0)
+
+    def live_region(self, view_rect, a_rect):
+        """What B's vectors and labels may cover: the view, but A's side of it side by side."""
+        if self.mode != SIDE:
+            return view_rect
+        left = a_rect.right() + GAP / 2
+        return QRectF(left, view_rect.top(), view_rect.right() - left + 1, view_rect.height())
 
     def line_x(self, b_rect):
         return b_rect.left() + self.split * b_rect.width()

@@ -135,14 +135,18 @@ class ImageView(QWidget):
             self._paint_outline(p)
         if self.grid is not None:
             self.grid.paint(p, self)
-        p.setClipping(False)                    # the whole view: arrows at the image's border stay visible
+        # the whole view (B's side of it beside A): arrows at the image's border stay visible
+        region = QRectF(self.rect()) if self.compare is None else self.compare.live_region(QRectF(self.rect()),
+                                                                                           self.held_rect())
+        p.setClipRect(region)
         if self.overlay is not None:
             self.overlay.paint(p, self)
+        p.setClipping(False)
         if self.compare is not None:
             self.compare.paint_marks(p, self.labels, self._label_font(), self.held_rect(), r)
         if self.legend:
             self._paint_legend(p)
-        self.drawn_labels = self.labels.paint(p, QRectF(self.rect()))
+        self.drawn_labels = self.labels.paint(p, region)
 
     def _paint_outline(self, p):
         """The outline's dashed 2 px line, drawn from an image made again only when the outline

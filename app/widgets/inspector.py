@@ -51,7 +51,7 @@ class Board(QWidget):
         self.heading = QLabel("Click a pixel of the image to see the ray tree behind its color.")
         self.heading.setWordWrap(True)
         self.swatch = QLabel()
-        self.swatch.setFixedSize(48, 28)
+        self.swatch.setFixedSize(20 if caption else 48, 28)
         self.text = QTreeWidget()
         self.text.setHeaderHidden(True)
         self.text.setUniformRowHeights(False)
@@ -70,6 +70,7 @@ class Board(QWidget):
 
     def set_caption(self, caption):
         self.caption = caption
+        self.swatch.setFixedWidth(20 if caption else 48)      # two columns share the panel's width
         if self.tree is not None:
             self._heading(self.tree)
 
@@ -77,8 +78,11 @@ class Board(QWidget):
         i, j = tree.pixel
         hit = tree.ray.hit
         what = f"sphere {hit.sphere}" if hit else "no sphere (the background)"
-        caption = f"<b>{self.caption}</b>: " if self.caption else ""
-        self.heading.setText(f"{caption}<b>pixel ({i}, {j})</b> sees {what}<br>"
+        if self.caption:                # beside the other look: short, the pixel is the tree's first line
+            self.heading.setText(f"<b>{self.caption}</b> sees {what}<br>"
+                                 f"unclamped {vec(tree.unclamped)} → 8-bit {tuple(tree.rgb8)}")
+            return
+        self.heading.setText(f"<b>pixel ({i}, {j})</b> sees {what}<br>"
                              f"unclamped {vec(tree.unclamped)} → displayed {vec(tree.clamped)} "
                              f"= 8-bit {tuple(tree.rgb8)}")
 
@@ -169,6 +173,8 @@ class Inspector(QWidget):
         self.columns.setChildrenCollapsible(False)
         self.columns.addWidget(self.held)
         self.columns.addWidget(self.live)
+        self.columns.setStretchFactor(0, 1)
+        self.columns.setStretchFactor(1, 1)
         bottom = QHBoxLayout()
         bottom.addStretch(1)
         bottom.addWidget(self.copy)
@@ -190,7 +196,8 @@ class Inspector(QWidget):
         self.held.setVisible(on)
         self.live.set_caption("B (live)" if on else "")
         if on:
-            self.columns.setSizes([1, 1])
+            width = max(2, self.columns.width())
+            self.columns.setSizes([width // 2, width - width // 2])     # A and B as wide
             if self.held.tree is None:
                 self.held.clear("click a pixel to see its tree in A")
         if not on and self.live.tree is None:

@@ -3,7 +3,7 @@ sphere; with buttons (and a right-click menu) to add, duplicate and delete spher
 The edits are written into the scene text by core.scene.edit, as the sliders write, and undo."""
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QToolButton, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QMenu, QToolButton, QVBoxLayout, QWidget
 
 from rayscope.app.widgets.params import kind_of, object_keys, title
 from rayscope.core.scene import paths
@@ -83,13 +83,25 @@ class ObjectPanel(QWidget):
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.list, 1)
         layout.addLayout(buttons)
+        self.presets = presets
         if presets is not None:
-            self.list.addActions([presets.menu.menuAction(), presets.save_action])
             layout.addLayout(self._preset_row(presets))
             self.list.selected.connect(presets.select)
+            self.list.setContextMenuPolicy(Qt.CustomContextMenu)       # the list's actions and the presets
+            self.list.customContextMenuRequested.connect(lambda at: self.context_menu().popup(self.list.mapToGlobal(at)))
         self.list.selected.connect(lambda key: self._enable())
         document.errorChanged.connect(lambda error: self._enable())
         self._enable()
+
+    def context_menu(self):
+        """The right click's menu: + Sphere, + Light, Duplicate, Delete, then the presets."""
+        menu = QMenu(self)
+        menu.addActions(self.list.actions())
+        menu.addSeparator()
+        menu.addMenu(self.presets.menu)
+        menu.addAction(self.presets.save_action)
+        menu.aboutToHide.connect(menu.deleteLater)
+        return menu
 
     def _preset_row(self, presets):
         self.preset_button = QToolButton()
