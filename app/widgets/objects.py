@@ -105,7 +105,8 @@ class ObjectPanel(QWidget):
 
     def _preset_row(self, presets):
         self.preset_button = QToolButton()
-        self.preset_button.setText("Material preset")
+        self.preset_button.setText("Material preset ▾")
+        self.preset_button.setStyleSheet("QToolButton::menu-indicator { image: none; }")   # it drew over the text
         self.preset_button.setToolTip("Give the selected sphere the color and finish of a preset (one undo step)")
         self.preset_button.setMenu(presets.menu)
         self.preset_button.setPopupMode(QToolButton.InstantPopup)
