@@ -36,7 +36,7 @@ class ImageDisplay(QObject):
         self.views.setToolTip("Show the full image or one term of the lighting model")
         self.normalize = QAction("Normalize", self)
         self.normalize.setCheckable(True)
-        self.normalize.setEnabled(False)          # only for a term or light view
+        self.normalize.setVisible(False)          # only for a term or light view: no room taken otherwise
         self.normalize.setToolTip("Brighten a term or light view so that its brightest pixel is white "
                                   "(the factor is shown on the image)")
         self.normalize.toggled.connect(lambda on: self._show_terms())
@@ -106,7 +106,7 @@ class ImageDisplay(QObject):
     def _view_changed(self, name):
         self._ask_for_terms()
         self.render.set_want_difference(name == DIFFERENCE)
-        self.normalize.setEnabled(scalable(name))
+        self.normalize.setVisible(scalable(name))
         if name == FULL:
             self.view.legend = []
             if self.render.last_image is not None:

@@ -1,5 +1,5 @@
 """The toolbar: what the image shows (Show, Normalize, antialiasing), what is drawn over it (Pin Q,
-Whole tree, Vectors, Pixel grid), the method, a held look A to compare, and presentation mode.
+Whole tree, Vectors, Pixel grid), the method, presentation mode, and a held look A to compare.
 Built once; its controls belong to the objects they steer."""
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtWidgets import QComboBox, QLabel, QToolBar, QToolButton
@@ -48,11 +48,11 @@ def toolbar(display, aa, pin, marks, methods, presentation, menus, hold=None):
     bar.addSeparator()
     bar.addWidget(methods.combo())
     bar.addSeparator()
-    if hold is not None:                  # Hold A on and off, and how A and B are shown while held
+    bar.addAction(presentation)
+    if hold is not None:                  # Hold A on and off, and how A and B are shown while held: last,
+        bar.addSeparator()                # so a narrow screen's overflow takes them (the ☰ menu has them)
         bar.addAction(hold.toggle)
         modes = bar.addWidget(hold.modes)
         modes.setVisible(False)
         hold.changed.connect(modes.setVisible)
-        bar.addSeparator()
-    bar.addAction(presentation)
     return bar, menu_action
