@@ -141,9 +141,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
             self.pixel.clear()
         if step.presentation:
             self.presentation.setChecked(True)
-        self.raise_panel("lesson")                 # the step's text (behind the view in presentation's column)
-        if step.view or step.pixel is not None:
-            self.raise_panel(step.view or "inspector")
+        self._step_panels(step)
         if step.algorithm_step:
             self.panels["algorithm"].go(step.algorithm_step - 1)
 
@@ -193,9 +191,17 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.sweeps.said.connect(say)
 
     # -- layouts ----------------------------------------------------------------------
+    def _step_panels(self, step):
+        """The step's text in front, then the step's view (behind it in presentation's column)."""
+        self.raise_panel("lesson")
+        if step.view or step.pixel is not None:
+            self.raise_panel(step.view or "inspector")
+
     def _presentation(self, on):
         self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL)
-        if on and self.pixel.tree is not None:
+        if self.lesson.step is not None:             # a lesson runs: its panels, as the step has them
+            self._step_panels(self.lesson.step)
+        elif on and self.pixel.tree is not None:
             self.raise_panel("inspector")           # the column's tab that explains the pixel
 
     def raise_panel(self, name):

@@ -6,7 +6,7 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 import pytest  # noqa: E402
 from PySide6.QtCore import QSettings, Qt  # noqa: E402
-from PySide6.QtWidgets import QMessageBox  # noqa: E402
+from PySide6.QtWidgets import QApplication, QMessageBox  # noqa: E402
 
 from rayscope.app.document import Document  # noqa: E402
 from rayscope.app.window import MainWindow  # noqa: E402
@@ -94,3 +94,18 @@ def test_a_lesson_that_does_not_read_is_one_line(qtbot, window, tmp_path):
     assert not window.lesson.start(str(path))
     assert len(said) == 1 and said[0].startswith(f"{path}:3:") and "\n" not in said[0]
     assert window.lesson.lesson is None and window.document.text == LECTURE_TEXT
+
+
+def test_presentation_mode_keeps_the_steps_panel_in_front(qtbot, window):
+    def in_front(name):
+        QApplication.processEvents()
+        return not window.panels[name].visibleRegion().isEmpty()
+    assert window.lesson.start()                         # step 1: its text, no pixel
+    window.presentation.setChecked(True)                 # as `rayscope --lesson 1 --presentation` does
+    assert in_front("lesson")
+    window.lesson.next()                                 # step 2 clicks a pixel: its board in front
+    assert in_front("inspector")
+    window.presentation.setChecked(False)
+    window.presentation.setChecked(True)
+    assert in_front("inspector")
+    window.presentation.setChecked(False)
