@@ -2,7 +2,7 @@
 Whole tree, Vectors, Pixel grid), the method, presentation mode, and a held look A to compare.
 Built once; its controls belong to the objects they steer."""
 from PySide6.QtCore import QObject, Signal
-from PySide6.QtWidgets import QComboBox, QLabel, QToolBar, QToolButton
+from PySide6.QtWidgets import QComboBox, QLabel, QSizePolicy, QToolBar, QToolButton
 
 AA_CHOICES = ["auto", "off", "2×2", "3×3", "4×4"]
 
@@ -55,4 +55,6 @@ def toolbar(display, aa, pin, marks, methods, presentation, menus, hold=None):
         modes = bar.addWidget(hold.modes)
         modes.setVisible(False)
         hold.changed.connect(modes.setVisible)
+    for combo in bar.findChildren(QComboBox):     # never squeezed to a cut text: a full bar overflows instead
+        combo.setSizePolicy(QSizePolicy.Fixed, combo.sizePolicy().verticalPolicy())
     return bar, menu_action

@@ -7,7 +7,7 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
-from PySide6.QtCore import QPoint, QSettings, Qt  # noqa: E402
+from PySide6.QtCore import QPoint, QRectF, QSettings, Qt  # noqa: E402
 from PySide6.QtWidgets import QDialogButtonBox, QMessageBox  # noqa: E402
 
 from rayscope.app.document import Document  # noqa: E402
@@ -235,12 +235,13 @@ def test_a_held_look_stays_while_a_slider_changes_b(qtbot, window):
     assert window.view.held_rect().isEmpty()
 
 
-def test_side_by_side_shows_a_left_of_b_and_a_click_on_either_is_the_same_pixel(qtbot, window):
+def test_side_by_side_shows_a_beside_b_and_a_click_on_either_is_the_same_pixel(qtbot, window):
     a, b = held(qtbot, window)
     assert window.hold.mode == SIDE
     view = window.view
     left, right = view.held_rect(), view.image_rect()
-    assert left.right() < right.left() and left.width() > 100 and abs(left.width() - right.width()) < 1
+    beside = left.right() < right.left() or left.bottom() < right.top()      # side by side, or A above B
+    assert beside and left.width() > 100 and abs(left.width() - right.width()) < 1
     shot = view.grab().toImage()
     i, j = 26, 20
     for rect, image in ((left, a), (right, b)):              # each image where it is drawn
@@ -311,3 +312,16 @@ def test_a_clicked_pixel_with_a_hold_has_its_terms_in_a_and_in_b(qtbot, window):
     assert board.live.board_text() == format_tree(window.pixel.tree) and window.pixel.tree.ray.hit.finish.kd == 0.3
     window.hold.let_go()
     assert not board.held.isVisible() and "B (live)" not in board.live.heading.text()
+
+
+def test_a_tall_view_stacks_a_above_b_where_that_gives_larger_images():
+    import numpy as np
+    from rayscope.app.widgets.compare_view import Compare
+    compare = Compare(np.zeros((40, 40, 3), np.uint8), SIDE)
+    a, b = compare.rects(900, 500, 8, (40, 40))                 # wide: side by side
+    assert not compare.is_stacked and a.right() < b.left() and a.top() == b.top()
+    a, b = compare.rects(420, 900, 8, (40, 40))                 # tall (presentation's narrow image side)
+    assert compare.is_stacked and a.bottom() < b.top() and a.left() == b.left()
+    assert b.width() > (420 - 16) / 2                           # larger than side by side would give
+    region = compare.live_region(QRectF(0, 0, 420, 900), a)
+    assert region.top() > a.bottom() and not region.intersects(a)   # B's drawings stay off A

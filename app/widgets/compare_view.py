@@ -41,30 +41,51 @@ class Compare:
         self.over = over                        # the difference map's uint8 array, or None
         self.over_image = qimage(over) if over is not None else None
         self.legend = list(legend)              # [(rgb 0..1, text)] of the difference map
+        self.is_stacked = False                 # A above B (rects() decides, for the view it is given)
 
     # -- geometry ------------------------------------------------------------------------------
     def rects(self, width, height, room, b_size):
-        """(A's rect, B's rect) in a view of width x height with `room` px free around the images."""
+        """(A's rect, B's rect) in a view of width x height with `room` px free around the images:
+        side by side, or A above B where the view is tall enough for that to give larger images."""
         inner = QRectF(room, room, width - 2 * room, height - 2 * room)
         bw, bh = b_size
         if self.mode != SIDE:
             b = fit(inner, bw, bh)
             return b, b
-        half = (inner.width() - GAP) / 2
-        a_box = QRectF(inner.left(), inner.top(), half, inner.height())
-        b_box = QRectF(inner.left() + half + GAP, inner.top(), half, inner.height())
+        self.is_stacked = self.stacked(inner)
+        if self.is_stacked:
+            half = (inner.height() - GAP) / 2
+            a_box = QRectF(inner.left(), inner.top(), inner.width(), half)
+            b_box = QRectF(inner.left(), inner.top() + half + GAP, inner.width(), half)
+        else:
+            half = (inner.width() - GAP) / 2
+            a_box = QRectF(inner.left(), inner.top(), half, inner.height())
+            b_box = QRectF(inner.left() + half + GAP, inner.top(), half, inner.height())
         a = fit(a_box, self.held.shape[1], self.held.shape[0])
         b = fit(b_box, bw, bh)
-        # the pair as close as the view allows: each image against the gap
+        # the pair as close as the view allows: each image against the gap, the pair centred
+        if self.is_stacked:
+            a.moveBottom(a_box.bottom())
+            b.moveTop(b_box.top())
+            shift = (inner.height() - (b.bottom() - a.top())) / 2 - (a.top() - inner.top())
+            return a.translated(0, shift), b.translated(0, shift)
         a.moveRight(a_box.right())
         b.moveLeft(b_box.left())
         shift = (inner.width() - (b.right() - a.left())) / 2 - (a.left() - inner.left())
         return a.translated(shift, 0), b.translated(shift, 0)
 
+    @staticmethod
+    def stacked(inner):
+        """A above B gives the larger images (square ones: the half of the longer side, or the shorter side)."""
+        return min(inner.width(), (inner.height() - GAP) / 2) > min((inner.width() - GAP) / 2, inner.height())
+
     def live_region(self, view_rect, a_rect):
-        """What B's vectors and labels may cover: the view, but A's side of it side by side."""
+        """What B's vectors and labels may cover: the view, but A's side (or top) of it side by side."""
         if self.mode != SIDE:
             return view_rect
+        if self.is_stacked:
+            top = a_rect.bottom() + GAP / 2
+            return QRectF(view_rect.left(), top, view_rect.width(), view_rect.bottom() - top + 1)
         left = a_rect.right() + GAP / 2
         return QRectF(left, view_rect.top(), view_rect.right() - left + 1, view_rect.height())
 
