@@ -1,0 +1,74 @@
+"""The records that the kernels pass around instead of long lists of arrays, and the reads and
+writes of a 3-vector in a row of a flat array.
+
+numba takes a NamedTuple of arrays as one argument (a tuple type, its fields by name); a kernel
+that gets one gets all of its arrays, so no kernel takes more than a dozen arguments.
+"""
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from .borrow import borrowed
+
+
+class PackedScene(NamedTuple):
+    """The scene as the kernels read it (core/render/pack.py packs it): E (3,), s, density,
+    spheres (n, SPHERE_W), nodes (BVH nodes, NODE_W columns; none below BVH_MIN_SPHERES),
+    lights (m, LIGHT_W), Ia (3,), bg (3,), max_level, bailout. Columns: layout.py."""
+    E: np.ndarray
+    s: float
+    density: int
+    spheres: np.ndarray
+    nodes: np.ndarray
+    lights: np.ndarray
+    Ia: np.ndarray
+    bg: np.ndarray
+    max_level: int
+    bailout: float
+
+
+class RowRays(NamedTuple):
+    """The row pass's records for a chunk of a row (primary.py), generation 0 (the primary rays)
+    and 1 (the rays they spawn first): org, dirs (2, 3, w) origins and unit directions, hits
+    (2, HIT_W, w) their hits, lits (2, lights, LIGHT0_W, w) each light at those hits."""
+    org: np.ndarray
+    dirs: np.ndarray
+    hits: np.ndarray
+    lits: np.ndarray
+
+
+class Tape(NamedTuple):
+    """What trace_sample writes besides the color: with `record`, every ray into rec (RAY_W
+    columns) and every light verdict into rec_lights (LREC_W); with `want_aux`, the teaching
+    views' terms into aux (A_LIGHTS + lights rows, 3)."""
+    rec: np.ndarray
+    rec_lights: np.ndarray
+    record: bool
+    aux: np.ndarray
+    want_aux: bool
+
+
+# Inlined: a function of its own would take a reference to every array it is passed.
+@njit(cache=True, error_model="numpy", inline="always")
+def borrowed_scene(sc):
+    """sc with borrowed views of its arrays (borrow.py): reading them takes no reference counts."""
+    return PackedScene(borrowed(sc.E), sc.s, sc.density, borrowed(sc.spheres), borrowed(sc.nodes),
+                       borrowed(sc.lights), borrowed(sc.Ia), borrowed(sc.bg), sc.max_level, sc.bailout)
+
+
+# Rows are written and read by index, never through a row view: a view of a shared
+# array takes a reference count, an atomic operation that both threads would contend for.
+@njit(cache=True, error_model="numpy", inline="always")
+def put3(a, m, col, v):
+    a[m, col], a[m, col + 1], a[m, col + 2] = v[0], v[1], v[2]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def get3(a, m, col):
+    return (a[m, col], a[m, col + 1], a[m, col + 2])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def col3(a, g, row, m):
+    return (a[g, row, m], a[g, row + 1, m], a[g, row + 2, m])
