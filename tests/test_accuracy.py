@@ -19,7 +19,7 @@ from rayscope.core.lab.accuracy_charts import (ERROR_BOUND, FIXED, INT_ULP, NONE
 from rayscope.core.render.kernels.hit import OFFSET_ULPS, interaction
 from rayscope.core.render.kernels.intersect import sphere_roots
 from rayscope.core.render.kernels.layout import FLOAT32, FLOAT64, NAIVE, ROBUST
-from rayscope.core.render.kernels.trace import refract
+from rayscope.core.render.kernels.children import refract
 from rayscope.core.render.kernels.vec import normalize
 
 SWEEP = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])

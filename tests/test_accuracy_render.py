@@ -64,7 +64,7 @@ def test_no_nan_in_any_method_or_precision(path):
         for p in (layout.FLOAT64, layout.FLOAT32):
             n = packed.density
             terms = np.zeros((n, n, A_LIGHTS + packed.lights.shape[0], 3), np.float32)
-            render_terms(*packed, m, p, 0, n, terms)
+            render_terms(packed, m, p, 0, n, terms)
             assert np.isfinite(terms).all(), (path, m, p)
 
 

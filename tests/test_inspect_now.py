@@ -21,7 +21,7 @@ CASES = ["lecture", "refraction", "total_internal_reflection", "mirror", "shadow
 def record(kernel, packed, m, p, aa, i, j, sp, sq):
     n = 4096
     rec, rec_lights = np.zeros((n, K.RAY_W)), np.zeros((n * max(1, packed.lights.shape[0]), K.LREC_W))
-    out = kernel(*packed, m, p, aa, i, j, sp, sq, rec, rec_lights)
+    out = kernel(packed, m, p, aa, i, j, sp, sq, rec, rec_lights)
     return out, rec[:out[4]], rec_lights[:out[5]]
 
 

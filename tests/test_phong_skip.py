@@ -1,10 +1,10 @@
-"""trace.phong_adds_nothing: where it says the specular term cannot change the sum, pow() is not
+"""phong.phong_adds_nothing: where it says the specular term cannot change the sum, pow() is not
 called; the sum must then be exactly what it is with pow() (libm's, the one the kernels call)."""
 import math
 
 from hypothesis import given, settings, strategies as st
 
-from rayscope.core.render.kernels.trace import phong_adds_nothing
+from rayscope.core.render.kernels.phong import phong_adds_nothing
 
 unit = st.floats(min_value=5e-324, max_value=1.0)
 exponent = st.floats(min_value=0.01, max_value=1e5)

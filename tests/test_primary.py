@@ -12,6 +12,7 @@ from rayscope.core.render.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_BLO
 from rayscope.core.render.bvh import build
 from rayscope.core.render.kernels.local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from rayscope.core.render.kernels.primary import row_pass
+from rayscope.core.render.kernels.records import PackedScene, RowRays, Tape
 from rayscope.core.render.kernels.shadow import PACKET, SHADOW_W
 from rayscope.core.render.kernels.trace import trace_sample
 from rayscope.core.render.kernels.vec import dot, normalize, sub
@@ -45,21 +46,22 @@ def lights_array(points):
 
 
 @njit
-def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors, done):
+def both_paths(sc, xs, y, colors, done):
     """Each sample of the row traced from the row pass (colors[0]) and by the one-ray path (colors[1]),
-    both through `nodes` (a BVH, or none); where row_local() shades it (done), its color in colors[2]."""
+    both through sc.nodes (a BVH, or none); where row_local() shades it (done), its color in colors[2]."""
     n = xs.shape[0]
+    E = sc.E
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
-    hits, lits = np.empty((2, HIT_W, n)), np.empty((2, lights.shape[0], LIGHT0_W, n))
+    hits, lits = np.empty((2, HIT_W, n)), np.empty((2, sc.lights.shape[0], LIGHT0_W, n))
+    row = RowRays(org, dirs, hits, lits)
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
     shadow_rays, blocked = np.empty((SHADOW_W, n)), np.empty(PACKET, np.int64)
     # generation 1 in the row pass only without a tree, as render_row() does
-    row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, nodes.shape[0] == 0, org, dirs, hits, lits,
-             child, best_k, best_t, shadow_rays, blocked)
-    stack, rec, rec_lights, aux = np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)), np.empty((1, LREC_W)), np.empty((1, 3))
-    Ia, bg = np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3])
+    row_pass(sc, xs, y, sc.nodes.shape[0] == 0, row, child, (best_k, best_t, shadow_rays, blocked))
+    stack = np.empty((sc.max_level + 2, STACK_W))
+    tape = Tape(np.empty((1, RAY_W)), np.empty((1, LREC_W)), False, np.empty((1, 3)), False)
     local = np.empty((LOCAL_W, n))
-    row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], n, local)
+    row_local(sc, dirs[0], hits[0], lits[0], n, local)
     for m in range(n):
         done[m] = local[LC_DONE, m] > 0
         if done[m]:                                   # the local color where the tree ends at the hit
@@ -68,9 +70,7 @@ def both_paths(E, xs, y, spheres, nodes, lights, max_level, bailout, colors, don
         for path in range(2):
             m0, j1 = (m, child[m]) if path == 0 else (-1, -1)
             d = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m])
-            r, g, b, rays, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, 0, 0,
-                                               stack, rec, rec_lights, False, aux, False, hits, lits, m0, j1,
-                                               org, dirs)
+            r, g, b, rays, _, _ = trace_sample(E, d, sc, 0, 0, stack, tape, row, m0, j1)
             colors[path, m, 0], colors[path, m, 1], colors[path, m, 2], colors[path, m, 3] = r, g, b, rays
     return child
 
@@ -84,8 +84,10 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
     hits, lits = np.empty((2, HIT_W, n)), np.empty((2, len(lights), LIGHT0_W, n))
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
-    row_pass(E, xs, y, spheres, nodes, lights, max_level, 1 / 255, False, org, dirs, hits, lits, child, best_k, best_t,
-             np.empty((SHADOW_W, n)), np.empty(PACKET, np.int64))
+    sc = PackedScene(E, s, density, spheres, nodes, lights, np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3]),
+                     max_level, 1 / 255)
+    row_pass(sc, xs, y, False, RowRays(org, dirs, hits, lits), child,
+             (best_k, best_t, np.empty((SHADOW_W, n)), np.empty(PACKET, np.int64)))
     hit_count, shadows = 0, [0, 0]           # shadow rays unblocked, blocked
     for m in range(n):
         o = (E[0], E[1], E[2])
@@ -114,7 +116,7 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
                     assert (lits[0, i, G_BLOCKER, m] >= 0) == (blocker >= 0), f"sample {m}, light {i}"
                     shadows[blocker >= 0] += 1
     colors, done = np.empty((3, n, 4)), np.zeros(n, np.bool_)
-    child = both_paths(E, xs, y, spheres, nodes, lights, max_level, 1 / 255, colors, done)
+    child = both_paths(sc, xs, y, colors, done)
     np.testing.assert_array_equal(colors[0], colors[1])       # bit for bit, and the same rays cast
     np.testing.assert_array_equal(colors[2][done], colors[1][done])
     assert not (done & (child >= 0)).any()                    # only trees that end at the hit

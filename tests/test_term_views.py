@@ -23,7 +23,7 @@ def terms_of(scene):
     packed = pack(scene)
     n = packed.density
     terms = np.zeros((n, n, layout.A_LIGHTS + packed.lights.shape[0], 3), np.float32)
-    render_terms(*packed, layout.ROBUST, layout.FLOAT64, 0, n, terms)
+    render_terms(packed, layout.ROBUST, layout.FLOAT64, 0, n, terms)
     return terms
 
 

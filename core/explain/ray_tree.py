@@ -52,7 +52,7 @@ def _record(packed, m, p, aa, i, j, sp, sq):
     while True:
         rec = np.zeros((capacity, K.RAY_W))
         rec_lights = np.zeros((capacity * n_lights, K.LREC_W))
-        r, g, b, rays, n_rec, n_lrec = inspect_sample(*packed, m, p, aa, i, j, sp, sq, rec, rec_lights)
+        r, g, b, rays, n_rec, n_lrec = inspect_sample(packed, m, p, aa, i, j, sp, sq, rec, rec_lights)
         if n_rec < capacity or capacity >= MAX_RECORDED_RAYS:
             return (r, g, b), rays, rec[:n_rec], rec_lights[:n_lrec], n_rec >= capacity
         capacity *= 16

@@ -39,7 +39,7 @@ def packed_terms(packed, method="robust", precision="float64"):
     d = packed.density
     terms = np.zeros((d, d, LIGHTS + packed.lights.shape[0], 3), np.float32)
     with KERNEL_LOCK:
-        render_terms(*packed, m, p, 0, d, terms)
+        render_terms(packed, m, p, 0, d, terms)
     return terms
 
 

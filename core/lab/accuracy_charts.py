@@ -400,7 +400,7 @@ def sweep_refraction(ks, eta=1.5):
     """Relative error of the refracted cosine -T·N leaving glass (mu = eta) at distance k
     from the critical angle, float64 kernel and float32 formula, against the oracle."""
     from rayscope.core.lab import oracle
-    from rayscope.core.render.kernels.trace import refract
+    from rayscope.core.render.kernels.children import refract
     err = {FLOAT64: [], FLOAT32: []}
     N = (0.0, 0.0, 1.0)
     rng = np.random.default_rng(0)

@@ -87,12 +87,10 @@ def compiled_ready():
     return bool(_compiled.inspect_sample.signatures) or kernel_cache.is_cached("inspect_sample")
 
 
-def inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                   aa, i, j, p, q, rec, rec_lights):
+def inspect_sample(packed, method, precision, aa, i, j, p, q, rec, rec_lights):
     """kernels/render.py's inspect_sample: compiled when that needs no compile, else uncompiled."""
     kernel = _compiled.inspect_sample if compiled_ready() else uncompiled().inspect_sample
-    return kernel(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                  aa, i, j, p, q, rec, rec_lights)
+    return kernel(packed, method, precision, aa, i, j, p, q, rec, rec_lights)
 
 
 __all__ = ["inspect_sample", "compiled_ready", "uncompiled"]

@@ -104,9 +104,9 @@ def compile_kernel(name):
     if name == RENDER:
         renderer.warm_up()
     elif name == TERMS:
-        render_terms(*packed, m, p, 0, 1, np.zeros((1, 1, A_LIGHTS + 1, 3), np.float32))
+        render_terms(packed, m, p, 0, 1, np.zeros((1, 1, A_LIGHTS + 1, 3), np.float32))
     elif name == INSPECT:
-        inspect_sample(*packed, m, p, 1, 0, 0, 0, 0, np.zeros((8, RAY_W)), np.zeros((8, LREC_W)))
+        inspect_sample(packed, m, p, 1, 0, 0, 0, 0, np.zeros((8, RAY_W)), np.zeros((8, LREC_W)))
     elif name in (RECORD, SHADE):
         from rayscope.core.render.relight import Relight
         relight, out = Relight(), np.zeros((1, 1, 3), np.uint8)

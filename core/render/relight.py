@@ -67,8 +67,7 @@ class Relight:
         if self._same_rays(held, packed, method):
             changed = np.zeros(packed.density, np.int64)
             with KERNEL_LOCK:
-                shade_rows(packed.spheres, packed.lights, packed.Ia, packed.bg, packed.max_level, packed.bailout,
-                           *held[2:5], 0, packed.density, out, changed)
+                shade_rows(packed, *held[2:5], 0, packed.density, out, changed)
             if not changed.any():
                 return 0
             last = None             # a weight crossed adc_bailout: traced, and recorded at the next edit
@@ -96,7 +95,7 @@ class Relight:
         rays_per_row = np.zeros(d, np.int64)
         t0 = time.perf_counter()
         with KERNEL_LOCK:
-            record_rows(*packed, *options(*method), 0, d, node_k, node_tree, reach, out, rays_per_row)
+            record_rows(packed, *options(*method), 0, d, node_k, node_tree, reach, out, rays_per_row)
         if (rays_per_row == OVERFLOW).any():
             self._refused = (packed, method)
             return None

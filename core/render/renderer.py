@@ -54,7 +54,7 @@ def render_part(packed, out, j0, j1, step=1, aa=1, method="robust", precision="f
         rays_per_row = np.zeros(packed.density, dtype=np.int64)
     rays_per_row[j0:j1] = 0
     with KERNEL_LOCK:
-        render_rows(*packed, m, p, aa, j0, j1, step, out, rays_per_row, NEVER if stop is None else stop,
+        render_rows(packed, m, p, aa, j0, j1, step, out, rays_per_row, NEVER if stop is None else stop,
                     numba.get_num_threads())
     return int(rays_per_row[j0:j1].sum())
 

@@ -16,7 +16,8 @@ from numba import njit
 from .hit import occluder, offset_origin
 from .layout import (CX, CY, CZ, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, IB, IG, IR,
                      KA, KD, KR, KS, KT, N, NOT_SEARCHED, OB, OG, OR, PX, PY, PZ, RADIUS, ROBUST, TRACED)
-from .trace import child_verdict, phong_adds_nothing
+from .children import child_verdict
+from .phong import light_term
 from .vec import dot, normalize, sub
 
 # local[:, m]: the sample's color, the rays it casts, and whether it was computed here (1) or is
@@ -33,12 +34,13 @@ def ends_here(spheres, k, max_level, bailout):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs, hit, lit, count, local):
-    """local[:, m], m < count, for the primary hits hit[:, m] (lit: their lights) that end there."""
+def row_local(sc, dirs, hit, lit, count, local):
+    """local[:, m], m < count, for scene sc's primary hits hit[:, m] (lit: their lights) that end there."""
+    spheres, nodes, lights, Ia = sc.spheres, sc.nodes, sc.lights, sc.Ia
     for m in range(count):
         local[LC_DONE, m] = 0.0
         k = int(hit[H_K, m])
-        if k < 0 or not ends_here(spheres, k, max_level, bailout):
+        if k < 0 or not ends_here(spheres, k, sc.max_level, sc.bailout):
             continue
         r = spheres[k, RADIUS]
         C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
@@ -81,13 +83,10 @@ def row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs, hit, lit, co
             R = (Nn[0] * (2.0 * NdotL) - L[0], Nn[1] * (2.0 * NdotL) - L[1], Nn[2] * (2.0 * NdotL) - L[2])
             RdotV = R[0] * V[0] + R[1] * V[1] + R[2] * V[2]
             Ip = (lights[i, IR], lights[i, IG], lights[i, IB])
-            diffuse = (kd * Ip[0] * O[0] * NdotL, kd * Ip[1] * O[1] * NdotL, kd * Ip[2] * O[2] * NdotL)
-            a = (ks * Ip[0] * O[0], ks * Ip[1] * O[1], ks * Ip[2] * O[2])
-            x = min(1.0, RdotV)
-            phong = 0.0 if not RdotV > 0 or phong_adds_nothing(x, n, a, diffuse) else x ** n
-            lr += diffuse[0] + a[0] * phong
-            lg += diffuse[1] + a[1] * phong
-            lb += diffuse[2] + a[2] * phong
+            diffuse, specular = light_term(kd, ks, n, Ip, O, NdotL, RdotV, False)
+            lr += diffuse[0] + specular[0]
+            lg += diffuse[1] + specular[1]
+            lb += diffuse[2] + specular[2]
         if known:
             # trace_sample()'s sum: c = 0 + w·local with w = 1
             local[LC_R, m], local[LC_G, m], local[LC_B, m] = 0.0 + 1.0 * lr, 0.0 + 1.0 * lg, 0.0 + 1.0 * lb

@@ -27,7 +27,7 @@ from .hit import interaction, offset_origin
 from .layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_R, H_SHADED,
                      H_T, KD, KR, KS, KT, NOT_SEARCHED, PX, PY, PZ, RADIUS, TRACED)
 from .shadow import row_shadows
-from .trace import child_verdict, refract
+from .children import child_verdict, refract
 from .vec import dot, normalize, scale, sub
 
 # A sphere farther than this share of (r + |C - E|) beyond the plane of a row's rays is hit
@@ -36,12 +36,15 @@ PLANE_PAD = 1e-6
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits, child,
-             best_k, best_t, shadow_rays, blocked):
-    """Generation 0 (the primary rays through canvas x = xs[m], height y) into org[0], dirs[0],
-    hits[0], lits[0], with its shadow rays' verdicts where there is a BVH (shadow.py); with `children`, generation 1
-    (each primary hit's next ray, see row_children) into org[1], ..., lits[1] at column child[m]
-    (-1: none). shadow_rays and blocked are the shadow pass's scratch (row_shadows)."""
+def row_pass(sc, xs, y, children, row, child, work):
+    """Generation 0 (scene sc's primary rays through canvas x = xs[m], height y) into row.org[0],
+    dirs[0], hits[0], lits[0] (records.RowRays), with its shadow rays' verdicts where there is a BVH
+    (shadow.py); with `children`, generation 1 (each primary hit's next ray, see row_children) into
+    org[1], ..., lits[1] at column child[m] (-1: none). work: (best_k, best_t, shadow_rays,
+    blocked), the hit search's and the shadow pass's scratch (row_shadows)."""
+    E, spheres, nodes, lights = sc.E, sc.spheres, sc.nodes, sc.lights
+    org, dirs, hits, lits = row
+    best_k, best_t, shadow_rays, blocked = work
     n = xs.shape[0]
     row_directions(E, xs, y, org[0], dirs[0])
     row_hits(E, xs, y, spheres, dirs[0], best_k, best_t)
@@ -53,7 +56,7 @@ def row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org
         for m in range(n):
             child[m] = -1
         return
-    spawned = row_children(spheres, max_level, bailout, dirs[0], hits[0], child, org[1], dirs[1])
+    spawned = row_children(spheres, sc.max_level, sc.bailout, dirs[0], hits[0], child, org[1], dirs[1])
     hits_from_points(spheres, org[1], dirs[1], spawned, best_k, best_t)
     row_interactions(spheres, org[1], dirs[1], spawned, best_k, best_t, hits[1])
     row_lights(lights, hits[1], spawned, lits[1])

@@ -10,6 +10,7 @@ from .borrow import borrowed, keep_alive
 from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
 from .local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from .primary import row_pass
+from .records import RowRays, Tape, borrowed_scene
 from .shadow import PACKET, SHADOW_W
 from .trace import trace_one, trace_sample
 from .vec import normalize
@@ -79,32 +80,34 @@ def row_scratch(density, step, aa, max_level, n_lights):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-               aa, j, step, out, scratch):
-    """Pixels i = 0, step, 2·step, ... of row j, each filling its step x step block of `out`.
-    scratch: row_scratch(density, step, aa, max_level, lights). Returns the rays cast."""
+def render_row(sc, method, precision, aa, j, step, out, scratch):
+    """Pixels i = 0, step, 2·step, ... of row j of scene sc, each filling its step x step block of
+    `out`. scratch: row_scratch(density, step, aa, max_level, lights). Returns the rays cast."""
     # all of a row's primary rays at once (primary.py) for the reference method; the others
     # (float32, the textbook roots) keep the one-ray path that they are measured by
     rowwise = method == ROBUST and precision == FLOAT64
+    s, density = sc.s, sc.density
     count = (density + step - 1) // step
     n = count * aa                                  # samples along one sub-row
     (stack_, rec_, rec_lights_, aux_, xs_, best_k_, best_t_, child_, org_, dirs_, hits_, lits_,
      shadow_rays_, blocked_, local_, acc_) = scratch
-    stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
-    E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
-                                         borrowed(Ia), borrowed(bg))
+    stack = borrowed(stack_)
+    tape = Tape(borrowed(rec_), borrowed(rec_lights_), False, borrowed(aux_), False)
+    sc = borrowed_scene(sc)
+    E, bg = sc.E, sc.bg
     # the row pass's arrays (primary.py): the primary rays (generation 0) and the rays they
     # spawn first (generation 1), one row per quantity (structure of arrays), for a chunk of
     # the row at a time
     w = chunk_width(n)
-    xs, best_k, best_t, child = borrowed(xs_), borrowed(best_k_), borrowed(best_t_), borrowed(child_)
-    org, dirs, hits, lits = borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_)
-    shadow_rays, blocked = borrowed(shadow_rays_), borrowed(blocked_)
+    xs, child = borrowed(xs_), borrowed(child_)
+    row = RowRays(borrowed(org_), borrowed(dirs_), borrowed(hits_), borrowed(lits_))
+    dirs, hits = row.dirs, row.hits
+    work = (borrowed(best_k_), borrowed(best_t_), borrowed(shadow_rays_), borrowed(blocked_))
     # the samples whose tree ends at the primary hit, shaded from the row pass's records (local.py)
     local = borrowed(local_)
     # the spawned rays against every sphere: below the BVH's threshold only (else the tree's walk, one
     # ray at a time: gathering them through the tree in the row pass measured no faster)
-    children = rowwise and nodes.shape[0] == 0
+    children = rowwise and sc.nodes.shape[0] == 0
     acc = borrowed(acc_)
     for c in range(count):
         acc[c, 0] = acc[c, 1] = acc[c, 2] = 0.0
@@ -123,9 +126,8 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                     p = start + i - c * aa
                     xs[i] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
             if rowwise:
-                row_pass(E, xs, y, spheres, nodes, lights, max_level, bailout, children, org, dirs, hits, lits,
-                         child, best_k, best_t, shadow_rays, blocked)
-                row_local(spheres, nodes, lights, Ia, max_level, bailout, dirs[0], hits[0], lits[0], w, local)
+                row_pass(sc, xs, y, children, row, child, work)
+                row_local(sc, dirs[0], hits[0], row.lits[0], w, local)
             for i in range(min(w, n - start)):
                 if rowwise and hits[0, H_K, i] < 0:
                     r, g, b, nr = 0.0 + 1.0 * bg[0], 0.0 + 1.0 * bg[1], 0.0 + 1.0 * bg[2], 1   # trace_sample()'s sum for a miss
@@ -136,9 +138,7 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
                         d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
                     else:
                         (d, _), m0, j1 = normalize((xs[i] - E[0], y - E[1], -E[2])), -1, -1
-                    r, g, b, nr, _, _ = trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout,
-                                                     method, precision, stack, rec, rec_lights, False, aux, False,
-                                                     hits, lits, m0, j1, org, dirs)
+                    r, g, b, nr, _, _ = trace_sample(E, d, sc, method, precision, stack, tape, row, m0, j1)
                 c = start + i if aa == 1 else pixel_of(start + i, aa)
                 acc[c, 0] += clamp01(r)
                 acc[c, 1] += clamp01(g)
@@ -160,9 +160,8 @@ def render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
-def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                aa, j0, j1, step, out, rays_per_row, stop, threads):
-    """Render rows j0 <= j < j1 of the image, one pixel in `step` along both axes; each
+def render_rows(sc, method, precision, aa, j0, j1, step, out, rays_per_row, stop, threads):
+    """Render rows j0 <= j < j1 of scene sc's image, one pixel in `step` along both axes; each
     rendered pixel fills its step x step block of `out` (uint8, density x density x 3),
     as a mosaic preview. rays_per_row[j] receives the rays cast for row j. Rows not yet begun
     are left as they are once another thread sets stop[0] (a newer edit in the window).
@@ -175,7 +174,7 @@ def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
     # dragged) leaves its rows to the others instead of holding up the pass by its share.
     taken = np.zeros(1, np.int64)
     for _ in prange(threads):
-        scratch = row_scratch(density, step, aa, max_level, lights.shape[0])
+        scratch = row_scratch(sc.density, step, aa, sc.max_level, sc.lights.shape[0])
         while True:
             jb = fetch_add(taken)
             if jb >= n:
@@ -184,23 +183,21 @@ def render_rows(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailou
             if load_flag(stop) != 0:
                 rays_per_row[j] = 0
                 continue
-            rays_per_row[j] = render_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
-                                         method, precision, aa, j, step, out, scratch)
+            rays_per_row[j] = render_row(sc, method, precision, aa, j, step, out, scratch)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision, j, terms):
-    stack_, rec_, rec_lights_, aux_ = (np.empty((max_level + 2, STACK_W)), np.empty((1, RAY_W)),
-                                       np.empty((1, LREC_W)), np.empty((A_LIGHTS + lights.shape[0], 3)))
-    stack, rec, rec_lights, aux = borrowed(stack_), borrowed(rec_), borrowed(rec_lights_), borrowed(aux_)
+def terms_row(sc, method, precision, j, terms):
+    stack_, rec_, rec_lights_, aux_ = (np.empty((sc.max_level + 2, STACK_W)), np.empty((1, RAY_W)),
+                                       np.empty((1, LREC_W)), np.empty((A_LIGHTS + sc.lights.shape[0], 3)))
+    stack, aux = borrowed(stack_), borrowed(aux_)
+    tape = Tape(borrowed(rec_), borrowed(rec_lights_), False, aux, True)
     hits_, lits_, rays_ = np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1)), np.empty((2, 3, 1))   # unused: no row pass
-    hits, lits, rays = borrowed(hits_), borrowed(lits_), borrowed(rays_)
-    E, spheres, nodes, lights, Ia, bg = (borrowed(E), borrowed(spheres), borrowed(nodes), borrowed(lights),
-                                         borrowed(Ia), borrowed(bg))
-    for i in range(density):
-        d = primary_direction(E, s, density, i, j, 1, 0, 0)
-        trace_sample(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                     stack, rec, rec_lights, False, aux, True, hits, lits, -1, -1, rays, rays)
+    row = RowRays(borrowed(rays_), borrowed(rays_), borrowed(hits_), borrowed(lits_))
+    sc = borrowed_scene(sc)
+    for i in range(sc.density):
+        d = primary_direction(sc.E, sc.s, sc.density, i, j, 1, 0, 0)
+        trace_sample(sc.E, d, sc, method, precision, stack, tape, row, -1, -1)
         for a in range(aux.shape[0]):
             for c in range(3):
                 terms[j, i, a, c] = aux[a, c]
@@ -208,37 +205,35 @@ def terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout,
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
-def render_terms(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                 j0, j1, terms):
-    """One centre sample per pixel, split into the teaching views' terms: terms[j, i, a, :]
+def render_terms(sc, method, precision, j0, j1, terms):
+    """One centre sample per pixel of scene sc, split into the teaching views' terms: terms[j, i, a, :]
     is row a of trace_sample's aux (ambient, diffuse, specular, transmitted, mirror,
     background, normal, info, then each light), unclamped, float32."""
     for j in prange(j0, j1):
-        terms_row(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision, j, terms)
+        terms_row(sc, method, precision, j, terms)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def inspect_sample(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                   aa, i, j, p, q, rec, rec_lights):
-    """Trace sample (p, q) of pixel (i, j) with the recorder on. Returns
+def inspect_sample(sc, method, precision, aa, i, j, p, q, rec, rec_lights):
+    """Trace sample (p, q) of pixel (i, j) of scene sc with the recorder on. Returns
     (r, g, b, rays, n_rec, n_rec_lights) as trace_sample does."""
-    stack, aux, hits, lits, rays = inspect_scratch(max_level)
-    return inspect_sample_in(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                             aa, i, j, p, q, rec, rec_lights, stack, aux, hits, lits, rays)
+    return inspect_sample_in(sc, method, precision, aa, i, j, p, q, rec, rec_lights, inspect_scratch(sc.max_level))
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def inspect_scratch(max_level):
-    """inspect_sample_in's working arrays: the stack, aux, and the row pass's (unused: the one-ray path)."""
-    return (np.empty((max_level + 2, STACK_W)), np.empty((1, 3)), np.empty((2, HIT_W, 1)),
-            np.empty((2, 1, LIGHT0_W, 1)), np.empty((2, 3, 1)))
+    """inspect_sample_in's working arrays: the stack, aux, and the row pass's records (unused: the
+    one-ray path)."""
+    rays = np.empty((2, 3, 1))
+    return (np.empty((max_level + 2, STACK_W)), np.empty((1, 3)),
+            RowRays(rays, rays, np.empty((2, HIT_W, 1)), np.empty((2, 1, LIGHT0_W, 1))))
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def inspect_sample_in(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                      aa, i, j, p, q, rec, rec_lights, stack, aux, hits, lits, rays):
-    """inspect_sample with its working arrays given (inspect_scratch): the record of a whole
-    image (relight.py) calls it for every pixel."""
-    d = primary_direction(E, s, density, i, j, aa, p, q)
-    return trace_one(E, d, spheres, nodes, lights, Ia, bg, max_level, bailout, method, precision,
-                     stack, rec, rec_lights, i >= 0, aux, i < 0, hits, lits, -1, -1, rays, rays)   # (True, False)
+def inspect_sample_in(sc, method, precision, aa, i, j, p, q, rec, rec_lights, work):
+    """inspect_sample with its working arrays given (work: inspect_scratch's): the record of a
+    whole image (relight.py) calls it for every pixel."""
+    stack, aux, row = work
+    d = primary_direction(sc.E, sc.s, sc.density, i, j, aa, p, q)
+    tape = Tape(rec, rec_lights, i >= 0, aux, i < 0)                  # (True, False)
+    return trace_one(sc.E, d, sc, method, precision, stack, tape, row, -1, -1)
