@@ -60,6 +60,15 @@ def offset(Q, N, r, side):
     return Q + N * (side * delta)[:, None]
 
 
+def light_terms(kd, ks, n, Ip, O, NdotL, RdotV):
+    """One light's diffuse + specular at hits it reaches: kernels/phong.py's light_term, vectorised
+    in its order of operations (tests/test_light_term.py holds them equal). kd, ks, n, N·L, R·V: one
+    per hit; Ip (3,); O (hits, 3)."""
+    diffuse = kd[:, None] * Ip * O * NdotL[:, None]
+    phong = np.where(RdotV > 0, np.clip(RdotV, 0.0, 1.0) ** n, 0.0)
+    return diffuse + ks[:, None] * Ip * O * phong[:, None]
+
+
 def shade(P, o, d, w, depth):
     """The color of rays (o, d) of weights w, their children traced generation by generation."""
     S, L = P.spheres, P.lights
@@ -94,8 +103,7 @@ def shade(P, o, d, w, depth):
                 blocked[test] = nearest(so[test], Ls[test], C, r, dist_s[test])
                 lit &= ~blocked
             R = N * (2.0 * NL)[:, None] - Ld
-            phong = np.clip(np.einsum("ij,ij->i", R, -d), 0.0, 1.0) ** sp[:, PHONG_N]
-            term = (sp[:, KD] * NL)[:, None] * L[i, IR:IR + 3] * O + (sp[:, KS] * phong)[:, None] * L[i, IR:IR + 3] * O
+            term = light_terms(sp[:, KD], sp[:, KS], sp[:, PHONG_N], L[i, IR:IR + 3], O, NL, np.einsum("ij,ij->i", R, -d))
             local += np.where(lit[:, None], term, 0.0)
         np.add.at(color, idx, w[:, None] * local)
         kids = []
