@@ -17,7 +17,7 @@ from rayscope.core.render.kernels import layout as K
 from rayscope.core.render.kernels.intersect import sphere_roots
 from rayscope.core.render.inspect_now import inspect_sample
 from rayscope.core.render.pack import pack
-from rayscope.core.render.renderer import check_aa, options
+from rayscope.core.render.renderer import options
 
 KINDS = {K.PRIMARY: RayKind.PRIMARY, K.REFRACTED: RayKind.REFRACTED, K.TIR: RayKind.TOTAL_INTERNAL_REFLECTION,
          K.MIRROR: RayKind.MIRROR}
@@ -184,10 +184,12 @@ def check_pixel(scene, i, j):
 
 
 def inspect_pixel(scene, i, j, aa=1, sample=None, method="robust", precision="float64"):
-    """The PixelTree of pixel (i, j): with aa > 1, of one sample (p, q), or of all when sample is None."""
+    """The PixelTree of pixel (i, j): with aa > 1, of one sample (p, q), or of all when sample is None.
+    aa as its callers checked it (the command line's check_aa; the window's choices are 1 to 4); the
+    pixel and the names are checked here, since the window asks for pixels unchecked (a lesson's
+    step, the pixel kept across an edit)."""
     check_pixel(scene, i, j)
     density = scene.camera.density
-    check_aa(aa)
     m, p = options(method, precision)
     if sample is not None and not all(0 <= s < aa for s in sample):
         raise RayscopeError(f"sample {tuple(sample)} is outside the {aa} x {aa} grid")

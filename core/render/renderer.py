@@ -26,6 +26,8 @@ class Render:
 
 
 def options(method, precision):
+    """The kernels' codes for a method and a precision named by the user; the one check of the names
+    on every path to the kernels (render_part's callers in the window pass them unchecked)."""
     if method not in METHODS:
         raise RayscopeError(f"unknown method {method!r} (choose {' or '.join(METHODS)})")
     if precision not in PRECISIONS:
@@ -34,6 +36,7 @@ def options(method, precision):
 
 
 def check_aa(aa):
+    """At the edge (the command line, the sweep): the kernels take aa as it comes."""
     if not 1 <= aa <= 16:
         raise RayscopeError(f"antialiasing must be from 1 to 16 samples per axis, found {aa}")
 
@@ -72,9 +75,9 @@ def warm_up(method="robust", precision="float64"):
 
 
 def render(scene, aa=1, method="robust", precision="float64", bvh=None):
-    """The whole image of `scene` at its camera's density. bvh: see pack()."""
-    check_aa(aa)
-    options(method, precision)
+    """The whole image of `scene` at its camera's density. aa as its callers checked it (check_aa:
+    the command line and the sweep do); method and precision are checked by render_part. bvh: see
+    pack()."""
     density = scene.camera.density
     check_image_fits(density)
     packed = pack(scene, bvh)
