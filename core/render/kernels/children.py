@@ -16,6 +16,7 @@ from .records import col3, put3
 from .vec import add, dot, normalize, scale, sub
 
 UNIT_SLACK = 2.0 ** -50        # |T|² - 1 beyond this (8 roundoffs) is drift, not rounding
+KIND = 4                       # a ray tuple's kind
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -69,7 +70,8 @@ def transmitted(sc, ray, hit, row, at, me, precision):
     at column `at` of generation 1: taken from there, not computed a second time."""
     _, d, w, depth, _, _, branch = ray
     k, Q, _, Nn, inside = hit
-    kt, eta = sc.spheres[k, KT], sc.spheres[k, ETA]
+    spheres = sc.spheres
+    kt, eta = spheres[k, KT], spheres[k, ETA]
     verdict = child_verdict(w * kt, depth + 1, sc.max_level, sc.bailout)
     o1, d1, kind, mu, cos_i, kk = Q, d, -1, 0.0, 0.0, 0.0
     if verdict == TRACED and at >= 0:
@@ -78,7 +80,7 @@ def transmitted(sc, ray, hit, row, at, me, precision):
     elif verdict == TRACED or me >= 0:
         T, tir, mu, cos_i, kk = refract(d, Nn, inside, eta)
         if verdict == TRACED:                # a refracted ray crosses the surface
-            o1 = offset_origin(Q, Nn, sc.spheres[k, RADIUS], 1.0 if tir else -1.0, precision)
+            o1 = offset_origin(Q, Nn, spheres[k, RADIUS], 1.0 if tir else -1.0, precision)
             d1, kind = T, TIR if tir else REFRACTED
     child = (o1, d1, w * kt, depth + 1, kind, me, A_TRANSMITTED if branch < 0 else branch)
     return verdict, child, (eta, mu, cos_i, kk)
@@ -103,21 +105,23 @@ def children(sc, ray, hit, row, at, stack, top, rec, me, precision):
     """The hit's children: the first traced one (the transmitted one first) comes back to be
     taken in hand next, with the sphere it starts inside (-1: none); a second one waits on the
     stack. Returns (top, next ray (kind -1: none), within). Their verdicts go to rec[me] (me >= 0)."""
-    k, inside = hit[0], hit[4]
-    nxt = (hit[1], ray[1], 0.0, 0, -1, -1, -1)      # none
-    if sc.spheres[k, KT] > 0:                    # transmission, or total internal reflection
+    k, Q, _, _, inside = hit
+    kt, kr = sc.spheres[k, KT], sc.spheres[k, KR]
+    nxt = (Q, ray[1], 0.0, 0, -1, -1, -1)           # none
+    if kt > 0:                    # transmission, or total internal reflection
         verdict, nxt, snell_numbers = transmitted(sc, ray, hit, row, at, me, precision)
         if me >= 0:
             eta, mu, cos_i, kk = snell_numbers
-            rec[me, R_T_STOP], rec[me, R_ETA], rec[me, R_MU], rec[me, R_COS_I], rec[me, R_K] = verdict, eta, mu, cos_i, kk
-    if sc.spheres[k, KR] > 0:                    # mirror
+            rec[me, R_T_STOP], rec[me, R_ETA], rec[me, R_MU] = verdict, eta, mu
+            rec[me, R_COS_I], rec[me, R_K] = cos_i, kk
+    if kr > 0:                                   # mirror
         verdict, mirror = mirrored(sc, ray, hit, me, precision)
-        if mirror[4] >= 0 and nxt[4] >= 0:       # the transmitted ray goes first
+        if mirror[KIND] >= 0 and nxt[KIND] >= 0:   # the transmitted ray goes first
             top = push(stack, top, mirror)
-        elif mirror[4] >= 0:
+        elif mirror[KIND] >= 0:
             nxt = mirror
         if me >= 0:
             rec[me, R_M_STOP] = verdict
     # a refracted ray crosses the surface; a reflected one stays on the side it came from
-    within = k if nxt[4] >= 0 and (nxt[4] == REFRACTED) != inside else -1
+    within = k if nxt[KIND] >= 0 and (nxt[KIND] == REFRACTED) != inside else -1
     return top, nxt, within

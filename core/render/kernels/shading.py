@@ -25,16 +25,17 @@ def shade(sc, row, col, ray, hit, tape, me, n_lrec, method, precision):
     each light's verdict and terms go to tape.rec_lights (me >= 0: the ray's recorder row; n_lrec:
     the rows written so far), its share of the teaching views to tape.aux (want_aux)."""
     _, d, w, _, _, _, branch = ray
-    k, Nn = hit[0], hit[3]
-    O = get3(sc.spheres, k, OR)
-    ka, kd, ks, n = sc.spheres[k, KA], sc.spheres[k, KD], sc.spheres[k, KS], sc.spheres[k, N]
+    k, _, _, Nn, _ = hit
+    spheres, lights, Ia = sc.spheres, sc.lights, sc.Ia
+    O = get3(spheres, k, OR)
+    ka, kd, ks, n = spheres[k, KA], spheres[k, KD], spheres[k, KS], spheres[k, N]
     V = scale(d, -1.0)
-    ambient = (ka * sc.Ia[0] * O[0], ka * sc.Ia[1] * O[1], ka * sc.Ia[2] * O[2])
+    ambient = (ka * Ia[0] * O[0], ka * Ia[1] * O[1], ka * Ia[2] * O[2])
     if tape.want_aux:
         aux_ambient(tape.aux, w, branch, ambient, Nn)
     lr, lg, lb = ambient
     rays = 0
-    for i in range(sc.lights.shape[0]):
+    for i in range(lights.shape[0]):
         verdict, cast = shadow_test(sc, row, col, hit, i, tape.record, me >= 0, method, precision)
         rays += cast
         status, _, L, dist, NdotL, _ = verdict
@@ -44,7 +45,7 @@ def shade(sc, row, col, ray, hit, tape, me, n_lrec, method, precision):
             RdotV = dot(R, V)
         diffuse = specular = (0.0, 0.0, 0.0)
         if status == REACHES:
-            diffuse, specular = light_term(kd, ks, n, get3(sc.lights, i, IR), O, NdotL, RdotV,
+            diffuse, specular = light_term(kd, ks, n, get3(lights, i, IR), O, NdotL, RdotV,
                                            tape.record or tape.want_aux)
             lr += diffuse[0] + specular[0]
             lg += diffuse[1] + specular[1]
@@ -64,10 +65,11 @@ def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
     are those at Q; the shadow ray starts just off the surface and aims at the light, so that near
     the light it runs where Q→P does. `recording`: the inspector's record of this hit."""
     k, Q, _, Nn, inside = hit
-    r, C, P = sc.spheres[k, RADIUS], get3(sc.spheres, k, CX), get3(sc.lights, i, PX)
+    spheres = sc.spheres
+    r, C, P = spheres[k, RADIUS], get3(spheres, k, CX), get3(sc.lights, i, PX)
     L, dist, NdotL, origin = (0.0, 0.0, 0.0), 0.0, 0.0, Q
     hidden = inside and dot(sub(P, C), sub(P, C)) > r * r    # an outside light, Q's own sphere between
-    if sc.spheres[k, KD] == 0 and sc.spheres[k, KS] == 0:   # no shadow ray where it cannot matter
+    if spheres[k, KD] == 0 and spheres[k, KS] == 0:         # no shadow ray where it cannot matter
         if recording:                                        # the inspector still shows L, N·L and R
             L, dist = normalize(sub(P, Q))
             NdotL = dot(Nn, L)
@@ -81,7 +83,7 @@ def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
         return (FACES_AWAY, -1, L, dist, NdotL, origin), 0
     if hidden:
         blocker = k                          # from inside, Q's own sphere hides an outside light
-    elif sc.spheres.shape[0] < 2:
+    elif spheres.shape[0] < 2:
         # alone, Q's own sphere could block nothing: convex, it meets neither a ray leaving it
         # outward nor a chord to a light inside it
         blocker = -1
@@ -91,7 +93,7 @@ def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
         blocker = -1
         Ls, dist_s = normalize(sub(P, origin))
         if dot(Nn, Ls) > 0:                  # else the light lies within the offset of Q
-            blocker = occluder(sc.spheres, sc.nodes, origin, Ls, dist_s, method, precision)
+            blocker = occluder(spheres, sc.nodes, origin, Ls, dist_s, method, precision)
     return (BLOCKED if blocker >= 0 else REACHES, blocker, L, dist, NdotL, origin), 1
 
 

@@ -91,16 +91,17 @@ def nearest_of(sc, row, g, pre, ray, within, method, precision):
     if pre >= 0:
         return int(row.hits[g, H_K, pre]), row.hits[g, H_T, pre]
     o, d = ray[0], ray[1]
+    spheres, nodes = sc.spheres, sc.nodes
     k, t = -1, math.inf
-    if within >= 0 and sc.nodes.shape[0] > 0:
+    if within >= 0 and nodes.shape[0] > 0:
         # a ray inside a sphere leaves it at its far side: only what lies nearer can be hit
         # instead, so the walk starts with that hit in hand and skips every box beyond it
-        t0, t1 = sphere_roots(o, d, get3(sc.spheres, within, CX), sc.spheres[within, RADIUS], method, precision)
+        t0, t1 = sphere_roots(o, d, get3(spheres, within, CX), spheres[within, RADIUS], method, precision)
         t_exit = t0 if t0 > 0 else t1
         if 0 < t_exit < math.inf:
-            k, t = bvh_walk(sc.spheres, sc.nodes, o, d, t_exit, within, method, precision)
+            k, t = bvh_walk(spheres, nodes, o, d, t_exit, within, method, precision)
     if k < 0:
-        k, t = nearest_hit(sc.spheres, sc.nodes, o, d, method, precision)
+        k, t = nearest_hit(spheres, nodes, o, d, method, precision)
     return k, t
 
 
@@ -135,7 +136,8 @@ def note_ray(tape, n_rec, ray, k, t):
 @njit(cache=True, error_model="numpy", inline="always")
 def background(sc, tape, me, ray):
     """The color a miss sees: the background's, into the recorder and the teaching views too."""
-    bg, w, branch = sc.bg, ray[2], ray[6]
+    _, _, w, _, _, _, branch = ray
+    bg = sc.bg
     if me >= 0:
         put3(tape.rec, me, R_LOCAL, (bg[0], bg[1], bg[2]))
     if tape.want_aux:
