@@ -1,6 +1,6 @@
 """The Method menu and toolbar: the ray-sphere intersection (robust, or the textbook quadratic of
 slide 22) and the precision of the geometry (float64, float32). The choice belongs to the window
-(SPEC's scene language has no such field): it re-renders the image, the term views and the
+(the scene language has no such field): it re-renders the image, the term views and the
 inspector with it, and Show > difference maps how far it is from float64 robust. The window puts
 its actions in the Method menu and on the toolbar."""
 from PySide6.QtCore import QObject, Signal

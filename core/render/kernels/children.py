@@ -1,5 +1,5 @@
-"""The rays a hit spawns (SPEC section 3): the transmitted one, kt·T (refracted, or totally
-reflected), and the mirror one, kr·M, each where its factor is not 0 and it is traced (depth and
+"""The rays a hit spawns (docs/scene-language.md, section 5): the transmitted one, kt·T (refracted,
+or totally reflected), and the mirror one, kr·M, each where its factor is not 0 and it is traced (depth and
 adc_bailout). A ray here is the tuple (o, d, w, depth, kind, parent, branch) that trace.py walks:
 origin, unit direction, weight, depth, kind (-1: no ray), its parent's recorder row and the
 teaching views' row it adds to (-1: the primary ray's own terms).
@@ -21,7 +21,7 @@ KIND = 4                       # a ray tuple's kind
 
 @njit(cache=True, error_model="numpy", inline="always")
 def child_verdict(w, depth, max_level, bailout):
-    """Whether a child ray of weight w and depth `depth` is traced (SPEC: depth, adc_bailout)."""
+    """Whether a child ray of weight w and depth `depth` is traced (max_trace_level, adc_bailout)."""
     if depth > max_level:
         return MAX_TRACE_LEVEL
     if w < bailout:
@@ -44,7 +44,7 @@ def refract(d, N, inside, eta):
     if k < 0:                                # total internal reflection: the mirror direction
         return add(d, scale(N, 2.0 * cos_i)), True, mu, cos_i, k
     T = add(scale(d, mu), scale(N, mu * cos_i - math.sqrt(k)))
-    # SPEC's formula is unit to rounding, except where mu·d and mu·cos_i·N cancel (a large mu, or
+    # The lecture's formula is unit to rounding, except where mu·d and mu·cos_i·N cancel (a large mu, or
     # cos_t = sqrt(k) near the critical angle): renormalized only there, as normalize() costs 15 %
     # of the lecture scene's time
     if abs(dot(T, T) - 1.0) > UNIT_SLACK:

@@ -13,7 +13,7 @@ U64 = 2.0 ** -53
 U32 = 2.0 ** -24
 # Spawned rays start this many roundoffs (relative to the hit's magnitude) off the
 # surface: far more than the error of the reprojected hit point and of c = f·f - r²
-# (about 2u·r²), so a ray leaving the surface never sees it again (SPEC section 5).
+# (about 2u·r²), so a ray leaving the surface never sees it again (docs/accuracy.md).
 OFFSET_ULPS = 64.0
 
 

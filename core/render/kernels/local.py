@@ -1,5 +1,5 @@
 """The color of a primary sample whose ray tree ends at its first hit, straight from the row
-pass's records: the local model of SPEC section 3 and nothing else,
+pass's records: the local model of docs/scene-language.md and nothing else,
 
     I = ka·Ia·O + Σ_i visible [ kd·Ip_i·O·(N·L_i) + ks·Ip_i·O·max(R_i·V, 0)^n ],
 

@@ -1,4 +1,5 @@
-"""One light's term at a hit it reaches (SPEC section 3), for every kernel that shades:
+"""One light's term at a hit it reaches (docs/scene-language.md, section 5), for every kernel
+that shades:
 
     kd·Ip·O·(N·L)  +  ks·Ip·O·max(R·V, 0)^n
 

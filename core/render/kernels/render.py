@@ -1,5 +1,6 @@
-"""The image kernels: rows of pixels, each the mean of a x a clamped samples (SPEC section 4),
-and one pixel's samples with the recorder on, for the inspector."""
+"""The image kernels: rows of pixels, each the mean of a x a clamped samples
+(docs/scene-language.md, section 6, "Pixels"), and one pixel's samples with the recorder on, for
+the inspector."""
 import math
 
 import numpy as np

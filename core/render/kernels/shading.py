@@ -1,5 +1,5 @@
-"""Local shading at a hit (SPEC section 3): the ambient term and, for each light, the shadow test
-and light_term (phong.py) where the light reaches the hit,
+"""Local shading at a hit (docs/scene-language.md, section 5): the ambient term and, for each
+light, the shadow test and light_term (phong.py) where the light reaches the hit,
 
     local = ka·Ia·O + Σ_i visible [ kd·Ip_i·O·(N·L_i) + ks·Ip_i·O·max(R_i·V, 0)^n ].
 
@@ -60,7 +60,7 @@ def shade(sc, row, col, ray, hit, tape, me, n_lrec, method, precision):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
-    """Whether light i reaches the hit (SPEC 3: N·L > 0 and no sphere on the way, Q's own included).
+    """Whether light i reaches the hit (N·L > 0 and no sphere on the way, Q's own included).
     Returns ((status, blocker, L, dist, N·L, the shadow ray's origin), shadow rays cast). L and N·L
     are those at Q; the shadow ray starts just off the surface and aims at the light, so that near
     the light it runs where Q→P does. `recording`: the inspector's record of this hit."""

@@ -1,4 +1,4 @@
-"""One sample's ray tree, shaded with the lecture's model (SPEC section 3).
+"""One sample's ray tree, shaded with the lecture's model (docs/scene-language.md, section 5).
 
     I = ka·Ia·O + Σ_i visible [ kd·Ip_i·O·(N·L_i) + ks·Ip_i·O·max(R_i·V, 0)^n ] + kt·T + kr·M
 
