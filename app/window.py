@@ -19,6 +19,7 @@ from rayscope.app.image_drag import ImageDrag
 from rayscope.app.image_marks import ImageMarks
 from rayscope.app.inspected import InspectedPixel
 from rayscope.app.lesson_runner import LessonRunner, lesson_actions
+from rayscope.app.lesson_stage import LessonStage
 from rayscope.app.menus import menu_bar
 from rayscope.app.panels import PANELS, Models
 from rayscope.app.pass_status import PassStatus
@@ -30,7 +31,6 @@ from rayscope.app.sweeps import Sweeps
 from rayscope.app.toolbar import Antialiasing, toolbar
 from rayscope.app.widgets.image_view import ImageView
 from rayscope.app.widgets.methods import Methods
-from rayscope.core.explain.term_views import FULL
 
 DEFAULT_SIZE = (1400, 860)
 CHARTS = ("profile", "lobe", "speed")      # the panels that are matplotlib charts
@@ -75,7 +75,9 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.presentation.setShortcut(QKeySequence("F11"))
         self.presentation.setIconText("Presentation")
         self.pass_status = PassStatus(self.statusBar(), self.render, self)
-        self.lesson_actions = lesson_actions(self.lesson, self._open_lesson, self)
+        self.stage = LessonStage(self.lesson, self.display, self.methods, self.aa, self.marks, self.pixel, self.pin,
+                                 self.presentation, self.panels["algorithm"], self.raise_panel)
+        self.lesson_actions = lesson_actions(self.lesson, lambda: self.stage.open_file(self), self)
         self.menus = menu_bar(self.menuBar(), self.files, document.undo_stack,
                               [self.presentation, self.marks.grid, self.marks.vectors, None, self.hold.hold,
                                self.hold.release, self.hold.mode_menu()], self.docks.values(),
@@ -120,31 +122,6 @@ class MainWindow(layouts.Layouts, QMainWindow):
         """While a lesson runs its panel (with the object list) has half the left column."""
         self.share_stack("objects", 0.5 if lesson is not None else None)
 
-    def _open_lesson(self):
-        from PySide6.QtWidgets import QFileDialog
-        from rayscope.app.files import documents_folder
-        path, _ = QFileDialog.getOpenFileName(self, "Open a lesson", documents_folder(), "Lessons (*.lesson);;All files (*)")
-        if path:
-            self.lesson.start(path)
-
-    def show_step(self, step):
-        """The step's state, its scene already open: the view, the method, the antialiasing, the
-        drawings, the pixel, the panel. Presentation mode is entered where the step asks, never left."""
-        self.display.show(step.show or FULL)
-        self.methods.set(step.method, step.precision)
-        self.aa.combo.setCurrentText("auto" if step.aa == 1 else f"{min(step.aa, 4)}×{min(step.aa, 4)}")
-        self.marks.whole.setChecked(step.whole_tree)
-        if step.pixel is not None:
-            self.pixel.inspect(*step.pixel)
-            self.pin.setChecked(step.pin)
-        else:
-            self.pixel.clear()
-        if step.presentation:
-            self.presentation.setChecked(True)
-        self._step_panels(step)
-        if step.algorithm_step:
-            self.panels["algorithm"].go(step.algorithm_step - 1)
-
     def _toggle(self, text, tip):
         action = QAction(text, self)
         action.setCheckable(True)
@@ -170,10 +147,9 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.methods.changed.connect(lambda *method: self.panels["speed"].rows is not None and self.panels["speed"].draw())
         for chart in CHARTS:                  # a chart on screen has most of the right column
             self.docks[chart].visibilityChanged.connect(lambda visible: QTimer.singleShot(0, self._chart_room))
-        self.lesson.stepShown.connect(self.show_step)
         self.lesson.lessonChanged.connect(self._lesson_room)
         self.lesson.failed.connect(lambda line: say(line, 15000))
-        self.panels["lesson"].openRequested.connect(self._open_lesson)
+        self.panels["lesson"].openRequested.connect(lambda: self.stage.open_file(self))
         self.presentation.toggled.connect(self._presentation)
         self.render.status.connect(self._render_status)
         self.render.readyChanged.connect(self._ready)
@@ -191,17 +167,11 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.sweeps.said.connect(say)
 
     # -- layouts ----------------------------------------------------------------------
-    def _step_panels(self, step):
-        """The step's text in front, then the step's view (behind it in presentation's column)."""
-        self.raise_panel("lesson")
-        if step.view or step.pixel is not None:
-            self.raise_panel(step.view or "inspector")
-
     def _presentation(self, on):
         self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL)
-        if self.lesson.step is not None:             # a lesson runs: its panels, as the step has them
-            self._step_panels(self.lesson.step)
-        elif on and self.pixel.tree is not None:
+        if self.stage.raise_panels():              # a lesson runs: its panels, as the step has them
+            return
+        if on and self.pixel.tree is not None:
             self.raise_panel("inspector")           # the column's tab that explains the pixel
 
     def raise_panel(self, name):
