@@ -15,7 +15,7 @@ from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QApplication, QMenu, QTabBar, QToolBar, QWidget
 
-STATE_VERSION = 4          # saveState's version: a state saved by an older window is not restored
+STATE_VERSION = 3          # saveState's version: a state saved by an older window is not restored
 FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
 
 

@@ -154,17 +154,16 @@ PANELS = (
     Panel("properties", "Properties", properties, "properties", "column", view=False),
     Panel("lesson", "Lesson", lambda m: LessonPanel(m.lesson), "objects", "column", view=False),
     Panel("editor", "Scene text", scene_text, "text", None, view=False),
-    # the inspected pixel's panels, tabbed in this order
+    # the inspected pixel's panels, tabbed in this order; then the scene's speed chart
     Panel("inspector", "Inspector", inspector, "pixel", "column"),
     Panel("side", "Side view", side_view, "pixel", "column"),
     Panel("algorithm", "Algorithm", algorithm, "pixel", None),
     Panel("derivation", "Derivation of R", derivation, "pixel", None),
-    # the charts tabbed beside the scene text, so that every tab of both stacks shows whole
-    Panel("profile", "Profile", profile, "text", None, on_screen=profile_on_screen,
+    Panel("profile", "Profile", profile, "pixel", None, on_screen=profile_on_screen,
           drawn=lambda plot: plot.curves is not None),
-    Panel("lobe", "Lobe", lobe, "text", None,
+    Panel("lobe", "Lobe", lobe, "pixel", None,
           on_screen=lambda plot, m, visible: QTimer.singleShot(0, lambda: draw_lobe(plot, m))),
-    Panel("speed", "Speed", speed, "text", None,
+    Panel("speed", "Speed", speed, "pixel", None,
           on_screen=lambda chart, m, visible: chart.visibility_changed(visible),
           drawn=lambda chart: chart.rows is not None),
 )

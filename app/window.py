@@ -34,7 +34,6 @@ from rayscope.app.widgets.methods import Methods
 
 DEFAULT_SIZE = (1400, 860)
 CHARTS = ("profile", "lobe", "speed")      # the panels that are matplotlib charts
-PIXEL_CHARTS = ("profile", "lobe")         # the charts of the clicked pixel (beside the scene text)
 
 
 class MainWindow(layouts.Layouts, QMainWindow):
@@ -117,7 +116,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
 
     def _chart_room(self):
         shown = any(self.docks[c].isVisible() and not self.panels[c].visibleRegion().isEmpty() for c in CHARTS)
-        self.share_stack("text", 0.7 if shown else None)     # the charts are tabbed beside the scene text
+        self.share_stack("pixel", 0.7 if shown else None)
 
     def _lesson_room(self, lesson):
         """While a lesson runs its panel (with the object list) has half the left column."""
@@ -196,7 +195,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         hit = self.pixel.hit()
         if hit is not None:
             self.objects.select_key(f"sphere[{hit.sphere}]")
-        pixel_docks = [self.docks[p.name] for p in PANELS if p.normal == "pixel" or p.name in PIXEL_CHARTS]
+        pixel_docks = [self.docks[p.name] for p in PANELS if p.normal == "pixel" and p.name != "speed"]
         if not any(d.isVisible() and not d.widget().visibleRegion().isEmpty() for d in pixel_docks):
             self.raise_panel("inspector")
 
