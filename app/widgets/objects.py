@@ -51,6 +51,12 @@ class ObjectList(QListWidget):
     def select_key(self, key):
         if key in self._keys:
             self.setCurrentRow(self._keys.index(key))
+            self.scrollToItem(self.currentItem())
+
+    def resizeEvent(self, event):
+        super().resizeEvent(event)
+        if self.currentItem() is not None:       # the selected object stays in view as the layout settles
+            self.scrollToItem(self.currentItem())
 
     def _changed(self, item, _previous):
         self.selected.emit(item.data(Qt.UserRole) if item else None)
