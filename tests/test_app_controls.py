@@ -223,3 +223,16 @@ def test_dragging_a_sphere_in_the_side_view_moves_it_in_the_drawn_plane_as_one_u
     assert moved[:2] == pytest.approx(C[:2], abs=0.01) and not side.dragging()
     document.undo_stack.undo()
     assert document.text == before                  # the drag was one step
+
+
+def test_the_selected_object_stays_in_view_in_a_short_list(qtbot):
+    from rayscope.app.widgets.objects import ObjectList
+    document = Document(TIR, "t.pov")
+    objects = ObjectList(document)
+    qtbot.addWidget(objects)
+    objects.resize(200, 400)                    # room for every row, as before the window is laid out
+    objects.show()
+    objects.select_key("sphere[1]")             # the last row
+    objects.resize(200, 60)                     # the layout settles: room for about three rows
+    rect = objects.visualItemRect(objects.currentItem())
+    assert objects.viewport().rect().contains(rect)
