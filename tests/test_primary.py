@@ -8,7 +8,7 @@ import pytest
 from numba import njit
 
 from rayscope.core.render.kernels.hit import interaction, nearest_hit, occluder, offset_origin
-from rayscope.core.render.kernels.layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR, PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
+from rayscope.core.render.kernels.layout import (CX, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, HIT_W, KA, KD, KR, KS, KT, LIGHT0_W, LIGHT_W, LREC_W, N, OR, PX, RADIUS, RAY_W, ROBUST, SPHERE_W, STACK_W)
 from rayscope.core.render.bvh import build
 from rayscope.core.render.kernels.local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from rayscope.core.render.kernels.primary import row_pass

@@ -14,7 +14,6 @@ compiled kernel's, bit for bit (tests/test_inspect_now.py): the kernels use no f
 compiled code rounds every operation as Python does.
 """
 import builtins
-import sys
 import threading
 import types
 from pathlib import Path
