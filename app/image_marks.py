@@ -77,8 +77,10 @@ class ImageMarks(QObject):
     def draw_lights(self):
         scene = self.document.scene
         marks = LightMarks(scene) if scene is not None and self.vectors.isChecked() else None
+        had = self.view.lights is not None
         self.view.lights = marks if marks is not None and marks.places else None
-        self.view.update()
+        if had or self.view.lights is not None:   # a paint less per slider event where no light shows
+            self.view.update()
 
     def select(self, key):
         self.selected = key

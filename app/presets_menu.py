@@ -35,7 +35,7 @@ class PresetsMenu(QObject):
         super().__init__(parent)
         self.document, self.swatches = document, swatches
         self.key = None                 # the object selected in the Objects list
-        self.library = P.shipped()
+        self.library = None             # the presets, read by fill() (each time the menu opens)
         self.user_error = None          # the user's file's mistake (one line), when it does not read
         self.menu = QMenu("Ma&terials", parent if isinstance(parent, QWidget) else None)
         self.menu.setToolTipsVisible(True)
@@ -50,8 +50,7 @@ class PresetsMenu(QObject):
         self.blank.fill(QColor(0, 0, 0, 0))
         swatches.ready.connect(self._icon_ready)
         document.errorChanged.connect(lambda error: self._enable())
-        self.reload()
-        self.fill()
+        self.fill()                     # (which reads the presets)
 
     # -- asking ------------------------------------------------------------------------------
     def sphere(self):
@@ -103,8 +102,7 @@ class PresetsMenu(QObject):
         if k is None:
             raise P.PresetError("select a sphere to save its color and finish")
         saved = P.save_user_preset(P.user_path(), name, description, self.document.scene.spheres[k], replace)
-        self.reload()
-        self.fill()
+        self.fill()                     # (which reads the presets again)
         self.said.emit(f"Saved preset {name} in {P.user_path()}")
         self.saved.emit(saved)
         return saved

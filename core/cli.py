@@ -245,13 +245,11 @@ def pixel_args(args):
 
 
 def cmd_inspect(args):
-    from rayscope.core.explain.ray_tree import check_pixel, format_tree, inspect_pixel, tree_to_json
-    from rayscope.core.render.renderer import check_aa, options
+    from rayscope.core.explain.ray_tree import format_tree, inspect_pixel, tree_to_json
+    from rayscope.core.render.renderer import check_aa
     args.i, args.j = pixel_args(args)
     scene = density_override(load(args), args.density)
-    check_pixel(scene, args.i, args.j)
-    check_aa(args.aa)
-    options(args.method, args.precision)
+    check_aa(args.aa)                   # (inspect_pixel checks the pixel and the method's names)
     from rayscope.core.render.inspect_now import compiled_ready
     uncompiled = not compiled_ready()
     tree = inspect_pixel(scene, args.i, args.j, aa=args.aa, sample=None,

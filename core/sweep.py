@@ -131,9 +131,7 @@ def render_frames(scenes, aa=1, method="robust", precision="float64", progress=N
     from rayscope.core.render import prepare
     from rayscope.core.render import renderer as R
     from rayscope.core.render.limits import check_image_fits
-    R.check_aa(aa)
-    R.options(method, precision)
-    for scene in scenes:
+    for scene in scenes:                 # (aa and the method are checked by make_sweep, its caller)
         check_image_fits(scene.camera.density)
     if prepare.missing(["render_rows"]):
         prepare.wait_for(["render_rows"])

@@ -319,9 +319,9 @@ def test_a_tall_view_stacks_a_above_b_where_that_gives_larger_images():
     from rayscope.app.widgets.compare_view import Compare
     compare = Compare(np.zeros((40, 40, 3), np.uint8), SIDE)
     a, b = compare.rects(900, 500, 8, (40, 40))                 # wide: side by side
-    assert not compare.is_stacked and a.right() < b.left() and a.top() == b.top()
+    assert a.right() < b.left() and a.top() == b.top()
     a, b = compare.rects(420, 900, 8, (40, 40))                 # tall (presentation's narrow image side)
-    assert compare.is_stacked and a.bottom() < b.top() and a.left() == b.left()
+    assert a.bottom() < b.top() and a.left() == b.left()
     assert b.width() > (420 - 16) / 2                           # larger than side by side would give
-    region = compare.live_region(QRectF(0, 0, 420, 900), a)
+    region = compare.live_region(QRectF(0, 0, 420, 900), a, b)
     assert region.top() > a.bottom() and not region.intersects(a)   # B's drawings stay off A

@@ -10,6 +10,8 @@ click on A is the same canvas point, so it explains the same pixel.
 from PySide6.QtCore import QEvent, QObject, QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QFont, QImage, QPen
 
+from rayscope.app.widgets.image_view import fit_aspect, to_qimage
+
 SIDE, SPLIT, DIFFERENCE = "side", "split", "difference"
 MODES = {SIDE: ("A | B", "A and B side by side"),
          SPLIT: ("A/B", "A and B over each other, A left of a line you drag"),
@@ -20,28 +22,16 @@ CAPTION = QColor(255, 255, 255)
 CAPTION_BACK = QColor(0, 0, 0, 170)
 
 
-def qimage(array):
-    h, w, _ = array.shape
-    return QImage(array.data, w, h, array.strides[0], QImage.Format_RGB888).convertToFormat(QImage.Format_RGB32)
-
-
-def fit(box, w, h):
-    """The largest rectangle of aspect w:h inside `box`, centred."""
-    scale = max(1e-6, min(box.width() / w, box.height() / h))
-    return QRectF(box.center().x() - w * scale / 2, box.center().y() - h * scale / 2, w * scale, h * scale)
-
-
 class Compare:
     """A's image (and the difference map) with the mode and the split, for one ImageView."""
 
     def __init__(self, held, mode=SIDE, split=0.5, over=None, legend=()):
         self.held = held                        # A's uint8 array (kept alive with its QImage)
-        self.held_image = qimage(held)
+        self.held_image = to_qimage(held).convertToFormat(QImage.Format_RGB32)
         self.mode, self.split = mode, split
         self.over = over                        # the difference map's uint8 array, or None
-        self.over_image = qimage(over) if over is not None else None
+        self.over_image = to_qimage(over).convertToFormat(QImage.Format_RGB32) if over is not None else None
         self.legend = list(legend)              # [(rgb 0..1, text)] of the difference map
-        self.is_stacked = False                 # A above B (rects() decides, for the view it is given)
 
     # -- geometry ------------------------------------------------------------------------------
     def rects(self, width, height, room, b_size):
@@ -50,10 +40,10 @@ class Compare:
         inner = QRectF(room, room, width - 2 * room, height - 2 * room)
         bw, bh = b_size
         if self.mode != SIDE:
-            b = fit(inner, bw, bh)
+            b = fit_aspect(inner, bw, bh)
             return b, b
-        self.is_stacked = self.stacked(inner)
-        if self.is_stacked:
+        stacked = self.stacked(inner)
+        if stacked:
             half = (inner.height() - GAP) / 2
             a_box = QRectF(inner.left(), inner.top(), inner.width(), half)
             b_box = QRectF(inner.left(), inner.top() + half + GAP, inner.width(), half)
@@ -61,10 +51,10 @@ class Compare:
             half = (inner.width() - GAP) / 2
             a_box = QRectF(inner.left(), inner.top(), half, inner.height())
             b_box = QRectF(inner.left() + half + GAP, inner.top(), half, inner.height())
-        a = fit(a_box, self.held.shape[1], self.held.shape[0])
-        b = fit(b_box, bw, bh)
+        a = fit_aspect(a_box, self.held.shape[1], self.held.shape[0])
+        b = fit_aspect(b_box, bw, bh)
         # the pair as close as the view allows: each image against the gap, the pair centred
-        if self.is_stacked:
+        if stacked:
             a.moveBottom(a_box.bottom())
             b.moveTop(b_box.top())
             shift = (inner.height() - (b.bottom() - a.top())) / 2 - (a.top() - inner.top())
@@ -79,11 +69,11 @@ class Compare:
         """A above B gives the larger images (square ones: the half of the longer side, or the shorter side)."""
         return min(inner.width(), (inner.height() - GAP) / 2) > min((inner.width() - GAP) / 2, inner.height())
 
-    def live_region(self, view_rect, a_rect):
+    def live_region(self, view_rect, a_rect, b_rect):
         """What B's vectors and labels may cover: the view, but A's side (or top) of it side by side."""
         if self.mode != SIDE:
             return view_rect
-        if self.is_stacked:
+        if a_rect.bottom() <= b_rect.top():      # A above B
             top = a_rect.bottom() + GAP / 2
             return QRectF(view_rect.left(), top, view_rect.width(), view_rect.bottom() - top + 1)
         left = a_rect.right() + GAP / 2

@@ -19,6 +19,12 @@ ROOM_PX = (8, 16)         # within these bounds: room for an arrow's head at its
                           # points further out is drawn shorter; the image keeps the room a class needs)
 
 
+def fit_aspect(box, w, h):
+    """The largest rectangle of aspect w:h inside `box`, centred."""
+    scale = max(1e-6, min(box.width() / w, box.height() / h))
+    return QRectF(box.center().x() - w * scale / 2, box.center().y() - h * scale / 2, w * scale, h * scale)
+
+
 def to_qimage(array):
     """A QImage over a uint8 (h, w, 3) array; the caller keeps the array alive with it."""
     h, w, _ = array.shape
@@ -89,9 +95,7 @@ class ImageView(QWidget):
         room = self.room()
         if self.compare is not None:
             return self.compare.rects(self.width(), self.height(), room, (w, h))[1]
-        scale = max(1e-6, min((self.width() - 2 * room) / w, (self.height() - 2 * room) / h))
-        dw, dh = w * scale, h * scale
-        return QRectF((self.width() - dw) / 2, (self.height() - dh) / 2, dw, dh)
+        return fit_aspect(QRectF(room, room, self.width() - 2 * room, self.height() - 2 * room), w, h)
 
     def held_rect(self):
         """Where the held look A is drawn: beside B side by side, over B's rect otherwise (empty
@@ -107,8 +111,9 @@ class ImageView(QWidget):
         return QPointF(r.left() + x * r.width() / self._image.width(),
                        r.top() + y * r.height() / self._image.height())
 
-    def to_image(self, point):
-        r = self.image_rect()
+    def to_image(self, point, rect=None):
+        """Widget point -> image pixel coordinates, in the image drawn in `rect` (default: B's)."""
+        r = rect if rect is not None else self.image_rect()
         return ((point.x() - r.left()) * self._image.width() / r.width(),
                 (point.y() - r.top()) * self._image.height() / r.height())
 
@@ -138,7 +143,7 @@ class ImageView(QWidget):
             self.grid.paint(p, self)
         # the whole view (B's side of it beside A): arrows at the image's border stay visible
         region = QRectF(self.rect()) if self.compare is None else self.compare.live_region(QRectF(self.rect()),
-                                                                                           self.held_rect())
+                                                                                           self.held_rect(), r)
         p.setClipRect(region)
         if self.lights is not None:
             self.lights.paint(p, self)
@@ -196,6 +201,4 @@ class ImageView(QWidget):
         if self.image_rect().contains(event.position()):
             self.pixelClicked.emit(*self.to_image(event.position()))
         elif self.held_rect().contains(event.position()):       # A beside B: the same canvas point
-            a, at = self.held_rect(), event.position()
-            self.pixelClicked.emit((at.x() - a.left()) * self._image.width() / a.width(),
-                                   (at.y() - a.top()) * self._image.height() / a.height())
+            self.pixelClicked.emit(*self.to_image(event.position(), self.held_rect()))

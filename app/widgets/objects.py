@@ -51,7 +51,6 @@ class ObjectList(QListWidget):
     def select_key(self, key):
         if key in self._keys:
             self.setCurrentRow(self._keys.index(key))
-            self.scrollToItem(self.currentItem())
 
     def resizeEvent(self, event):
         super().resizeEvent(event)
