@@ -8,8 +8,8 @@ rendering), and Qt's messages that say nothing to a user are kept off the termin
 """
 import sys
 
-from rayscope.core.cli import COMMANDS
-from rayscope.core.cli import main as core_main
+from rayscope.core.commands import COMMANDS
+from rayscope.core.commands import main as core_main
 from rayscope.core.errors import RayscopeError
 
 # Qt's warnings that are no fault of the user's and that nothing can be done about: the offscreen
@@ -30,7 +30,7 @@ def screenshot_target(argv):
 
 def check_screenshot(argv):
     """The one line for a screenshot that cannot be written, or None."""
-    from rayscope.core.cli import check_writable
+    from rayscope.core.commands.common import check_writable
     target = screenshot_target(argv)
     if target is None:
         return None

@@ -9,12 +9,12 @@ from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QAction, QKeySequence
 
 from rayscope.core.errors import RayscopeError, SceneError
-from rayscope.core.lesson import LECTURE_LESSON, read_lesson, step_scene_text
+from rayscope.core.teaching.lesson import LECTURE_LESSON, read_lesson, step_scene_text
 
 
 class LessonRunner(QObject):
-    stepShown = Signal(object)        # core.lesson.Step, once its scene is open
-    lessonChanged = Signal(object)    # core.lesson.Lesson, or None when the lesson is left
+    stepShown = Signal(object)        # core.teaching.lesson.Step, once its scene is open
+    lessonChanged = Signal(object)    # core.teaching.lesson.Lesson, or None when the lesson is left
     failed = Signal(str)              # one line: a lesson file that does not read
 
     def __init__(self, document, may_replace, parent=None):

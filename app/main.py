@@ -50,7 +50,7 @@ def check_lesson(args):
     """The lesson asked for, read and checked before the window opens: (path, step) or None."""
     if args.lesson is None and args.lesson_file is None:
         return None
-    from rayscope.core.lesson import LECTURE_LESSON, read_lesson
+    from rayscope.core.teaching.lesson import LECTURE_LESSON, read_lesson
     path = args.lesson_file or LECTURE_LESSON
     steps = len(read_lesson(path).steps)
     number = args.lesson if args.lesson is not None else 1

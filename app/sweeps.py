@@ -10,7 +10,7 @@ from PySide6.QtWidgets import QProgressDialog
 from rayscope.app.files import documents_folder
 from rayscope.app.widgets import sweep_dialog
 from rayscope.core.errors import RayscopeError, SceneError
-from rayscope.core.sweep import make_sweep, sweep_values
+from rayscope.core.teaching.sweep import make_sweep, sweep_values
 
 
 class Sweeps(QObject):

@@ -31,7 +31,7 @@ def picture(step):
 
 def command(step):
     """The window's command line (after `rayscope`) that takes the step's picture."""
-    from rayscope.core.lesson import screenshot_argv
+    from rayscope.core.teaching.lesson import screenshot_argv
     return screenshot_argv(step, picture(step), relative_to=ROOT)
 
 
@@ -111,7 +111,7 @@ def main(argv=None):
         return 2
     from rayscope.core.errors import RayscopeError, SceneError
     from rayscope.core.files import write_whole
-    from rayscope.core.lesson import LECTURE_LESSON, read_lesson
+    from rayscope.core.teaching.lesson import LECTURE_LESSON, read_lesson
     try:
         lesson = read_lesson(LECTURE_LESSON)
         if args.check:

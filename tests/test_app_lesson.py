@@ -11,7 +11,7 @@ from PySide6.QtWidgets import QApplication, QMessageBox  # noqa: E402
 from rayscope.app.document import Document  # noqa: E402
 from rayscope.app.window import MainWindow  # noqa: E402
 from rayscope.core.explain.term_views import FULL  # noqa: E402
-from rayscope.core.lesson import LECTURE_LESSON, read_lesson, step_scene_text  # noqa: E402
+from rayscope.core.teaching.lesson import LECTURE_LESSON, read_lesson, step_scene_text  # noqa: E402
 from rayscope.core.scene.lecture import LECTURE_NAME, LECTURE_TEXT  # noqa: E402
 
 OWN = """\

@@ -93,7 +93,7 @@ def test_the_cli_prints_one_line_and_exits_2_for_an_output_it_cannot_make(tmp_pa
     (tmp_path / "afile").write_text("")
     for args in (["accuracy", "afile/acc", "--quick"], ["bench", "--out", "afile", "--quick"],
                  ["bench", "--out", "/proc/nope", "--quick"]):
-        done = subprocess.run([sys.executable, "-m", "rayscope.core.cli", *args], cwd=tmp_path,
+        done = subprocess.run([sys.executable, "-m", "rayscope.core.commands", *args], cwd=tmp_path,
                               capture_output=True, text=True, timeout=120)
         assert done.returncode == 2, (args, done.stderr)
         assert done.stderr.startswith("rayscope: ") and done.stderr.count("\n") == 1, done.stderr

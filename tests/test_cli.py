@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from rayscope.core.cli import main
+from rayscope.core.commands import main
 
 
 @pytest.fixture(autouse=True, scope="module")

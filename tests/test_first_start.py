@@ -95,16 +95,17 @@ def test_a_cold_render_comes_from_numpy_and_prepares_the_kernels_in_the_backgrou
 
 
 def test_a_cold_render_of_a_large_scene_compiles_instead(tmp_path, monkeypatch):
-    from rayscope.core import cli
+    from rayscope.core import commands as cli
+    from rayscope.core.commands import common
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "empty"))
     scene = read_file(dict(EXAMPLES)["cover_500"]).scene
     args = cli.parser().parse_args(["render", "x.pov", "-o", "x.png"])
-    assert not cli.numpy_first_run(scene, args)               # numpy would take minutes here
-    assert cli.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)
+    assert not common.numpy_first_run(scene, args)               # numpy would take minutes here
+    assert common.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)
     args = cli.parser().parse_args(["render", "x.pov", "-o", "x.png", "--aa", "2"])
-    assert cli.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)      # numpy antialiases too
+    assert common.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)      # numpy antialiases too
     args = cli.parser().parse_args(["render", "x.pov", "-o", "x.png", "--method", "naive"])
-    assert not cli.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)  # numpy has only float64 robust
+    assert not common.numpy_first_run(read_file(EXAMPLES[0][1]).scene, args)  # numpy has only float64 robust
 
 
 @pytest.mark.parametrize("aa", [2, 3])

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from PIL import Image, ImageDraw
 
-from rayscope.core import cli
+from rayscope.core import commands as cli
 from rayscope.core.explain import legend_image as LI
 from rayscope.core.explain.difference import legend as difference_legend
 from rayscope.core.explain.term_views import legend

@@ -13,7 +13,7 @@ import pytest
 from rayscope.app.main import VIEWS as WINDOW_VIEWS, parse_args
 from rayscope.core.errors import RayscopeError, SceneError
 from rayscope.core.explain.term_views import view_names
-from rayscope.core.lesson import (LECTURE_LESSON, STEP_KEYS, VIEWS, read_lesson, read_lesson_text, screenshot_argv,
+from rayscope.core.teaching.lesson import (LECTURE_LESSON, STEP_KEYS, VIEWS, read_lesson, read_lesson_text, screenshot_argv,
                                   step_scene_text)
 from rayscope.core.scene import paths
 from rayscope.core.scene.lecture import LECTURE_TEXT
@@ -30,7 +30,7 @@ FORMAT = open(os.path.join(ROOT, "docs", "lesson-format.md"), encoding="utf-8").
 
 def rayscope(*argv):
     """`rayscope ARGV` in this process: its exit code."""
-    from rayscope.core import cli
+    from rayscope.core import commands as cli
     return cli.main(list(argv))
 
 

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from rayscope.core import cli, materials_cli as M
+from rayscope.core import commands as cli
+from rayscope.core.commands import presets as M
 from rayscope.core.errors import RayscopeError, SceneError
 from rayscope.core.scene import presets as P
 from rayscope.core.scene.lecture import LECTURE_TEXT

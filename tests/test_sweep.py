@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from rayscope.core import cli, sweep
+from rayscope.core import commands as cli
+from rayscope.core.teaching import sweep
 from rayscope.core.errors import RayscopeError
 from rayscope.core.scene import paths
 from rayscope.core.scene.edit import set_value

@@ -1,11 +1,10 @@
 """`rayscope lesson [--file FILE]`: the steps of a lesson (the lecture's, or a teacher's own file),
 one line each: number, slides, title, scene. Reading the file checks it whole, so a mistake in a
-teacher's lesson is one line `file:line:col: message` (core/lesson.py, docs/lesson-format.md)."""
+teacher's lesson is one line `file:line:col: message` (core/teaching/lesson.py, docs/lesson-format.md)."""
 import shutil
 
 
 def add_parser(sub):
-    """The `lesson` command on core/cli.py's subparsers."""
     p = sub.add_parser("lesson", help="list a lesson's steps (the lecture's, or --file FILE)",
                        description="List the steps of a lesson: number, slides, title and scene.")
     p.add_argument("--file", metavar="FILE", help="a lesson file of your own (docs/lesson-format.md); "
@@ -15,7 +14,7 @@ def add_parser(sub):
 
 
 def run(args):
-    from rayscope.core.lesson import LECTURE_LESSON, read_lesson
+    from rayscope.core.teaching.lesson import LECTURE_LESSON, read_lesson
     lesson = read_lesson(args.file or LECTURE_LESSON)
     print(listing(lesson, shutil.get_terminal_size((100, 24)).columns))
 

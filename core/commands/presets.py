@@ -5,9 +5,8 @@
     rayscope render SCENE --preset 'sphere[K]=NAME' -o OUT.png     (repeatable)
     rayscope render A.pov --compare B.pov [--split F] -o OUT.png
 
-core/cli.py registers these (add_presets_parser, add_render_args) and its cmd_render calls
-load_with_presets, compare_scene, check_same_density and compare_image; this module imports
-nothing of cli.py (it is the layer below it), so the scene loader comes in as an argument.
+commands/render.py adds add_render_args to its parser and calls load_with_presets, compare_scene,
+check_same_density and compare_image.
 The presets are the shipped ones and the user's own, in presets.user_path() (the app's data folder).
 """
 import argparse
@@ -23,7 +22,7 @@ LINE_RUN = 4                # the line alternates white and black every LINE_RUN
 
 # -- the parsers --------------------------------------------------------------------------------
 
-def add_presets_parser(sub):
+def add_parser(sub):
     """`rayscope presets [--show NAME]` on the commands' subparsers."""
     p = sub.add_parser("presets", help="the material presets: name, then what each shows (--show NAME: its text)")
     p.add_argument("--show", metavar="NAME", help="print the preset's color and finish in the scene language")

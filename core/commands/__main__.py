@@ -1,0 +1,5 @@
+import sys
+
+from rayscope.core.commands import main
+
+sys.exit(main())
