@@ -1,6 +1,6 @@
 // Mirror reflection (Whitted's term, kr·M): the color seen along d - 2(d·N)N. The mirror
-// sphere in the middle shows the colored spheres around it, and they show it back, up
-// to max_trace_level bounces.
+// sphere in the middle shows the colored spheres around it; they are no mirrors (kr 0),
+// so its mirror rays stop at them (between mirrors, max_trace_level bounces at most).
 camera { location <0, 0, 80>  screen_size 60  density 300 }
 light_ambient { rgb <0.2, 0.2, 0.2> }
 light_source { <-60, 100, 120>, rgb <1, 1, 1> }

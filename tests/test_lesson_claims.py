@@ -395,7 +395,7 @@ def test_the_bubbles_rim_is_totally_reflected_toward_a_ball_outside_the_view():
 
 # -- 14. mirrors ------------------------------------------------------------------------------
 
-def test_the_mirror_step_clicks_a_mirror_ray_that_meets_the_red_sphere():
+def test_the_mirror_step_clicks_a_mirror_ray_that_meets_the_green_sphere():
     s = step("Mirrors (kr)")
     scene = scene_of(s)
     ray = ray_at(scene, s.pixel)
@@ -405,8 +405,10 @@ def test_the_mirror_step_clicks_a_mirror_ray_that_meets_the_red_sphere():
     m = mirror[0]
     d, N = ray.direction, ray.hit.N
     assert close(m.direction, tuple(x - 2 * dot(d, N) * n for x, n in zip(d, N)), 1e-9)
-    red = m.hit.sphere
-    assert red != 0 and "red" in s.do and scene.spheres[red].O[0] > max(scene.spheres[red].O[1:])
+    green = m.hit.sphere
+    O = scene.spheres[green].O
+    assert green != 0 and "green" in s.do and O[1] > max(O[0], O[2])
+    assert m.lights[0].reaches and m.lights[0].NdotL > 0.3                 # its lit side: the image shows
     assert close(ray.reflection.color, tuple(ray.hit.finish.kr * c for c in m.total), 1e-12)
     # the small spheres are no mirrors: the tree stops at them, well before max_trace_level
     assert m.hit.finish.kr == 0 and m.children == () and scene.max_trace_level > 2
