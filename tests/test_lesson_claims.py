@@ -383,6 +383,9 @@ def test_the_bubbles_rim_is_totally_reflected_toward_a_ball_outside_the_view():
     bounced = ray.children[0]
     assert bounced.kind is RayKind.TOTAL_INTERNAL_REFLECTION
     assert bounced.hit is not None and bounced.hit.sphere in (1, 2)         # the image of a ball
+    lit = bounced.lights[0]
+    assert lit.reaches and lit.NdotL > 0.3                                 # its lit side: a bright image
+    assert ray.total[0] > 3 * scene.background[0]                           # orange, well above the blue around
     assert "orange" in s.point and scene.spheres[bounced.hit.sphere].O[0] == max(scene.spheres[bounced.hit.sphere].O)
     assert "< 0: total internal reflection" in format_tree(tree)
     # the two balls are outside the view: their silhouettes lie wholly off the image
