@@ -17,11 +17,13 @@ EYE_BEHIND = ("The eye is behind the canvas (camera location z = {z:g} < 0): it 
 class ImageDisplay(QObject):
     termsReady = Signal(object)       # the current scene's terms (the scanline profile reads them)
     status = Signal(str)              # a sentence for the status bar
+    changed = Signal(str)             # the view shown: FULL or a term view's name
 
     def __init__(self, view_widget, document, render, parent=None):
         super().__init__(parent)
         self.view, self.document, self.render = view_widget, document, render
         self.terms = None
+        self.name = FULL              # what the image shows: FULL, or a term view's name
         self.wanted = set()           # who wants the terms rendered besides a term view
         self.eye_behind = False
         self.notice = QLabel(view_widget)          # a sentence over the image (the eye behind the canvas)
@@ -41,7 +43,7 @@ class ImageDisplay(QObject):
                                   "(the factor is shown on the image)")
         self.normalize.toggled.connect(lambda on: self._show_terms())
         self._fill(document.scene)
-        self.views.currentTextChanged.connect(self._view_changed)
+        self.views.currentIndexChanged.connect(lambda k: k >= 0 and self.show(self.views.itemData(k)))
         document.sceneChanged.connect(self._fill)
         document.sceneChanged.connect(self._check_eye)
         render.imageReady.connect(self._image_ready)
@@ -49,13 +51,21 @@ class ImageDisplay(QObject):
         render.differenceReady.connect(self._difference_ready)
 
     def current(self):
-        return self.views.currentText() or FULL
+        return self.name
 
     def showing_terms(self):
-        return self.current() != FULL
+        return self.name != FULL
 
     def show(self, name):
-        self.views.setCurrentText(name)
+        """Show `name` (FULL or a term view of this scene; another scene's light k falls back to FULL)."""
+        names = [self.views.itemData(k) for k in range(self.views.count())]
+        name = name if name in names else FULL
+        changed, self.name = name != self.name, name
+        if name in names and self.views.currentIndex() != names.index(name):
+            self.views.setCurrentIndex(names.index(name))      # (its signal finds the name shown)
+        if changed:
+            self._view_changed(name)
+            self.changed.emit(name)
 
     def want_terms(self, who, on):
         """A panel (the scanline profile) wants the terms rendered while it is on screen."""
@@ -67,16 +77,14 @@ class ImageDisplay(QObject):
         if scene is None:
             return
         names = view_names(len(scene.lights))
-        if [self.views.itemText(k) for k in range(self.views.count())] == names:
+        if [self.views.itemData(k) for k in range(self.views.count())] == names:
             return
-        current = self.views.currentText()
         self.views.blockSignals(True)
         self.views.clear()
-        self.views.addItems(names)
-        self.views.setCurrentText(current if current in names else FULL)
+        for name in names:
+            self.views.addItem(name, name)
         self.views.blockSignals(False)
-        if self.views.currentText() != current:
-            self._view_changed(self.views.currentText())
+        self.show(self.name)                  # kept where this scene has it, else the full image
 
     def _check_eye(self, scene):
         """The lecture's eye looks from z > 0 through the canvas in z = 0: an eye behind the canvas

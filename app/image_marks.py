@@ -1,7 +1,7 @@
 """What is drawn over the image: the inspected pixel's vectors N, L, R, V (or, while the algorithm's
 tab is on screen, only its step's, in the side view too), the pixel grid of slide 25, and the
-selected sphere's outline. Its controls: Whole tree, Pixel grid, and Vectors (hide the drawing,
-the pixel stays inspected; it hides the lights' markers too)."""
+selected sphere's outline. Its controls: Whole tree, Pixel grid, Vectors (hide the drawing,
+the pixel stays inspected; it hides the lights' markers too) and Legend (the keys drawn)."""
 from PySide6.QtCore import QObject, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 
@@ -28,7 +28,7 @@ class ImageMarks(QObject):
         super().__init__(parent)
         self.view, self.document, self.pixel = view, document, pixel
         self.display = display           # its "light k alone" draws only light k's vectors
-        display.views.currentTextChanged.connect(lambda name: self.draw_vectors())
+        display.changed.connect(lambda name: self.draw_vectors())
         self.algorithm, self.side = algorithm, side
         self.selected = None             # the object key chosen in the list
         self.outline_shape = None        # (camera, centre, radius) of the outline shown
@@ -38,6 +38,10 @@ class ImageMarks(QObject):
                             shortcut="Ctrl+G")
         self.vectors = _toggle(self, "Vectors", "Show or hide the vectors and the lights' markers drawn over the "
                                "image; the pixel stays inspected (Ctrl+H)", checked=True, shortcut="Ctrl+H")
+        self.legend = _toggle(self, "Legend", "Show or hide the key of what is drawn over the image and of a term "
+                              "view's colors; beside the image where there is room, else over a tenth of it at "
+                              "most, never over the vectors (Ctrl+L)", checked=True, shortcut="Ctrl+L")
+        self.legend.toggled.connect(self.show_legend)
         for action in (self.whole, self.vectors):
             action.toggled.connect(lambda on: self.draw_vectors())
         self.vectors.toggled.connect(lambda on: self.draw_lights())
@@ -64,6 +68,11 @@ class ImageMarks(QObject):
             light = light_of_view(self.display.current())
             self.view.overlay = step or Overlay(self.document.scene, tree, self.whole.isChecked(), light)
         self.side.highlight = step.names if step else None
+        self.view.update()
+        self.side.update()
+
+    def show_legend(self, on):
+        self.view.show_legend = on
         self.view.update()
         self.side.update()
 

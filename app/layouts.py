@@ -12,7 +12,7 @@ main window that switches between them.
 from dataclasses import dataclass
 
 from PySide6.QtCore import Qt, QTimer
-from PySide6.QtGui import QFont
+from PySide6.QtGui import QFont, QFontMetrics
 from PySide6.QtWidgets import QApplication, QMenu, QTabBar, QToolBar, QWidget
 
 STATE_VERSION = 3          # saveState's version: a state saved by an older window is not restored
@@ -24,6 +24,10 @@ class Column:
     area: Qt.DockWidgetArea
     stacks: tuple              # ((stack name, share of the column's height), ...), top to bottom
     width: float = 0.0         # share of the window's width; 0: what the image's square leaves
+    image: float = 0.0         # with width 0: the image's side at most this share of the window's width
+    fitted: tuple = ()         # stacks as tall as their whole text (their widgets' height_for and
+                               # set_points), in the layout's type or smaller; the last stack has the rest
+    rest: int = 0              # the least height (px) the last stack keeps
 
 
 @dataclass(frozen=True)
@@ -39,11 +43,16 @@ class Layout:
 NORMAL = Layout("normal", (
     Column(Qt.LeftDockWidgetArea, (("objects", 0.26), ("properties", 0.74)), width=0.22),
     Column(Qt.RightDockWidgetArea, (("text", 0.60), ("pixel", 0.40)), width=0.25)))
-# The image as tall as the screen allows and square; one column beside it, the sliders and the
-# inspected pixel's board and side view as its tabs (in 18-point type a 1280 x 800 screen has no
-# room for ka to kr above 12 lines of the board). The menus are in the toolbar's Menu button.
-PRESENTATION = Layout("presentation", (Column(Qt.RightDockWidgetArea, (("column", 1.0),)),),
+# A lesson step whole, as a presenter view shows a slide: the image square, 0.535 of the width
+# (657 px drawn at 1280 x 800, 824 at 1600 x 1000); beside it one column: the step's notes (title,
+# do, point, the next step's title), the clicked pixel's board (its primary hit's lines), each as
+# tall as its whole text in the largest type that fits (18 pt down to 11), and under them the
+# sliders, the side view, the algorithm and the derivation as tabs. The menus are in the toolbar's
+# Menu button; the message line is under the image.
+PRESENTATION = Layout("presentation", (Column(Qt.RightDockWidgetArea, (("notes", 0.0), ("board", 0.0), ("column", 1.0)),
+                                              image=0.535, fitted=("notes", "board"), rest=180),),
                       points=18, toolbar_points=14, full_screen=True, bars=False)
+SMALLEST_FITTED = 11       # pt: the least type of a fitted stack
 
 
 def font(layout):
@@ -82,7 +91,7 @@ def arrange(main, layout, docks, stacks):
     for bar in main.findChildren(QToolBar):
         bar.setFont(bar_font(layout))
     main.menuBar().setVisible(layout.bars)
-    main.statusBar().setVisible(layout.bars)
+    main.statusBar().setVisible(layout.bars)      # (the message line is under the image in both)
 
 
 def bar_font(layout):
@@ -112,24 +121,56 @@ def set_font(main, f):
 
 def fit(main, layout, docks, stacks, shares=None, widths=True):
     """The columns' widths and their stacks' heights as the layout shares them out (`shares`: a
-    stack's share of its column's height where the window gives it another one)."""
+    stack's share of its column's height where the window gives it another one); a column's
+    fitted stacks as tall as their text."""
     shares = shares or {}
     width, height = main.width(), main.height()
     bars = sum(w.height() for w in (main.menuBar(), main.statusBar()) if w.isVisible())
     bars += sum(bar.height() for bar in main.findChildren(QToolBar) if bar.isVisible()
                 and main.toolBarArea(bar) in (Qt.TopToolBarArea, Qt.BottomToolBarArea))
     image_side = height - bars
-    firsts, column_widths = [], []
+    firsts, column_widths, heights = [], [], []
     for column in layout.columns:
-        groups = [[docks[n] for n, s in stacks.items() if s == stack] for stack, _ in column.stacks]
-        heads = [(g[0], shares.get(stack, share)) for g, (stack, share) in zip(groups, column.stacks) if g]
+        groups = [[docks[n] for n, s in stacks.items() if s == stack and not docks[n].isHidden()]
+                  for stack, _ in column.stacks]
+        heads = [(g[0], stack, shares.get(stack, share)) for g, (stack, share) in zip(groups, column.stacks) if g]
         if not heads:
             continue
         firsts.append(heads[0][0])
-        column_widths.append(int(column.width * width) if column.width else max(320, width - image_side - 8))
-        main.resizeDocks([d for d, _ in heads], [int(share * image_side) for _, share in heads], Qt.Vertical)
-    if widths:
+        side = min(image_side, column.image * width) if column.image else image_side
+        column_width = int(column.width * width) if column.width else max(320, int(width - side - 8))
+        column_widths.append(column_width)
+        if column.fitted:
+            least = max([column.rest] + [d.minimumSizeHint().height() for d in groups[-1]])     # the tabs' floor
+            tabs = QFontMetrics(bar_font(layout)).height() + 16 if len(groups[-1]) > 1 else 0    # their tab bar
+            sizes = fitted_heights(column, heads, column_width, image_side - tabs, layout.points, least)
+        else:
+            sizes = [int(share * image_side) for _, _, share in heads]
+        heights.append(([d for d, _, _ in heads], sizes))
+    if widths:                            # the widths first: a column's new width moves its heights
         main.resizeDocks(firsts, column_widths, Qt.Horizontal)
+    for column_docks, sizes in heights:
+        main.resizeDocks(column_docks, sizes, Qt.Vertical)
+
+
+def fitted_heights(column, heads, width, height, points, least):
+    """The heights of a column whose fitted stacks show their whole text: the largest type from
+    `points` down to SMALLEST_FITTED that leaves the last stack `least` px, set on them."""
+    fitted = [dock.widget() for dock, stack, _ in heads if stack in column.fitted]
+    room = height - least - 6 * len(heads)
+    inner = width - 12
+
+    def total(p):
+        return sum(w.height_for(inner, p) for w in fitted)
+    size = points
+    while size > SMALLEST_FITTED and total(size) > room:
+        size -= 0.5
+    for w in fitted:
+        w.set_points(size)
+    sizes = [int(dock.widget().height_for(inner, size)) + 4 if stack in column.fitted else 0
+             for dock, stack, _ in heads]
+    rest = max(least, height - sum(sizes) - 6 * len(heads))
+    return [s or rest for s in sizes]
 
 
 class Layouts:
@@ -137,8 +178,9 @@ class Layouts:
     window's size for a moment after a switch or the first show (full screen and the window
     manager resize later), and keep the normal one for the next start."""
 
-    def keep_layouts(self, docks, panels, menu_button):
+    def keep_layouts(self, docks, panels, menu_button, models):
         self.layout_docks, self.layout_panels, self.menu_button = docks, panels, menu_button
+        self.layout_models = models           # what a panel's `wanted` asks
         self.layout_now, self.normal_saved = NORMAL, None
         self.fitting = None                   # (layout, stacks) whose shares the next resizes fit
         self.stack_shares = {}                # stack -> its share, where the window gives it another
@@ -151,6 +193,8 @@ class Layouts:
             self.normal_saved = (self.saveGeometry(), self.saveState(STATE_VERSION), self.windowState())
         stacks = {name: getattr(p, layout.name) for name, p in self.layout_panels.items()}
         arrange(self, layout, self.layout_docks, stacks)
+        self.layout_now = layout
+        self.show_wanted()
         self.menu_button.setVisible(not layout.bars)
         self.layout_now, self.fitting = layout, (layout, stacks)
         self.fit_time.start(FIT_MS)
@@ -169,6 +213,15 @@ class Layouts:
             layout, stacks = self.fitting
             fit(self, layout, self.layout_docks, stacks, self.stack_shares)
 
+    def show_wanted(self):
+        """The panels shown only while wanted (a lesson's notes, a clicked pixel's board), shown or
+        hidden as the models are now, where this layout places them; a fitted column fitted again."""
+        for name, panel in self.layout_panels.items():
+            if panel.wanted is not None and getattr(panel, self.layout_now.name) is not None:
+                self.layout_docks[name].setVisible(panel.wanted(self.layout_models))
+        if any(c.fitted for c in self.layout_now.columns):
+            QTimer.singleShot(0, self.fit_layout)
+
     def share_stack(self, stack, share):
         """Give a stack of the normal layout another share of its column (None: the layout's own)."""
         if share is None:
@@ -181,7 +234,7 @@ class Layouts:
 
     def resizeEvent(self, event):
         super().resizeEvent(event)
-        if self.fit_time.isActive():
+        if self.fit_time.isActive() or self.layout_now is not NORMAL:     # presentation: always fitted
             QTimer.singleShot(0, self.fit_layout)
 
     def shown_first(self):

@@ -35,6 +35,11 @@ def parse_args(argv):
     p.add_argument("--show", metavar="VIEW", help="start on one view: diffuse, specular, 'light 0', shadow, normals, depth, ...")
     p.add_argument("--whole-tree", action="store_true", help="draw the vectors at every hit of the clicked "
                    "pixel's tree (the toolbar's Whole tree)")
+    p.add_argument("--pin", action="store_true", help="with --inspect: Pin Q at the clicked pixel's surface point")
+    p.add_argument("--normalize", action="store_true", help="with --show: brighten the term view to white")
+    p.add_argument("--grid", action="store_true", help="draw slide 25's pixel grid over the image")
+    p.add_argument("--no-vectors", action="store_true", help="draw no vectors over the image (the pixel stays inspected)")
+    p.add_argument("--no-legend", action="store_true", help="draw no legend (the key of what is drawn)")
     p.add_argument("--labels", metavar="LABELS.json", help="with --screenshot: write every text label drawn, "
                    "with its box in the screenshot's pixels, one entry per view drawn")
     p.add_argument("--aa", type=int, metavar="A", help="antialiasing: A x A samples per pixel (1: off; "
@@ -168,11 +173,32 @@ def write_labels(window, path):
         return False
 
 
+def command_line_look(args, look):
+    """`look` (the window's at its start, or a lesson step's) with what the command line asks."""
+    changes = {"method": args.method, "precision": args.precision} if (args.method, args.precision) != (
+        "robust", "float64") or not args.lesson_at else {}
+    for flag, key, value in ((args.presentation, "presentation", True), (args.whole_tree, "whole_tree", True),
+                             (args.pin, "pin", True), (args.normalize, "normalize", True), (args.grid, "grid", True),
+                             (args.no_vectors, "vectors", False), (args.no_legend, "legend", False)):
+        if flag:
+            changes[key] = value
+    if args.show:
+        changes["view"] = args.show
+    if args.aa is not None:
+        changes["aa"] = args.aa
+    if args.inspect:
+        changes["pixel"] = tuple(args.inspect)
+    if args.view:
+        changes["panel"] = args.view
+    if args.step:
+        changes["algorithm_step"] = args.step
+    return look.but(**changes)
+
+
 def _run(args, text, name, path):
     from PySide6.QtCore import QSettings, QTimer
     from rayscope.app.document import Document
     from rayscope.app.window import MainWindow
-    from rayscope.core.render.renderer import REFERENCE
     app = make_app()
     settings = None
     if args.screenshot:             # a fresh layout, so handouts look the same everywhere
@@ -182,17 +208,9 @@ def _run(args, text, name, path):
         from rayscope.app.window import DEFAULT_SIZE
         window.resize(*DEFAULT_SIZE)          # whatever the screen, a handout has the same size
     if args.lesson_at:
-        window.lesson.start(*args.lesson_at)      # its step's scene and state; the options below over it
-    if args.presentation:
-        window.presentation.setChecked(True)
-    if (args.method, args.precision) != REFERENCE:
-        window.methods.set(args.method, args.precision)
-    if args.show:
-        window.display.show(args.show)
-    if args.whole_tree:
-        window.marks.whole.setChecked(True)
-    if args.aa is not None:
-        window.aa.combo.setCurrentText("off" if args.aa == 1 else f"{args.aa}×{args.aa}")
+        window.lesson.start(*args.lesson_at)      # its step's look; the options below over it
+    look = command_line_look(args, window.look.read().but(scene=None))
+    window.look.set(look)
     window.show()
     if not args.screenshot:
         from rayscope.app.recovery import offer
@@ -201,13 +219,9 @@ def _run(args, text, name, path):
     result = {"code": 1}
 
     def shoot():
-        if args.inspect and not result.get("inspected"):
-            window.pixel.inspect(*args.inspect)
-            result["inspected"] = True
-        if args.view:
-            window.raise_panel(args.view)
-        if args.step:
-            window.panels["algorithm"].go(args.step - 1)
+        if not result.get("looked"):              # the panels laid out by now: the look once more
+            window.look.set(look)
+            result["looked"] = True
         app.processEvents()
         if args.view and not window.panel_drawn(args.view):
             QTimer.singleShot(200, shoot)               # a plot waits for its data (the terms, a measurement)

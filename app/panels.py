@@ -16,6 +16,8 @@ from rayscope.app.widgets.derivation import Derivation
 from rayscope.app.widgets.editor import Editor
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.lesson_panel import LessonPanel
+from rayscope.app.widgets.notes import Notes
+from rayscope.app.widgets.pixel_board import PixelBoard
 from rayscope.app.widgets.objects import ObjectPanel
 from rayscope.app.widgets.plots import Lobe, Profile
 from rayscope.app.widgets.properties import Properties
@@ -49,6 +51,7 @@ class Panel:
     view: bool = True              # a `--view` choice
     on_screen: Optional[Callable] = None     # (widget, models, visible): the dock shown or hidden
     drawn: Callable[[object], bool] = lambda widget: True   # it has drawn what it shows (screenshots wait)
+    wanted: Optional[Callable[[Models], bool]] = None        # shown only while this holds (layouts.show_wanted)
 
 
 # -- the panels' wiring: each listens to the models -----------------------------------------
@@ -92,6 +95,12 @@ def inspector(m):
     if m.hold is not None:                      # A's tree beside B's while a look is held
         m.hold.changed.connect(board.set_holding)
         m.hold.heldTree.connect(board.show_held)
+    return board
+
+
+def pixel_board(m):
+    board = PixelBoard()
+    m.pixel.changed.connect(lambda tree: board.show_tree(tree) if tree is not None else board.clear())
     return board
 
 
@@ -150,15 +159,19 @@ def speed(m):
 
 
 PANELS = (
+    # presentation mode's notes and pixel board, above its tabs, each while there is something to show
+    Panel("notes", "Step", lambda m: Notes(m.lesson), None, "notes", view=False,
+          wanted=lambda m: m.lesson is not None and m.lesson.lesson is not None),
+    Panel("board", "Pixel", pixel_board, None, "board", view=False, wanted=lambda m: m.pixel.tree is not None),
     Panel("objects", "Objects", lambda m: ObjectPanel(m.document, m.presets), "objects", None, view=False),
     Panel("properties", "Properties", properties, "properties", "column", view=False),
-    Panel("lesson", "Lesson", lambda m: LessonPanel(m.lesson), "objects", "column", view=False),
+    Panel("lesson", "Lesson", lambda m: LessonPanel(m.lesson), "objects", None, view=False),
     Panel("editor", "Scene text", scene_text, "text", None, view=False),
     # the inspected pixel's panels, tabbed in this order; then the scene's speed chart
-    Panel("inspector", "Inspector", inspector, "pixel", "column"),
+    Panel("inspector", "Inspector", inspector, "pixel", None),
     Panel("side", "Side view", side_view, "pixel", "column"),
-    Panel("algorithm", "Algorithm", algorithm, "pixel", None),
-    Panel("derivation", "Derivation of R", derivation, "pixel", None),
+    Panel("algorithm", "Algorithm", algorithm, "pixel", "column"),
+    Panel("derivation", "Derivation of R", derivation, "pixel", "column"),
     Panel("profile", "Profile", profile, "pixel", None, on_screen=profile_on_screen,
           drawn=lambda plot: plot.curves is not None),
     Panel("lobe", "Lobe", lobe, "pixel", None,

@@ -23,7 +23,7 @@ class RenderControl(QObject):
     termsReady = Signal(object)               # float32 terms of the current scene
     differenceReady = Signal(object, object)  # the method's full image and float64 robust's, of the current scene
     finished = Signal()                       # the last planned pass of the current scene is shown
-    status = Signal(str)                      # a sentence for the status bar
+    status = Signal(str, int)                 # a sentence for the message line, how long to show it (ms; 0: until the next)
     readyChanged = Signal(bool)
     # "compiling: k of N kernels ready" while the first start's kernels compile, "" once they are
     # ready: for a permanent widget of the status bar, which no other message replaces
@@ -37,7 +37,7 @@ class RenderControl(QObject):
         self.worker.passDone.connect(self._pass_done)
         self.worker.termsDone.connect(self._terms_done)
         self.worker.differenceDone.connect(self._difference_done)
-        self.worker.failed.connect(self.status.emit)
+        self.worker.failed.connect(lambda line: self.status.emit(line, 0))
         self.worker.preparing.connect(self._preparing)
         self.compile_text = ""
         self.generation = 0
@@ -63,11 +63,9 @@ class RenderControl(QObject):
         from rayscope.core.render.prepare import progress_line
         compiling = what.startswith("compiling") and k < n
         self.compile_text = f"{progress_line(k, n)} ({prepare_figure()})" if compiling else ""
-        self.compileProgress.emit(self.compile_text)
-        self.status.emit(f"Renderer: {self.compile_text}" if compiling else f"Renderer: {k} of {n} kernels ready, {what}")
+        self.compileProgress.emit(self.compile_text)        # (the status bar's own label says it)
 
     def start(self):
-        self.status.emit("Preparing the renderer…")
         self.worker.start()
 
     def stop(self):
@@ -81,7 +79,7 @@ class RenderControl(QObject):
             try:                 # (it reads the free memory: not at every slider event)
                 check_image_fits(scene.camera.density)
             except RayscopeError as e:
-                self.status.emit(str(e))
+                self.status.emit(str(e), 0)
                 return
         self.scene = scene
         self.generation += 1
@@ -130,7 +128,7 @@ class RenderControl(QObject):
         self.compile_text = ""
         self.compileProgress.emit("")
         self.readyChanged.emit(True)
-        self.status.emit(f"Renderer ready ({seconds:.1f} s to prepare)")
+        self.status.emit(f"Renderer ready ({seconds:.1f} s to prepare)", 6000)
         # the kernels' image replaces a numpy preview on screen (a request still waiting is
         # rendered by the kernels anyway)
         if self.scene is not None and self.last_info is not None and self.last_info.preview:

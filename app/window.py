@@ -19,8 +19,8 @@ from rayscope.app.image_drag import ImageDrag
 from rayscope.app.image_marks import ImageMarks
 from rayscope.app.inspected import InspectedPixel
 from rayscope.app.lesson_runner import LessonRunner, lesson_actions
-from rayscope.app.lesson_stage import LessonStage
 from rayscope.app.menus import menu_bar
+from rayscope.app.messages import Messages, with_message_line
 from rayscope.app.panels import PANELS, Models
 from rayscope.app.pass_status import PassStatus
 from rayscope.app.presets_menu import PresetsMenu
@@ -31,6 +31,7 @@ from rayscope.app.sweeps import Sweeps
 from rayscope.app.toolbar import Antialiasing, toolbar
 from rayscope.app.widgets.image_view import ImageView
 from rayscope.app.widgets.methods import Methods
+from rayscope.app.window_look import WindowLook
 
 DEFAULT_SIZE = (1400, 860)
 CHARTS = ("profile", "lobe", "speed")      # the panels that are matplotlib charts
@@ -46,7 +47,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.setAcceptDrops(True)
         self.view = ImageView()
         self.view.set_message("Preparing the renderer…")
-        self.setCentralWidget(self.view)
+        self.messages = Messages(self)
+        self.setCentralWidget(with_message_line(self.view, self.messages))
         self.render = RenderControl(document, self)
         self.pixel = InspectedPixel(document, self.render, self)
         self.display = ImageDisplay(self.view, document, self.render, self)
@@ -75,25 +77,30 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.presentation.setShortcut(QKeySequence("F11"))
         self.presentation.setIconText("Presentation")
         self.pass_status = PassStatus(self.statusBar(), self.render, self)
-        self.stage = LessonStage(self.lesson, self.display, self.methods, self.aa, self.marks, self.pixel, self.pin,
-                                 self.presentation, self.panels["algorithm"], self.raise_panel)
-        self.lesson_actions = lesson_actions(self.lesson, lambda: self.stage.open_file(self), self)
+        self.front = None                     # the panel last brought forward (its name)
+        self.look = WindowLook(document, self.display, self.aa, self.methods, self.marks, self.pixel, self.pin,
+                               self.presentation, self.panels["algorithm"], self.raise_panel, lambda: self.front, self)
+        self.lesson_actions = lesson_actions(self.lesson, lambda: self.lesson.open_file(self),
+                                             lambda: self.lesson.add_look(self.look.read(), self), self)
         self.menus = menu_bar(self.menuBar(), self.files, document.undo_stack,
-                              [self.presentation, self.marks.grid, self.marks.vectors, None, self.hold.hold,
-                               self.hold.release, self.hold.mode_menu()], self.docks.values(),
+                              [self.presentation, self.marks.grid, self.marks.vectors, self.marks.legend, None,
+                               self.hold.hold, self.hold.release, self.hold.mode_menu()],
+                              [self.docks[p.name] for p in PANELS if p.wanted is None],
                               self.methods, self.lesson_actions, self.close, self, self.presets.menu)
         for menu in self.menus.all():         # their shortcuts work while the menu bar is hidden too
             self.addActions(menu.actions())
-        self.tools, self.menu_button = toolbar(self.display, self.aa, self.pin, self.marks, self.methods,
-                                               self.presentation, self.menus.all(), self.hold)
+        self.tools, self.menu_button, self.full_tools = toolbar(self.display, self.aa, self.pin, self.marks,
+                                                                self.methods, self.presentation, self.menus.all(),
+                                                                self.hold)
         self.addToolBar(self.tools)
         self.panel_rows = {p.name: p for p in PANELS}
-        self.keep_layouts(self.docks, self.panel_rows, self.menu_button)
+        self.keep_layouts(self.docks, self.panel_rows, self.menu_button, self.models)
         self._wire()
         self._title()
         self.resize(*self._fit_screen(DEFAULT_SIZE))
         self.set_layout(layouts.NORMAL)
         self.restore_layout(self.settings)
+        self.look.restore(self.settings)
         self.render.request()
         self.render.start()
         spheres = [k for k in self.objects.keys() if k.startswith("sphere")]
@@ -112,7 +119,15 @@ class MainWindow(layouts.Layouts, QMainWindow):
         if panel.on_screen is not None:
             widget = self.panels[panel.name]
             dock.visibilityChanged.connect(lambda visible: panel.on_screen(widget, self.models, visible))
+        if panel.view:                        # a tab the user brings forward is the panel in front
+            dock.visibilityChanged.connect(lambda visible: self._in_front(panel.name, visible))
         return dock
+
+    def _in_front(self, name, visible):
+        if visible:
+            self.front = name
+        elif self.front == name:
+            self.front = None
 
     def _chart_room(self):
         shown = any(self.docks[c].isVisible() and not self.panels[c].visibleRegion().isEmpty() for c in CHARTS)
@@ -129,7 +144,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         return action
 
     def _wire(self):
-        d, say = self.document, self.statusBar().showMessage
+        d, say = self.document, self.messages.say
         d.errorChanged.connect(self._error_status)
         d.undo_stack.cleanChanged.connect(self._title)
         d.fileChanged.connect(self._title)
@@ -148,10 +163,14 @@ class MainWindow(layouts.Layouts, QMainWindow):
         for chart in CHARTS:                  # a chart on screen has most of the right column
             self.docks[chart].visibilityChanged.connect(lambda visible: QTimer.singleShot(0, self._chart_room))
         self.lesson.lessonChanged.connect(self._lesson_room)
-        self.lesson.failed.connect(lambda line: say(line, 15000))
-        self.panels["lesson"].openRequested.connect(lambda: self.stage.open_file(self))
+        self.lesson.lessonChanged.connect(lambda lesson: self.show_wanted())
+        self.lesson.stepShown.connect(self._step)
+        self.lesson.failed.connect(lambda line: say(line, 20000))
+        self.lesson.said.connect(say)
+        self.pixel.changed.connect(lambda tree: self.show_wanted())
+        self.panels["lesson"].openRequested.connect(lambda: self.lesson.open_file(self))
         self.presentation.toggled.connect(self._presentation)
-        self.render.status.connect(self._render_status)
+        self.render.status.connect(say)
         self.render.readyChanged.connect(self._ready)
         self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
             f"Preparing the renderer…\n{k} of {n} kernels ready"))
@@ -168,19 +187,34 @@ class MainWindow(layouts.Layouts, QMainWindow):
 
     # -- layouts ----------------------------------------------------------------------
     def _presentation(self, on):
+        front = self.front
         self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL)
-        if self.stage.raise_panels():              # a lesson runs: its panels, as the step has them
-            return
-        if on and self.pixel.tree is not None:
-            self.raise_panel("inspector")           # the column's tab that explains the pixel
+        self.full_tools.set(on)                    # presentation's toolbar: one row that fits the screen
+        step = self.lesson.step
+        if step is not None and step.view:         # a lesson runs: the step's panel, as the step has it
+            self.raise_panel(step.view)
+        elif front is not None:
+            self.raise_panel(front)
+
+    def _step(self, step):
+        """A lesson step's look; presentation mode is entered where the step asks, never left."""
+        self.look.set(step.look.but(presentation=step.presentation or self.presentation.isChecked()))
 
     def raise_panel(self, name):
-        """Bring a panel forward; in a layout that does not place it, as a tab beside the inspector."""
-        dock = self.docks[name]
-        if getattr(self.panel_rows[name], self.layout_now.name) is None and not dock.isVisible():
-            self.tabifyDockWidget(self.docks["inspector"], dock)
-        dock.show()
-        dock.raise_()
+        """Bring a panel forward; in a layout that does not place it, the inspector stands for the
+        pixel board (always shown with a pixel), another panel becomes a tab of the column."""
+        row = self.panel_rows[name]
+        if getattr(row, self.layout_now.name) is None:
+            if name == "inspector":
+                self.front = name
+                return
+            if not self.docks[name].isVisible():
+                last = self.layout_now.columns[-1].stacks[-1][0]         # the column's tabs
+                head = next(p.name for p in PANELS if getattr(p, self.layout_now.name) == last)
+                self.tabifyDockWidget(self.docks[head], self.docks[name])
+        self.docks[name].show()
+        self.docks[name].raise_()
+        self.front = name if row.view else self.front
 
     def panel_drawn(self, name):
         return self.panel_rows[name].drawn(self.panels[name])
@@ -198,10 +232,6 @@ class MainWindow(layouts.Layouts, QMainWindow):
         pixel_docks = [self.docks[p.name] for p in PANELS if p.normal == "pixel" and p.name != "speed"]
         if not any(d.isVisible() and not d.widget().visibleRegion().isEmpty() for d in pixel_docks):
             self.raise_panel("inspector")
-
-    def _render_status(self, text):
-        if not text.startswith(("Renderer: compiling", "Preparing")):   # the compile's own label says it
-            self.statusBar().showMessage(text, 6000 if text.startswith("Renderer ready") else 0)
 
     def _pinnable(self, ok):
         self.pin.setEnabled(ok)
@@ -224,9 +254,9 @@ class MainWindow(layouts.Layouts, QMainWindow):
 
     def _error_status(self, error):
         if error is not None:
-            self.statusBar().showMessage(f"line {error.line}: {error.message} — showing the last good image")
+            self.messages.say(f"line {error.line}: {error.message} — showing the last good image")
         else:
-            self.statusBar().clearMessage()
+            self.messages.clear()
 
     # -- files, closing ---------------------------------------------------------------
     def dragEnterEvent(self, event):
@@ -240,11 +270,12 @@ class MainWindow(layouts.Layouts, QMainWindow):
                 break
 
     def closeEvent(self, event):
-        if not self.files.maybe_save():
+        if not (self.lesson.may_close(self) and self.files.maybe_save()):
             event.ignore()
             return
         self.recovery.close()                 # saved or discarded on purpose: nothing to recover
         self.save_layout(self.settings)       # always the normal layout
+        self.look.save(self.settings)
         self.render.stop()
         self.sweeps.cancel()                  # a sweep in flight stops before its next frame, writing nothing
         self.panels["speed"].stop()

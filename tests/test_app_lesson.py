@@ -96,16 +96,21 @@ def test_a_lesson_that_does_not_read_is_one_line(qtbot, window, tmp_path):
     assert window.lesson.lesson is None and window.document.text == LECTURE_TEXT
 
 
-def test_presentation_mode_keeps_the_steps_panel_in_front(qtbot, window):
+def test_presentation_mode_shows_the_step_and_its_pixel_together(qtbot, window):
     def in_front(name):
         QApplication.processEvents()
         return not window.panels[name].visibleRegion().isEmpty()
     assert window.lesson.start()                         # step 1: its text, no pixel
     window.presentation.setChecked(True)                 # as `rayscope --lesson 1 --presentation` does
-    assert in_front("lesson")
-    window.lesson.next()                                 # step 2 clicks a pixel: its board in front
-    assert in_front("inspector")
+    assert in_front("notes") and not in_front("board")
+    assert "The scene of slide 24" in window.panels["notes"].html()
+    window.lesson.next()                                 # step 2 clicks a pixel: its board beside the notes
+    assert in_front("notes") and in_front("board")
+    assert "diffuse" in window.panels["board"].html() and "One ray, one pixel" in window.panels["notes"].html()
     window.presentation.setChecked(False)
+    assert not in_front("notes") and not in_front("board")     # the normal layout has the inspector instead
     window.presentation.setChecked(True)
-    assert in_front("inspector")
+    assert in_front("notes") and in_front("board")
+    window.lesson.leave()
+    assert not in_front("notes") and in_front("board")
     window.presentation.setChecked(False)

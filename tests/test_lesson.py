@@ -72,8 +72,8 @@ def test_every_step_opens_a_valid_scene_in_a_valid_state(step):
         assert 1 <= step.algorithm_step <= len(steps(scene, tree))
     args = parse_args(screenshot_argv(step, "out.png"))          # a command the window takes
     assert args.screenshot == "out.png" and tuple(args.inspect or ()) == (step.pixel or ())
-    assert (args.show, args.view, args.step, args.presentation, args.aa or 1, args.whole_tree) == \
-        (step.show, step.view, step.algorithm_step, step.presentation, step.aa, step.whole_tree)
+    assert (args.show, args.view, args.step, args.presentation, args.aa, args.whole_tree, args.pin) == \
+        (step.show, step.view, step.algorithm_step, step.presentation, step.aa, step.whole_tree, step.pin)
 
 
 def test_no_two_steps_give_the_same_picture():

@@ -48,6 +48,7 @@ class ImageView(QWidget):
         self.grid = None              # the canvas grid of slide 25 (same interface), or None
         self.lights = None            # the lights' markers (light_marks.LightMarks), or None
         self.legend = []              # what a term view's colors mean: [(rgb 0..1 or None, text)]
+        self.show_legend = True       # the legends drawn (the View menu's Legend)
         self.message = ""             # shown centred when there is no image yet
         self.labels = LabelLayer()    # the labels of the paint under way
         self.drawn_labels = []        # the labels the last paint drew
@@ -120,7 +121,7 @@ class ImageView(QWidget):
     # -- events ---------------------------------------------------------------------
     def paintEvent(self, event):
         p = QPainter(self)
-        self.labels = LabelLayer()
+        self.labels = LabelLayer(self.show_legend, self.image_rect())
         if self._image is None:
             p.fillRect(self.rect(), BACKGROUND)
             p.setPen(QColor(220, 220, 220))

@@ -1,20 +1,15 @@
-"""The ray tree of the clicked pixel as a tree a class can read: the board's lines (core's
-board.format_tree, the one text of the numbers) nested as the board indents them, one row per ray
-and per term, each ray collapsible, a term's row with a swatch of its color; lines wrap at the panel's
+"""The ray tree of the clicked pixel as a tree a class can read: the board's rows (core's
+board.board_rows, the one text of the numbers) nested as the board indents them, one row per ray
+and per term, each ray collapsible, a term's row with a swatch of the color it ends in; lines wrap at the panel's
 width, so nothing needs a horizontal scroll bar. The unclamped and displayed color above; Copy as
 text copies the board. Beside a held look A (app/hold.py) the same pixel's tree in A is a column of
 its own on the left: A's and B's terms side by side."""
-import re
-
 from PySide6.QtCore import QEvent, Qt
 from PySide6.QtGui import QColor, QGuiApplication, QPixmap
 from PySide6.QtWidgets import (QHBoxLayout, QHeaderView, QLabel, QPushButton, QSplitter, QTreeWidget,
                                QTreeWidgetItem, QVBoxLayout, QWidget)
 
-from rayscope.core.explain.board import format_tree, vec
-
-# a term's line ends in "= (r, g, b)": its row gets a swatch of that color
-TERM = re.compile(r"^(?:ambient|diffuse|specular|I)\b.* = (\([^()]*\))$")
+from rayscope.core.explain.board import board_rows, format_tree, vec
 
 
 def wrap(text, metrics, width):
@@ -29,16 +24,6 @@ def wrap(text, metrics, width):
             line = candidate
     lines.append(line)
     return "\n  ".join(lines)
-
-
-def board_rows(text):
-    """(depth, line, color text or None) per board line: depth from the board's two-space indent."""
-    rows = []
-    for line in text.splitlines():
-        depth = (len(line) - len(line.lstrip(" "))) // 2
-        m = TERM.match(line.strip())
-        rows.append((depth, line.strip(), m.group(1) if m else None))
-    return rows
 
 
 class Board(QWidget):
@@ -94,16 +79,16 @@ class Board(QWidget):
         scroll = self.text.verticalScrollBar().value()
         collapsed = {self.text.topLevelItem(k).data(0, Qt.UserRole) for k in range(self.text.topLevelItemCount())
                      if not self.text.topLevelItem(k).isExpanded()}
-        self._fill(format_tree(tree))
+        self._fill(board_rows(tree))
         for k in range(self.text.topLevelItemCount()):
             item = self.text.topLevelItem(k)
             item.setExpanded(item.data(0, Qt.UserRole) not in collapsed)
         self.text.verticalScrollBar().setValue(scroll)
 
-    def _fill(self, board):
+    def _fill(self, rows):
         self.text.clear()
         parents = []
-        for depth, what, color in board_rows(board):
+        for depth, what, color in rows:
             parents = parents[:depth]
             item = QTreeWidgetItem([""])
             item.setData(0, Qt.UserRole, what)
@@ -227,12 +212,8 @@ class Inspector(QWidget):
             QGuiApplication.clipboard().setText(format_tree(self.live.tree))
 
 
-def _swatch(color_text):
+def _swatch(color):
     """A small square of a term's color, clamped to [0, 1] as the screen shows it."""
-    try:
-        rgb = [min(1.0, max(0.0, float(c))) for c in color_text.strip("()").split(",")]
-    except ValueError:
-        return QPixmap()
     pixmap = QPixmap(14, 14)
-    pixmap.fill(QColor.fromRgbF(*rgb) if len(rgb) == 3 else QColor(0, 0, 0, 0))
+    pixmap.fill(QColor.fromRgbF(*[min(1.0, max(0.0, float(c))) for c in color]))
     return pixmap

@@ -15,6 +15,7 @@ from rayscope.app.widgets import labels as placer
 
 PAD = 3                  # text to its box's edge
 LEGEND_SMALLEST = 8       # pt: a legend is made smaller to fit a narrow view, down to this
+LEGEND_SHARE = 0.10       # a legend over the image covers at most this share of it
 
 
 def rect_tuple(r):
@@ -58,7 +59,11 @@ def _fitting(font, text, width, smallest=7):
 
 
 class LabelLayer:
-    def __init__(self):
+    def __init__(self, legends=True, image=None):
+        """legends: whether legends are drawn (the View menu's Legend); image: the image's box in
+        the view (a QRectF), which a legend covers at most a tenth of, or None."""
+        self.legends_shown = legends
+        self.image = None if image is None or image.isEmpty() else rect_tuple(image)
         self.texts, self.fixed, self.legends = [], [], []
         self.clear, self.lines = [], []
         self.drawn = []
@@ -101,7 +106,8 @@ class LabelLayer:
 
     def legend(self, rows, font, background=QColor(0, 0, 0, 170)):
         """A legend: rows of (swatch color or None, text, text color)."""
-        self.legends.append(_Legend(rows, font, background))
+        if self.legends_shown:
+            self.legends.append(_Legend(rows, font, background))
 
     # -- painting ---------------------------------------------------------------------------
     def paint(self, p, view_rect):
@@ -132,8 +138,10 @@ class LabelLayer:
         return self.drawn
 
     def _paint_legend(self, p, legend, view, anchors):
-        """The legend where it covers nothing: in its own type, or smaller where a narrow view
-        (presentation's type in a small window) has no room for it (down to LEGEND_SMALLEST pt)."""
+        """The legend beside the image where the view has room, else over it where it covers
+        nothing drawn and at most LEGEND_SHARE of it: in its own type, or smaller where there is
+        no room for that (down to LEGEND_SMALLEST pt); left out where it has no such place."""
+        largest = None if self.image is None else LEGEND_SHARE * self.image[2] * self.image[3]
         font = QFont(legend.font)
         size = font.pointSizeF()
         while True:
@@ -144,7 +152,8 @@ class LabelLayer:
             width = max(m.horizontalAdvance(text) + (swatch + 6 if color is not None else 0)
                         for color, text, _ in legend.rows) + 2 * PAD + 6
             height = row_h * len(legend.rows) + 8
-            spot = placer.place_legend(width, height, view, self.clear + anchors, self.lines)
+            spot = placer.place_legend(width, height, view, self.clear + anchors, self.lines,
+                                       image=self.image, largest=largest)
             if spot is not None or size <= LEGEND_SMALLEST:
                 break
             size = max(LEGEND_SMALLEST, size * 0.85)

@@ -185,22 +185,34 @@ def place(labels, view, clear=(), lines=()):
     return out
 
 
-def place_legend(width, height, view, clear=(), lines=(), margin=8):
-    """The legend's box: a corner of the view (bottom left first) if one is free, else the free
-    spot crossing the fewest lines, else the corner covering the fewest boxes; None if it is
-    larger than the view."""
+def place_legend(width, height, view, clear=(), lines=(), margin=8, image=None, largest=None):
+    """The legend's box, or None where it has no place: beside `image` (a box of the view) where the
+    view has room there; else inside it, no larger than `largest` (an area), over no box of `clear`
+    and across no line of `lines` (the arrows): a bottom corner first, then the free spot nearest
+    to one. Without `image` the whole view is its room."""
     if width + 2 * EDGE > view[2] or height + 2 * EDGE > view[3]:
         return None
+    if image is not None:
+        ix, iy, iw, ih = image
+        for room in ((view[0], iy, ix - view[0], ih), (ix + iw, iy, view[0] + view[2] - ix - iw, ih),
+                     (ix, view[1], iw, iy - view[1]), (ix, iy + ih, iw, view[1] + view[3] - iy - ih)):
+            if room[2] >= width + 2 * EDGE and room[3] >= height + 2 * EDGE:
+                return (room[0] + EDGE, room[1] + room[3] - EDGE - height, width, height)   # its bottom left
+        if largest is not None and width * height > largest:
+            return None
+        view = image
     x0, y0 = view[0] + margin, view[1] + margin
     x1, y1 = view[0] + view[2] - margin - width, view[1] + view[3] - margin - height
     corners = [clamp((x, y, width, height), view) for x, y in ((x0, y1), (x1, y1), (x0, y0), (x1, y0))]
-    free = [(_crossings(box, lines), k, box) for k, box in enumerate(corners) if _free(box, view, clear)]
-    if free and min(free)[0] == 0:
-        return min(free)[2]
-    label = Label(width, height, (x0, y1))
-    scanned = _scan(label, view, list(clear), lines, step=max(12.0, min(width, height) / 3))
-    if scanned is not None:
+    for box in corners:
+        if _free(box, view, clear) and _crossings(box, lines) == 0:
+            return box
+    scanned = _scan(Label(width, height, (x0, y1)), view, list(clear), lines, step=max(12.0, min(width, height) / 3))
+    if scanned is not None and (image is None or _crossings(scanned, lines) == 0):
         return scanned
+    if image is not None:                # over the image: never across what it explains
+        return None
+    free = [(_crossings(box, lines), k, box) for k, box in enumerate(corners) if _free(box, view, clear)]
     if free:
         return min(free)[2]
     return min(corners, key=lambda box: sum(1 for other in clear if overlaps(box, other)))

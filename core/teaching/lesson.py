@@ -32,6 +32,7 @@ from pathlib import Path
 
 import rayscope
 from rayscope.core.errors import RayscopeError, SceneError
+from rayscope.core.explain.term_views import FULL
 
 LECTURE_LESSON = str(Path(rayscope.__file__).parent / "scenes" / "lecture.lesson")
 
@@ -44,7 +45,9 @@ SECTIONS = ("lesson", "step")
 LESSON_KEYS = ("title", "intro")
 # a step's keys: its text, then its state, in the order docs/lesson-format.md lists them
 TEXT_KEYS = ("title", "slides", "scene", "do", "point", "picture", "caption")
-STATE_KEYS = ("show", "view", "step", "method", "precision", "aa", "whole_tree", "pixel", "pin", "presentation")
+STATE_KEYS = ("show", "normalize", "view", "step", "method", "precision", "aa", "whole_tree", "vectors", "legend",
+              "grid", "pixel", "pin", "presentation")
+TOGGLES = ("normalize", "whole_tree", "vectors", "legend", "grid", "pin", "presentation")   # yes or no
 STEP_KEYS = TEXT_KEYS + STATE_KEYS
 TRUE, FALSE = ("yes", "true", "on"), ("no", "false", "off")
 _KEY = re.compile(r"[A-Za-z_][\w.\[\]]*")
@@ -76,8 +79,12 @@ class Step:
     algorithm_step: int = None   # with view = algorithm: the step shown, from 1 (the file's `step`)
     method: str = "robust"
     precision: str = "float64"
-    aa: int = 1                  # antialiasing A x A, 1 to 4 (the window's choices; 1 is the default)
+    aa: int = None               # antialiasing A x A, 1 (off) to 4; None: as the time allows (the window's auto)
+    normalize: bool = False      # a term view brightened to white
     whole_tree: bool = False
+    vectors: bool = True         # the vectors drawn over the image
+    legend: bool = True          # the key of what is drawn
+    grid: bool = False           # slide 25's pixel grid
     pixel: tuple = None          # (I, J) to click: column, row from the top left
     pin: bool = False            # Pin Q at the clicked pixel
     presentation: bool = False
@@ -96,6 +103,15 @@ class Step:
     @property
     def scene_label(self):
         return self.scene or "the lecture scene"
+
+    @property
+    def look(self):
+        """The window's look at this step (its scene comes from step_scene_text)."""
+        from rayscope.core.teaching.look import Look
+        return Look(view=self.show or FULL, normalize=self.normalize, aa=self.aa, method=self.method,
+                    precision=self.precision, whole_tree=self.whole_tree, vectors=self.vectors, legend=self.legend,
+                    grid=self.grid, pixel=self.pixel, pin=self.pin, presentation=self.presentation,
+                    panel=self.view, algorithm_step=self.algorithm_step)
 
 
 @dataclass(frozen=True)
@@ -353,7 +369,7 @@ def _state(given, scene, error):
             out[key] = e.value
     if "aa" in given:
         out["aa"] = _integer(given["aa"], error, 1, MAX_AA)
-    for key in ("whole_tree", "pin", "presentation"):
+    for key in TOGGLES:
         if key in given:
             e = given[key]
             word = e.value.lower()
@@ -441,10 +457,10 @@ def screenshot_argv(step, out, relative_to=None):
         argv += ["--method", step.method]
     if step.precision != "float64":
         argv += ["--precision", step.precision]
-    if step.aa != 1:
+    if step.aa is not None:
         argv += ["--aa", str(step.aa)]
-    if step.whole_tree:
-        argv.append("--whole-tree")
-    if step.pin:
-        argv.append("--pin")
+    for on, flag in ((step.whole_tree, "--whole-tree"), (step.pin, "--pin"), (step.normalize, "--normalize"),
+                     (step.grid, "--grid"), (not step.vectors, "--no-vectors"), (not step.legend, "--no-legend")):
+        if on:
+            argv.append(flag)
     return argv
