@@ -209,8 +209,8 @@ def test_dragging_a_sphere_in_the_side_view_moves_it_in_the_drawn_plane_as_one_u
     side.show()
     side.grab()                                     # painted: its frame is known
     (k, (a, b), r) = next(c for c in side.geometry["circles"] if c[0] == 0)
-    centre, scale, ca, cb = side.frame_now
-    at = QPointF(centre.x() + (a - ca) * scale, centre.y() - (b - cb) * scale).toPoint()
+    at = QPointF(*side.frame_now.to_view(a, b)).toPoint()
+    scale = side.frame_now.scale
     before, C = document.text, scene.spheres[0].center
     qtbot.mousePress(side, Qt.LeftButton, pos=at)
     for step in range(1, 6):

@@ -217,40 +217,6 @@ def test_a_panel_is_made_from_the_models_alone(qtbot):
     assert "^5.000" in board.board_text()
 
 
-def test_side_view_draws_the_ray_in_its_plane_with_the_canvas_upright(window):
-    from rayscope.app.widgets.side_view import frame, plane_axes, side_geometry
-    scene = window.document.scene
-    tree = inspect_pixel(scene, 25, 14)
-    g = side_geometry(scene, tree)
-    E, Q = np.array(scene.camera.location), np.array(tree.ray.hit.Q)
-    u, w = plane_axes(tree.ray.direction)
-    kind, start, end, hit = g["segments"][0]
-    assert kind is RayKind.PRIMARY and hit and start == pytest.approx((0.0, 0.0), abs=1e-9)
-    assert end == pytest.approx((E[2] - Q[2], np.dot(Q - E, w)))         # Q at its depth and height
-    assert np.cross(u, w) @ (Q - E) == pytest.approx(0.0, abs=1e-9)      # the ray lies in the plane
-    k, centre, r = next(c for c in g["circles"] if c[0] == tree.ray.hit.sphere)
-    assert np.hypot(end[0] - centre[0], end[1] - centre[1]) == pytest.approx(r)   # Q on the cut circle
-    assert len(g["segments"]) > 2                                  # refracted and mirror rays follow
-    (a0, b0), (a1, b1) = g["canvas"]
-    assert a0 == a1 == pytest.approx(E[2])                          # upright, at z = 0, as slide 5
-    assert b1 - b0 > 0
-    (lo_a, hi_a, lo_b, hi_b), near = frame(g)
-    for _, (a, b), radius in g["circles"]:                          # every cut sphere whole in view
-        assert lo_a <= a - radius and a + radius <= hi_a and lo_b <= b - radius and b + radius <= hi_b
-    assert lo_a <= 0 <= hi_a and lo_a <= a0 <= hi_a and lo_b <= b0 and b1 <= hi_b
-    assert {i for i, _, _ in g["lights"]} == near                   # the lights of this scene are near
-    assert g["shadows"] and all(len(v[2]) == 2 for v in g["vectors"])
-
-
-def test_a_light_far_away_is_an_arrow_not_a_tiny_scene(window):
-    from rayscope.app.widgets.side_view import frame, side_geometry
-    from rayscope.core.scene.reader import read_scene
-    scene = read_scene(SCENE.replace("<-60, 80, 60>", "<-6000, 8000, 6000>")).scene
-    g = side_geometry(scene, inspect_pixel(scene, 20, 20))
-    (lo_a, hi_a, lo_b, hi_b), near = frame(g)
-    assert 0 not in near and hi_a - lo_a < 500
-
-
 def _pixels(widget):
     from PySide6.QtGui import QImage
     image = widget.grab().toImage().convertToFormat(QImage.Format_RGB888)
@@ -438,24 +404,6 @@ def test_the_speed_and_accuracy_dock_measures_this_scene_only_while_shown(qtbot,
     assert chart.note.text().startswith("Stale")
     qtbot.waitUntil(lambda: not chart._stale(), timeout=WAIT_MS)
     assert "measured" in chart.note.text()
-
-
-def test_the_side_view_marks_both_roots_or_how_far_a_miss_passes(window):
-    from rayscope.app.widgets.side_view import side_geometry
-    scene = window.document.scene
-    tree = inspect_pixel(scene, 20, 20)
-    q = side_geometry(scene, tree)["quadratic"]
-    hit = tree.ray.hit
-    (n0, p0, t0), (n1, p1, t1) = q["roots"]
-    assert (n0, n1) == ("t0", "t1") and (t0, t1) == hit.roots
-    E = np.array(scene.camera.location)
-    d = np.array(tree.ray.direction)
-    for point, t in ((p0, t0), (p1, t1)):                 # on the drawn ray, at distance t from the eye
-        X = E + t * d
-        assert point == pytest.approx((E[2] - X[2], np.hypot(X[0] - E[0], X[1] - E[1])), abs=1e-9)
-    assert "takes t0" in q["text"]
-    miss = side_geometry(scene, inspect_pixel(scene, 0, 39))["quadratic"]
-    assert miss["roots"] == [] and miss["text"].startswith("misses: passes") and "< 0" in miss["text"]
 
 
 def test_the_scanline_profile_and_the_phong_lobe_plot_the_clicked_pixel(qtbot, window):

@@ -6,7 +6,7 @@ from PySide6.QtCore import QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QFont, QKeySequence, QPen, QShortcut
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QListWidget, QPushButton, QVBoxLayout, QWidget
 
-from rayscope.app.widgets.overlay import (COLORS, MIN_SHOWN, arrows, draw_arrow, draw_point, draw_shadow, label_font, legend,
+from rayscope.app.widgets.overlay import (COLORS, MIN_SHOWN, arrows, draw_point, draw_shadow, draw_vector, label_font, legend,
                                           ray_key, scale)
 from rayscope.core.explain.constructions import CODE, steps
 from rayscope.core.explain.projection import to_pixel
@@ -35,7 +35,7 @@ class StepOverlay:
             if f"shadow{light.light}" in self.names:
                 keys.add(draw_shadow(p, layer, view, self.scene, hit.Q, light, font, k))
         for name, a, b in arrows(self.scene, self.tree):
-            if name in self.names and draw_arrow(p, layer, view, view.to_widget(*a), view.to_widget(*b),
+            if name in self.names and draw_vector(p, layer, view, view.to_widget(*a), view.to_widget(*b),
                                                  COLORS[name[0]], name, font, 3 * k) == "drawn":
                 keys.add(name[0])
         if "children" in self.names:

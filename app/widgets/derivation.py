@@ -10,9 +10,10 @@ placed by label_paint, none over another.
 import math
 
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QFont, QPainter, QPen, QPolygonF
+from PySide6.QtGui import QColor, QFont, QPainter, QPen
 from PySide6.QtWidgets import QWidget
 
+from rayscope.app.widgets.arrows import AT_MIDDLE, draw_arrow
 from rayscope.app.widgets.label_paint import LabelLayer
 from rayscope.app.widgets.overlay import COLORS
 from rayscope.core.explain.constructions import construction
@@ -82,13 +83,16 @@ class Derivation(QWidget):
         layer.avoid_point(Q, 5)
         layer.text("Q", Q, INK, bold, BACK, QPointF(0, 1), gap=5)
         green = QColor(60, 140, 60)
-        self._arrow(p, layer, Q, P(c["N"]), COLORS["N"].darker(120), "N", 2 * k, big)
-        self._arrow(p, layer, Q, P(c["L"]), COLORS["L"].darker(150), "L", 2.5 * k, big)
-        self._arrow(p, layer, Q, P(c["N'"]), QColor(40, 40, 160), "N'", 2.5 * k, big, head_label=False)
-        self._arrow(p, layer, P(c["L"]), P(c["N'"]), green, "S", 2 * k, big, dashed=True, mid=True)   # S = N' - L
-        self._arrow(p, layer, P(c["N'"]), P(c["R"]), green, "S", 2 * k, big, dashed=True, mid=True)   # R = N' + S
-        self._arrow(p, layer, Q, P(c["R"]), COLORS["R"].darker(130), "R", 3 * k, big)
-        self._arrow(p, layer, Q, P(c["V"]), QColor(60, 60, 60), "V (in this plane)", 1.5 * k, bold, dashed=True)
+
+        def arrow(a, b, color, name, width, font, **how):
+            draw_arrow(p, layer, a, b, color, width, name, font, BACK, shortest=1, **how)
+        arrow(Q, P(c["N"]), COLORS["N"].darker(120), "N", 2 * k, big)
+        arrow(Q, P(c["L"]), COLORS["L"].darker(150), "L", 2.5 * k, big)
+        arrow(Q, P(c["N'"]), QColor(40, 40, 160), "N'", 2.5 * k, big, label=None)
+        arrow(P(c["L"]), P(c["N'"]), green, "S", 2 * k, big, dashed=True, label=AT_MIDDLE)   # S = N' - L
+        arrow(P(c["N'"]), P(c["R"]), green, "S", 2 * k, big, dashed=True, label=AT_MIDDLE)   # R = N' + S
+        arrow(Q, P(c["R"]), COLORS["R"].darker(130), "R", 3 * k, big)
+        arrow(Q, P(c["V"]), QColor(60, 60, 60), "V (in this plane)", 1.5 * k, bold, dashed=True)
         # N' is named where it ends, on N, to the side away from L (its head lies on N's shaft)
         layer.text("N'", P(c["N'"]), QColor(40, 40, 160), big, BACK, QPointF(-1 if c["L"][0] > 0 else 1, 0), gap=6)
         small, large = 0.22 * unit, 0.36 * unit
@@ -96,27 +100,6 @@ class Derivation(QWidget):
                                           (c["R"], c["V"], "α", large, ALPHA)):
             self._arc(p, layer, Q, radius, a, b, text, color, big, k)
         self.drawn_labels = layer.paint(p, QRectF(self.rect()))
-
-    def _arrow(self, p, layer, a, b, color, name, width, font, dashed=False, mid=False, head_label=True):
-        p.setPen(QPen(color, width, Qt.DashLine if dashed else Qt.SolidLine))
-        p.drawLine(a, b)
-        layer.line(a, b)
-        v = b - a
-        length = math.hypot(v.x(), v.y())
-        if length < 1:
-            return
-        u = v / length
-        w = QPointF(-u.y(), u.x())
-        size = 10 * width / 2
-        p.setBrush(color)
-        p.setPen(QPen(color, 1))
-        p.drawPolygon(QPolygonF([b, b - u * size + w * size * 0.4, b - u * size - w * size * 0.4]))
-        p.setBrush(Qt.NoBrush)
-        layer.avoid_point(b - u * size * 0.5, size * 0.6)
-        if mid:                                # a difference vector: named beside its middle
-            layer.text(name, (a + b) / 2, color, font, BACK, w, gap=4)
-        elif head_label:
-            layer.text(name, b, color, font, BACK, u, gap=size * 0.3 + 2)
 
     def _arc(self, p, layer, Q, radius, a, b, text, color, font, k):
         start, end = math.degrees(math.atan2(a[1], a[0])), math.degrees(math.atan2(b[1], b[0]))

@@ -10,8 +10,9 @@ so that its head and its label are inside. The labels are placed by the view's L
 import math
 
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QColor, QFont, QPainterPath, QPen, QPolygonF
+from PySide6.QtGui import QColor, QFont, QPainterPath, QPen
 
+from rayscope.app.widgets.arrows import draw_arrow, fit
 from rayscope.core.explain.pixel_tree import LightStatus, RayKind
 from rayscope.core.explain.projection import sphere_outline, to_pixel
 
@@ -26,7 +27,6 @@ LEGEND = [("N", "normal N"), ("V", "V (toward the eye)"), ("L", "L (toward the l
 MARGIN = 4                 # arrows and labels stay this far inside the view
 ARROW_FRACTION = 0.18      # an arrow is this fraction of the canvas side long in the scene
 MIN_SHOWN = 8              # an arrow with less room than this (px) in the view is not drawn
-HEAD = 12                  # an arrow head's length at the normal size (px)
 SPACING = 0.45             # whole tree: an arrow reaches at most this share of the way to the next hit,
 MIN_ARROW = 0.06           # but is never capped below this share of the image's side
 
@@ -105,18 +105,6 @@ def toward(cam, Q, X):
     return None
 
 
-def fit(a, b, rect):
-    """b, or the point where the segment a→b leaves rect; a is inside."""
-    t = 1.0
-    for lo, hi, start, delta in ((rect.left(), rect.right(), a.x(), b.x() - a.x()),
-                                 (rect.top(), rect.bottom(), a.y(), b.y() - a.y())):
-        if start + t * delta > hi and delta > 0:
-            t = max(0.0, (hi - start) / delta)
-        if start + t * delta < lo and delta < 0:
-            t = max(0.0, (lo - start) / delta)
-    return a + (b - a) * t
-
-
 def label_font(p, view, bigger=0):
     """The labels' type: the window's size (presentation mode is larger), bold, never under 12 pt."""
     font = QFont(p.font())
@@ -139,33 +127,17 @@ def draw_end_on(p, layer, at, color, name, font, k):
     layer.text(name, at, color, font, prefer=QPointF(1, -1), gap=8 * k)
 
 
-def draw_arrow(p, layer, view, a, b, color, name, font, width):
-    """An arrow a→b fitted into the view (shortened, direction kept), its head kept clear and its
-    name placed by the layer; seen end-on (shorter than MIN_SHOWN) a ring. "out" when the view
-    leaves it no room, else "drawn"."""
+def draw_vector(p, layer, view, a, b, color, name, font, width):
+    """A vector a→b over the image: the arrow (arrows.py) fitted into the view (shortened, direction
+    kept); seen end-on (shorter than MIN_SHOWN) a ring. "out" when the view leaves it no room, else
+    "drawn"."""
     k = width / 3
     if math.hypot(b.x() - a.x(), b.y() - a.y()) < MIN_SHOWN:
         draw_end_on(p, layer, a, color, name, font, k)
         return "drawn"
     room = QRectF(view.rect()).adjusted(MARGIN + 2 * k, MARGIN + 2 * k, -MARGIN - 2 * k, -MARGIN - 2 * k)
-    b = fit(a, b, room)
-    v = b - a
-    n = math.hypot(v.x(), v.y())
-    if n < MIN_SHOWN:
-        return "out"
-    u = v / n
-    w = QPointF(-u.y(), u.x())
-    head = min(HEAD * k, 0.45 * n)
-    p.setPen(QPen(color, width))
-    p.drawLine(a, b - u * head * 0.5)
-    p.setPen(Qt.NoPen)
-    p.setBrush(color)
-    p.drawPolygon(QPolygonF([b, b - u * head + w * head * 0.42, b - u * head - w * head * 0.42]))
-    p.setBrush(Qt.NoBrush)
-    layer.line(a, b)
-    layer.avoid_point(b - u * head * 0.5, head * 0.6)
-    layer.text(name, b, color, font, prefer=u, gap=head * 0.3 + 2)
-    return "drawn"
+    drawn = draw_arrow(p, layer, a, b, color, width, name, font, room=room, shortest=MIN_SHOWN)
+    return "out" if drawn is None else "drawn"
 
 
 def draw_shadow(p, layer, view, scene, Q, light, font, pen=1.0):
@@ -254,7 +226,7 @@ class Overlay:
                 keys.add(draw_shadow(p, layer, view, self.scene, ray.hit.Q, light, font, k))
         for name, a, b in arrows(self.scene, self.tree, self.whole, self.light):
             color = COLORS[name[0]]
-            if draw_arrow(p, layer, view, view.to_widget(*a), view.to_widget(*b), color, name, font, 3 * k) == "drawn":
+            if draw_vector(p, layer, view, view.to_widget(*a), view.to_widget(*b), color, name, font, 3 * k) == "drawn":
                 keys.add(name[0])
             else:
                 out.append(name)
