@@ -151,3 +151,18 @@ def test_every_control_of_the_window_names_a_path_and_reads_the_same_value():
             assert paths.value(scene, p) == params.value_at(scene, str(p)), p
             checked += 1
     assert checked == 52          # camera 5, Ia 4, background 4, global 2, the light 7, two spheres 15 each
+
+
+def test_the_lecture_names_the_fields_as_the_sliders_label_them():
+    from rayscope.app.widgets.params import TABLE
+    names = {f"sphere[0].{p.field}": p.label for p in TABLE["sphere"]}
+    for word, symbol in (("ambient", "ka"), ("diffuse", "kd"), ("specular", "ks"), ("phong_size", "n"),
+                         ("transparent", "kt"), ("index", "η"), ("reflection", "kr")):
+        path = f"sphere[0].finish.{word}"
+        assert paths.symbol(path) == paths.lecture_name(path) == symbol
+        assert names[path] == f"{symbol}  {word}"                  # the slider's label, from the same table
+    assert paths.lecture_name("camera.location[2]") == "E z" and paths.symbol("camera.location[2]") == "E"
+    assert paths.lecture_name("sphere[1].color.rgb[1]") == "O G"
+    assert paths.lecture_name("sphere[0].center[0]") == "center x" and paths.symbol("sphere[0].center") is None
+    assert paths.lecture_name("background.rgb[2]") == "background B"
+    assert paths.lecture_name("global_settings.max_trace_level") == "max_trace_level"

@@ -34,27 +34,38 @@ def _rgb(name, field):
         [Param(f"  {c}", f"{field}[{k}]", 0, 1, 0, 100) for k, c in enumerate("RGB")]
 
 
+def _finish(word):
+    """A finish field's label: the lecture's symbol, then the keyword ('η  index')."""
+    return f"{paths.SYMBOLS[('sphere', f'finish.{word}')]}  {word}"
+
+
+def _named(word, kind, field):
+    """'color O', 'location E': a word and the lecture's symbol for the field."""
+    return f"{word} {paths.SYMBOLS[(kind, field)]}"
+
+
 FINISH = [
-    Param("ka  ambient", "finish.ambient", 0, 1, 0, 100, tip="ka: ambient term ka·Ia·O"),
-    Param("kd  diffuse", "finish.diffuse", 0, 1, 0, 100, tip="kd: diffuse term kd·Ip·O·(N·L)"),
-    Param("ks  specular", "finish.specular", 0, 1, 0, 100, tip="ks: specular term ks·Ip·O·(R·V)^n"),
-    Param("n  phong_size", "finish.phong_size", 1, 10000, 0.001, 1e9, 3, log=True,
+    Param(_finish("ambient"), "finish.ambient", 0, 1, 0, 100, tip="ka: ambient term ka·Ia·O"),
+    Param(_finish("diffuse"), "finish.diffuse", 0, 1, 0, 100, tip="kd: diffuse term kd·Ip·O·(N·L)"),
+    Param(_finish("specular"), "finish.specular", 0, 1, 0, 100, tip="ks: specular term ks·Ip·O·(R·V)^n"),
+    Param(_finish("phong_size"), "finish.phong_size", 1, 10000, 0.001, 1e9, 3, log=True,
           tip="n: the specular exponent (logarithmic slider)"),
-    Param("kt  transparent", "finish.transparent", 0, 1, 0, 100, tip="kt: weight of the refracted ray"),
-    Param("η  index", "finish.index", 0.25, 4, 0.001, 100, log=True, mark=1.0,
+    Param(_finish("transparent"), "finish.transparent", 0, 1, 0, 100, tip="kt: weight of the refracted ray"),
+    Param(_finish("index"), "finish.index", 0.25, 4, 0.001, 100, log=True, mark=1.0,
           tip="eta: index of refraction; the tick is eta = 1 (no refraction), below it the sphere is "
               "less dense than its surroundings (total internal reflection from outside)"),
-    Param("kr  reflection", "finish.reflection", 0, 1, 0, 100, tip="kr: weight of the mirror ray"),
+    Param(_finish("reflection"), "finish.reflection", 0, 1, 0, 100, tip="kr: weight of the mirror ray"),
 ]
 
 TABLE = {
     "sphere": _xyz("center", "center", -100, 100) + [Param("radius", "radius", 0.1, 100, 1e-9, 1e9, 2)]
-    + _rgb("color O", "color.rgb") + FINISH,
-    "light_source": _xyz("position P", "position", -300, 300) + _rgb("color Ip", "rgb"),
-    "light_ambient": _rgb("color Ia", "rgb"),
+    + _rgb(_named("color", "sphere", "color.rgb"), "color.rgb") + FINISH,
+    "light_source": _xyz(_named("position", "light_source", "position"), "position", -300, 300)
+    + _rgb(_named("color", "light_source", "rgb"), "rgb"),
+    "light_ambient": _rgb(_named("color", "light_ambient", "rgb"), "rgb"),
     "background": _rgb("color", "rgb"),
-    "camera": _xyz("location E", "location", -200, 200)
-    + [Param("screen_size s", "screen_size", 1, 200, 1e-6, 1e9, 2),
+    "camera": _xyz(_named("location", "camera", "location"), "location", -200, 200)
+    + [Param(_named("screen_size", "camera", "screen_size"), "screen_size", 1, 200, 1e-6, 1e9, 2),
        Param("density", "density", 8, 1000, 1, 1e9, 0, integer=True,
              tip=f"pixels per side (at most {kw.MAX_DENSITY}; a larger one is said under the scene text)")],
     "global_settings": [Param("max_trace_level", "max_trace_level", 1, 20, 1, 1000, 0, integer=True),

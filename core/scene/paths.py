@@ -51,6 +51,35 @@ def _table():
 
 FIELDS = _table()
 
+# The lecture's names of the fields, where it has one: the sliders' labels (app/widgets/params.py)
+# and the sweep's frames (core/teaching/sweep.py) say `η = 1.33`, not `sphere[0].finish.index`.
+SYMBOLS = {
+    ("sphere", "finish.ambient"): "ka", ("sphere", "finish.diffuse"): "kd", ("sphere", "finish.specular"): "ks",
+    ("sphere", "finish.phong_size"): "n", ("sphere", "finish.transparent"): "kt", ("sphere", "finish.index"): "η",
+    ("sphere", "finish.reflection"): "kr", ("sphere", "color.rgb"): "O", ("sphere", "radius"): "r",
+    ("light_source", "position"): "P", ("light_source", "rgb"): "Ip", ("light_ambient", "rgb"): "Ia",
+    ("camera", "location"): "E", ("camera", "screen_size"): "s",
+}
+AXES = {"position": "xyz", "location": "xyz", "center": "xyz", "rgb": "RGB", "color.rgb": "RGB"}
+
+
+def symbol(path):
+    """The lecture's name of a path's field ('η' for sphere[0].finish.index, 'E' for
+    camera.location[2]: the vector's), or None where it has none (center, density, ...)."""
+    p = parse(path)
+    return SYMBOLS.get((p.kind, p.field))
+
+
+def lecture_name(path):
+    """A path's field as the lecture names it, its component by axis: 'η', 'kd', 'E z', 'O G',
+    'center x'; the keyword where the lecture has no symbol ('density', 'max_trace_level')."""
+    p = parse(path)
+    if p.field is None:
+        return p.key
+    name = symbol(p) or (p.kind if p.field == "rgb" else p.keyword)        # background.rgb: 'background'
+    return name if p.component is None else f"{name} {AXES[p.field][p.component]}"
+
+
 _PATH = re.compile(r"(?P<kind>[A-Za-z_]\w*)(?:\[(?P<index>0|[1-9]\d*)\])?"
                    r"(?:\.(?P<field>[A-Za-z_]\w*(?:\.[A-Za-z_]\w*)?))?(?:\[(?P<component>[0-2])\])?")
 
