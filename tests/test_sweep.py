@@ -161,8 +161,34 @@ def test_the_windows_sweep_from_its_text_can_be_cancelled(tmp_path):
     out = tmp_path / "w.gif"
     written = sweep.make_sweep(parsed, "sphere[0].finish.ambient", [0, 0.5, 1], [str(out)], density=20,
                                progress=lambda k, n, t, label: seen.append((k, n, label)))
-    assert written == [str(out)] and seen[-1] == (3, 3, "sphere[0].finish.ambient = 1")
+    assert written == [str(out)] and seen[-1] == (3, 3, "ka = 1")
     stopped = tmp_path / "stopped.gif"
     assert sweep.make_sweep(parsed, "sphere[0].finish.ambient", [0, 0.5, 1], [str(stopped)], density=20,
                             cancelled=lambda: True) is None
     assert not stopped.exists()
+
+
+def test_frame_labels_name_the_parameter_as_the_lecture_does_with_rounded_values():
+    assert sweep.frame_labels("sphere[0].finish.index", [1.3300000000000001, 1.6]) == ["η = 1.33", "η = 1.6"]
+    assert sweep.frame_labels("sphere[1].finish.diffuse", [0, 0.25, 1]) == ["kd = 0", "kd = 0.25", "kd = 1"]
+    logged = sweep.sweep_values(start=3, stop=700, steps=4, log=True)
+    assert sweep.frame_labels("sphere[0].finish.phong_size", logged) == ["n = 3", "n = 18.5", "n = 114", "n = 700"]
+    assert sweep.frame_labels("camera.location[2]", [80, 80.001]) == ["E z = 80", "E z = 80.001"]   # told apart
+    assert sweep.frame_labels("light_source[0].rgb[1]", [0.5]) == ["Ip G = 0.5"]
+    assert sweep.frame_labels("camera.density", [10, 40]) == ["density = 10", "density = 40"]
+    assert [sweep.rounded(v) for v in (1e-5, 0.000123456, 12345.6, -0.25)] == ["1e-5", "0.000123", "12346", "-0.25"]
+    assert sweep.sweep_title("sphere[0].finish.index") == "η: sphere[0].finish.index"
+
+
+def test_a_sweep_renders_at_the_antialiasing_and_density_it_is_given(tmp_path):
+    from rayscope.core.render import renderer as R
+    parsed = read_scene(SCENE, "unseen.pov")
+    frames = tmp_path / "f"
+    labels = []
+    sweep.make_sweep(parsed, "sphere[0].finish.index", [1.3300000000000001], frames=str(frames), aa=2, density=24,
+                     progress=lambda k, n, t, label: labels.append(label))
+    swept = sweep.sweep_scenes(parsed, "sphere[0].finish.index", [1.3300000000000001])[0][2].with_density(24)
+    image = np.asarray(Image.open(frames / "frame-000.png").convert("RGB"))
+    assert image.shape == (24, 24, 3) and labels == ["η = 1.33"]
+    assert np.array_equal(image, R.render(swept, 2).image)
+    assert not np.array_equal(image, R.render(swept, 1).image)       # antialiased: not the one-sample image

@@ -13,7 +13,9 @@ with the numpy renderer instead, within 1/255; the sweep waits for the kernel, s
 its frames are always the kernel's.)
 
     -o OUT.gif     an animated GIF, one frame per value, the value written in a strip under the image
-    -o OUT.png     a filmstrip: the frames side by side (in rows when many), each value under its frame
+                   as the lecture names it, rounded: `η = 1.33`, `n = 60`, `E z = 12.5`
+    -o OUT.png     a filmstrip: the frames side by side (in rows when many), each value under its frame,
+                   the parameter's name and path over them (`η: sphere[0].finish.index`)
                    (in both, a sweep of camera.density shows every frame at the largest one's size,
                    each pixel a block)
     --frames DIR   DIR/frame-000.png, frame-001.png, ...: the plain images
@@ -86,6 +88,38 @@ def value_text(value, integer=False):
     """A value as the scene's text writes it: '60', '0.25', '1e-05'."""
     from rayscope.core.scene.writer import number
     return str(int(round(value))) if integer else number(float(value))
+
+
+def rounded(value, digits=3):
+    """A value for a frame's label, to `digits` significant digits: '1.33' for 1.3300000000000001,
+    '0.25', '700', '0.000123', '1.5e-07'; a whole number as it is."""
+    value = float(value)
+    if value == int(value) and abs(value) < 1e15:
+        return str(int(value))
+    e = math.floor(math.log10(abs(value)))
+    if -4 <= e < 15:
+        text = f"{value:.{max(0, digits - 1 - e)}f}"
+        return text.rstrip("0").rstrip(".") if "." in text else text
+    mantissa, exponent = f"{value:.{digits - 1}e}".split("e")
+    return f"{mantissa.rstrip('0').rstrip('.') if '.' in mantissa else mantissa}e{int(exponent)}"
+
+
+def frame_labels(param, values):
+    """Each frame's label: the parameter as the lecture names it and its value rounded, 'η = 1.33',
+    'n = 60', 'E z = 12.5'; with as many digits (3 to 6) as tell every two different values apart."""
+    from rayscope.core.scene import paths
+    name = paths.lecture_name(param)
+    for digits in range(3, 7):
+        texts = [rounded(v, digits) for v in values]
+        if len(set(texts)) == len(set(float(v) for v in values)):
+            break
+    return [f"{name} = {text}" for text in texts]
+
+
+def sweep_title(param):
+    """A filmstrip's heading: the lecture's name and the path it sweeps, 'η: sphere[0].finish.index'."""
+    from rayscope.core.scene import paths
+    return f"{paths.lecture_name(param)}: {paths.format(paths.parse(param))}"
 
 
 def sweep_scenes(parsed, param, values, filename="<scene>"):
@@ -279,7 +313,7 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
     scenes = [scene if density is None else scene.with_density(density) for _, _, scene in swept]
     if frames:
         check_folder(frames)
-    labels = [f"{p} = {value_text(v, integer)}" for v, _, _ in swept]
+    labels = frame_labels(p, [v for v, _, _ in swept])
     n = len(scenes)
     images = render_frames(scenes, aa, method, precision,
                            (lambda k, total, t: progress(k, total, t, labels[k - 1])) if progress else None,
@@ -294,6 +328,6 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
         if out.lower().endswith(".gif"):
             write_gif(out, images, labels, seconds)
         else:
-            write_filmstrip(out, images, [value_text(v, integer) for v, _, _ in swept], str(p), columns)
+            write_filmstrip(out, images, labels, sweep_title(p), columns)
         written.append(out)
     return written
