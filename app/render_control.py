@@ -120,6 +120,13 @@ class RenderControl(QObject):
         """None (as the time budget allows), 1 (off) or n."""
         return self.worker.schedule.aa
 
+    def image_aa(self):
+        """The antialiasing of the image on screen, samples per axis: the choice, or under auto
+        (None) the last pass shown's (1 before any). A sweep from the window is made at it."""
+        if self.aa() is not None:
+            return self.aa()
+        return self.last_info.aa if self.last_info is not None else 1
+
     def set_aa(self, aa):
         """Antialiasing: None as the time budget allows, 1 off, n an n x n pass after the full one."""
         self.worker.schedule.aa = aa

@@ -1,6 +1,8 @@
-"""A slider's "Sweep this parameter...": the same files as `rayscope sweep` (core/sweep.py), made
-from the document's current text in a thread of their own, with a progress bar and Cancel. The
-text is read once when the sweep starts: later edits do not change a sweep in flight."""
+"""A slider's "Sweep this parameter...": the same files as `rayscope sweep` (core/teaching/sweep.py),
+made from the document's current text in a thread of their own, with a progress bar and Cancel. The
+text is read once when the sweep starts: later edits do not change a sweep in flight. The frames
+are rendered at the antialiasing handed to `ask` (the window's image's: whoever opens the dialog
+knows it) and at the dialog's density (the scene's unless changed there)."""
 import os
 import threading
 
@@ -33,13 +35,17 @@ class Sweeps(QObject):
     def busy(self):
         return self.thread is not None and self.thread.is_alive()
 
-    def ask(self, path, lo, hi, log, integer):
-        """The dialog for `path`, starting from the slider's range; then the sweep."""
+    def ask(self, path, lo, hi, log, integer, aa=1):
+        """The dialog for `path`, starting from the slider's range, `aa` (samples per axis: the
+        image's antialiasing) and the scene's density; then the sweep."""
         if self.busy():
             self.said.emit("A sweep is being made: wait for it or cancel it first", 6000)
             return
         stem = f"{os.path.splitext(self.document.name)[0]}-{path.replace('.', '-').replace('[', '').replace(']', '')}"
-        request = self.ask_user(path, lo, hi, log, integer, documents_folder(), stem, self.parent_widget)
+        scene = self.document.scene
+        density = scene.camera.density if scene is not None else None
+        request = self.ask_user(path, lo, hi, log, integer, documents_folder(), stem, self.parent_widget,
+                                aa=aa or 1, density=density)
         if request is not None:
             self.start(request)
 
@@ -83,7 +89,7 @@ class Sweeps(QObject):
     def _run(self, parsed, request, values, outputs):
         try:
             written = make_sweep(parsed, request.path, values, outputs, request.frames or None,
-                                 filename=self.document.name, rounded=True,
+                                 filename=self.document.name, aa=request.aa, density=request.density, rounded=True,
                                  progress=lambda k, n, seconds, label: self.progressed.emit(k, n, label),
                                  cancelled=self._cancel.is_set)
         except (RayscopeError, SceneError) as e:

@@ -50,10 +50,11 @@ def request(tmp_path, **kw):
 def test_the_slider_asks_with_its_own_range_and_the_sweep_writes_every_file(made, qtbot, tmp_path):
     document, properties, sweeps, said = made
     asked = []
-    sweeps.ask_user = lambda *args: asked.append(args) or request(tmp_path)
+    sweeps.ask_user = lambda *args, **kw: asked.append((args, kw)) or request(tmp_path)
     properties.rows[PATH].sweepRequested.emit()            # the context menu's action
-    path, lo, hi, log, integer, folder, stem, _ = asked[0]
+    (path, lo, hi, log, integer, folder, stem, _), given = asked[0]
     assert (path, log, integer) == (PATH, True, False)
+    assert given == {"aa": 1, "density": 32}                # no antialiasing handed in; the scene's density
     assert lo <= 20 <= hi and stem == "ball-sphere0-finish-phong_size"
     qtbot.waitUntil(lambda: not sweeps.busy() and bool(said), timeout=300_000)
     assert said[-1].startswith(f"Sweep of {PATH}: 3 frames written"), said
@@ -99,3 +100,29 @@ def test_the_dialog_gives_what_was_typed(qtbot, tmp_path):
     got = dialog.request()
     assert (got.start, got.stop, got.steps, got.log) == (3, 700, 5, True)
     assert got.gif == str(tmp_path / "ball.gif") and got.filmstrip == "" and got.frames == str(tmp_path / "ball-frames")
+
+
+def test_the_dialog_starts_at_the_antialiasing_handed_in_and_the_scenes_density(qtbot, tmp_path):
+    dialog = SweepDialog(PATH, 3, 700, True, False, str(tmp_path), "ball", aa=3, density=32)
+    qtbot.addWidget(dialog)
+    got = dialog.request()
+    assert (got.aa, got.density) == (3, None)                # the scene's density: nothing overridden
+    dialog.density.setValue(12)
+    dialog.aa.setCurrentIndex(0)
+    got = dialog.request()
+    assert (got.aa, got.density) == (1, 12)
+    swept = SweepDialog("camera.density", 8, 64, False, True, str(tmp_path), "ball", aa=2, density=32)
+    qtbot.addWidget(swept)
+    assert not swept.density.isEnabled() and swept.request().density is None and swept.request().aa == 2
+
+
+def test_a_sweep_from_the_window_renders_at_the_antialiasing_it_was_handed(made, qtbot, tmp_path):
+    document, properties, sweeps, said = made
+    sweeps.ask_user = lambda *args, aa, density: request(tmp_path, steps=1, gif="", filmstrip="", aa=aa,
+                                                         density=density // 2)
+    sweeps.ask(PATH, 20, 20, False, False, aa=2)            # as the window asks: the image's antialiasing
+    qtbot.waitUntil(lambda: not sweeps.busy() and bool(said), timeout=300_000)
+    assert said[-1].startswith(f"Sweep of {PATH}: 1 frames written"), said
+    frame = np.asarray(Image.open(tmp_path / "frames" / "frame-000.png").convert("RGB"))
+    scene = read_scene(SCENE.replace("phong_size 20", "phong_size 3")).scene.with_density(16)
+    assert frame.shape == (16, 16, 3) and np.array_equal(frame, R.render(scene, 2).image)

@@ -1,13 +1,17 @@
 """The dialog of a slider's "Sweep this parameter...": the values (from, to, how many, spaced
-evenly or geometrically) and the files to write (an animated GIF, a filmstrip PNG, a folder of
-frames), as `rayscope sweep` takes them. It checks nothing of the scene: the sweep does."""
+evenly or geometrically), the frames' antialiasing and density, and the files to write (an
+animated GIF, a filmstrip PNG, a folder of frames), as `rayscope sweep` takes them. Whoever opens
+it hands in the antialiasing (the window's image's) and the density (the scene's) it starts from.
+It checks nothing of the scene: the sweep does."""
 import os
 from dataclasses import dataclass
 
-from PySide6.QtWidgets import (QCheckBox, QDialog, QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
+from PySide6.QtWidgets import (QCheckBox, QComboBox, QDialog, QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
                                QLabel, QLineEdit, QPushButton, QSpinBox, QVBoxLayout, QWidget)
 
 from rayscope.app.widgets.properties import NumberField
+from rayscope.core.scene.keywords import MAX_DENSITY
+from rayscope.core.teaching.lesson import MAX_AA
 
 STEPS = 8                     # a slide's worth of frames
 
@@ -22,6 +26,8 @@ class SweepRequest:
     gif: str = ""             # "" for none
     filmstrip: str = ""
     frames: str = ""
+    aa: int = 1               # samples per axis of every frame
+    density: int = None       # the frames' pixels per side; None: the scene's (and for a sweep of it)
 
 
 class FileRow(QWidget):
@@ -56,9 +62,10 @@ class FileRow(QWidget):
 
 
 class SweepDialog(QDialog):
-    def __init__(self, path, lo, hi, log, integer, folder, stem, parent=None):
+    def __init__(self, path, lo, hi, log, integer, folder, stem, parent=None, aa=1, density=None):
         super().__init__(parent)
         self.path = path
+        self.scene_density = density
         self.setWindowTitle(f"Sweep {path}")
         decimals = 0 if integer else 3
         self.start, self.stop = NumberField(decimals), NumberField(decimals)
@@ -70,6 +77,19 @@ class SweepDialog(QDialog):
         self.steps.setValue(STEPS)
         self.log = QCheckBox("spaced geometrically (for n, η)")
         self.log.setChecked(log)
+        self.aa = QComboBox()
+        for n in range(1, MAX_AA + 1):
+            self.aa.addItem("off" if n == 1 else f"{n}×{n}", n)
+        self.aa.setCurrentIndex(max(1, min(MAX_AA, aa or 1)) - 1)
+        self.aa.setToolTip("n × n samples per pixel of every frame; it starts at the image's")
+        self.density = QSpinBox()
+        self.density.setRange(1, MAX_DENSITY)
+        self.density.setValue(density or 1)
+        self.density.setSuffix(" pixels per side")
+        swept = path == "camera.density"
+        self.density.setEnabled(density is not None and not swept)
+        self.density.setToolTip("the density is what this sweep changes" if swept else
+                                "every frame's pixels per side; it starts at the scene's")
         base = os.path.join(folder, stem)
         self.gif = FileRow("Animated GIF", base + ".gif")
         self.filmstrip = FileRow("Filmstrip PNG", base + ".png")
@@ -79,6 +99,8 @@ class SweepDialog(QDialog):
         form.addRow("To", self.stop)
         form.addRow("Frames", self.steps)
         form.addRow("", self.log)
+        form.addRow("Antialiasing", self.aa)
+        form.addRow("Density", self.density)
         note = QLabel("Each frame is the image `rayscope render` writes for the scene with that value; "
                       "the scene text is not changed.")
         note.setWordWrap(True)
@@ -96,11 +118,13 @@ class SweepDialog(QDialog):
         layout.addWidget(buttons)
 
     def request(self):
+        density = self.density.value() if self.density.isEnabled() else None
         return SweepRequest(self.path, self.start.value(), self.stop.value(), self.steps.value(),
-                            self.log.isChecked(), self.gif.path(), self.filmstrip.path(), self.frames.path())
+                            self.log.isChecked(), self.gif.path(), self.filmstrip.path(), self.frames.path(),
+                            self.aa.currentData(), None if density == self.scene_density else density)
 
 
-def ask(path, lo, hi, log, integer, folder, stem, parent=None):
-    """The user's SweepRequest, or None when they cancel."""
-    dialog = SweepDialog(path, lo, hi, log, integer, folder, stem, parent)
+def ask(path, lo, hi, log, integer, folder, stem, parent=None, aa=1, density=None):
+    """The user's SweepRequest, or None when they cancel; `aa` and `density` the fields' first values."""
+    dialog = SweepDialog(path, lo, hi, log, integer, folder, stem, parent, aa, density)
     return dialog.request() if dialog.exec() == QDialog.Accepted else None
