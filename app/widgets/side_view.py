@@ -27,6 +27,7 @@ INK, PAPER = QColor(30, 30, 30), QColor(250, 250, 250)
 LABEL_BACK = QColor(250, 250, 250, 215)
 START_PX = 4             # the pointer moves this far before a press becomes a drag
 LIGHT_REACH_PX = 10
+MIN_SIDE = 300           # px each way, the least the drawing is given (a 1280 x 800 screen)
 _drags = itertools.count(1)
 
 
@@ -44,7 +45,7 @@ class SideView(QWidget):
         self.press = None                # (point, path, start position) of a press on a circle or a light
         self.key = None                  # the drag's merge key, while dragging
         self.shown_lights = []           # (i, a, b) of the lights drawn in the frame
-        self.setMinimumSize(240, 180)
+        self.setMinimumSize(MIN_SIDE, MIN_SIDE)   # slide-sized at 1280 x 800: its drawing readable
 
     def show_tree(self, scene, tree):
         self.scene, self.axes = scene, plane_axes(tree.ray.direction)
