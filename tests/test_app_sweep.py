@@ -126,3 +126,16 @@ def test_a_sweep_from_the_window_renders_at_the_antialiasing_it_was_handed(made,
     frame = np.asarray(Image.open(tmp_path / "frames" / "frame-000.png").convert("RGB"))
     scene = read_scene(SCENE.replace("phong_size 20", "phong_size 3")).scene.with_density(16)
     assert frame.shape == (16, 16, 3) and np.array_equal(frame, R.render(scene, 2).image)
+
+
+def test_the_images_antialiasing_is_the_choice_or_under_auto_the_last_pass_shown(qtbot):
+    from rayscope.app.render_control import RenderControl
+    from rayscope.core.render.passes import PassInfo
+    render = RenderControl(Document(SCENE, "ball.pov"))
+    assert render.aa() is None and render.image_aa() == 1                # auto, nothing shown yet
+    render.last_info = PassInfo(1, 3, 3, 1, 3, 0.1, 1000, True)         # auto reached 3 x 3
+    assert render.image_aa() == 3
+    render.set_aa(2)
+    assert render.image_aa() == 2
+    render.set_aa(1)
+    assert render.image_aa() == 1
