@@ -10,6 +10,7 @@ from PySide6.QtWidgets import (QCheckBox, QComboBox, QDialog, QDialogButtonBox, 
                                QLabel, QLineEdit, QPushButton, QSpinBox, QVBoxLayout, QWidget)
 
 from rayscope.app.widgets.properties import NumberField
+from rayscope.core.scene import paths
 from rayscope.core.scene.keywords import MAX_DENSITY
 from rayscope.core.teaching.lesson import MAX_AA
 
@@ -66,7 +67,7 @@ class SweepDialog(QDialog):
         super().__init__(parent)
         self.path = path
         self.scene_density = density
-        self.setWindowTitle(f"Sweep {path}")
+        self.setWindowTitle(f"Sweep {paths.lecture_name(path)} ({path})")
         decimals = 0 if integer else 3
         self.start, self.stop = NumberField(decimals), NumberField(decimals)
         for field, value in ((self.start, lo), (self.stop, hi)):
@@ -101,8 +102,8 @@ class SweepDialog(QDialog):
         form.addRow("", self.log)
         form.addRow("Antialiasing", self.aa)
         form.addRow("Density", self.density)
-        note = QLabel("Each frame is the image `rayscope render` writes for the scene with that value; "
-                      "the scene text is not changed.")
+        note = QLabel("Each frame is the image `rayscope render` writes for the scene with that value, at this "
+                      "antialiasing and density; the scene text is not changed.")
         note.setWordWrap(True)
         buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel)
         buttons.button(QDialogButtonBox.Ok).setText("Sweep")
