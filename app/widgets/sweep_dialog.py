@@ -76,7 +76,8 @@ class SweepDialog(QDialog):
         self.steps = QSpinBox()
         self.steps.setRange(1, 200)
         self.steps.setValue(STEPS)
-        self.log = QCheckBox("spaced geometrically (for n, η)")
+        logged = ", ".join(paths.SYMBOLS[("sphere", f"finish.{w}")] for w in ("phong_size", "index"))
+        self.log = QCheckBox(f"spaced geometrically (for {logged})")
         self.log.setChecked(log)
         self.aa = QComboBox()
         for n in range(1, MAX_AA + 1):
