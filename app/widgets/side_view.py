@@ -27,7 +27,7 @@ INK, PAPER = QColor(30, 30, 30), QColor(250, 250, 250)
 LABEL_BACK = QColor(250, 250, 250, 215)
 START_PX = 4             # the pointer moves this far before a press becomes a drag
 LIGHT_REACH_PX = 10
-MIN_SIDE = 300           # px each way, the least the drawing is given (a 1280 x 800 screen)
+MIN_HEIGHT = 300         # px: the drawing slide-sized at 1280 x 800 (the width is the column's)
 _drags = itertools.count(1)
 
 
@@ -45,7 +45,7 @@ class SideView(QWidget):
         self.press = None                # (point, path, start position) of a press on a circle or a light
         self.key = None                  # the drag's merge key, while dragging
         self.shown_lights = []           # (i, a, b) of the lights drawn in the frame
-        self.setMinimumSize(MIN_SIDE, MIN_SIDE)   # slide-sized at 1280 x 800: its drawing readable
+        self.setMinimumSize(240, MIN_HEIGHT)   # at 1280 x 800 the column is 320 wide: 300 x 300 at least
 
     def show_tree(self, scene, tree):
         self.scene, self.axes = scene, plane_axes(tree.ray.direction)
