@@ -15,7 +15,7 @@ from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QFont, QFontMetrics
 from PySide6.QtWidgets import QApplication, QMenu, QTabBar, QToolBar, QWidget
 
-STATE_VERSION = 3          # saveState's version: a state saved by an older window is not restored
+STATE_VERSION = 4          # saveState's version: a state saved by an older window is not restored
 FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
 
 
@@ -42,7 +42,7 @@ class Layout:
 
 NORMAL = Layout("normal", (
     Column(Qt.LeftDockWidgetArea, (("objects", 0.26), ("properties", 0.74)), width=0.22),
-    Column(Qt.RightDockWidgetArea, (("text", 0.60), ("pixel", 0.40)), width=0.25)))
+    Column(Qt.RightDockWidgetArea, (("text", 0.54), ("pixel", 0.46)), width=0.25)))   # the side view 300 px tall at 1280 x 800
 # A lesson step whole, as a presenter view shows a slide: the image square, 0.535 of the width
 # (657 px drawn at 1280 x 800, 824 at 1600 x 1000); beside it one column: the step's notes (title,
 # do, point, the next step's title), the clicked pixel's board (its primary hit's lines), each as
@@ -50,7 +50,7 @@ NORMAL = Layout("normal", (
 # sliders, the side view, the algorithm and the derivation as tabs. The menus are in the toolbar's
 # Menu button; the message line is under the image.
 PRESENTATION = Layout("presentation", (Column(Qt.RightDockWidgetArea, (("notes", 0.0), ("board", 0.0), ("column", 1.0)),
-                                              image=0.535, fitted=("notes", "board"), rest=180),),
+                                              image=0.535, fitted=("notes", "board"), rest=160),),
                       points=18, toolbar_points=14, full_screen=True, bars=False)
 SMALLEST_FITTED = 11       # pt: the least type of a fitted stack
 

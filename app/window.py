@@ -182,7 +182,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.recovery.failed.connect(lambda line: say(line, 15000))
         # a slider pressed: its drag's rays recorded before the first move, where it shades only
         self.properties.sliderPressed.connect(lambda path, value: self.render.record_ahead(d.scene_with(path, value)))
-        self.properties.sweepRequested.connect(self.sweeps.ask)
+        self.properties.sweepRequested.connect(lambda *slider: self.sweeps.ask(*slider, aa=self.render.image_aa()))
         self.sweeps.said.connect(say)
 
     # -- layouts ----------------------------------------------------------------------

@@ -89,7 +89,7 @@ def test_a_failed_save_says_so_and_keeps_text_file_and_unsaved_state(qtbot, tmp_
     reason = {"read-only folder": "permission denied", "disk full": "no space left on device",
               "a folder took its name": "a folder has that name"}[failure]
     assert window.warned == [f"{scene_file}: cannot write the scene: {reason}"]
-    assert window.statusBar().currentMessage() == window.warned[0]
+    assert window.messages.text == window.warned[0]
     assert window.document.text == TYPED and window.panels["editor"].text() == TYPED
     assert window.document.is_modified() and window.windowTitle().startswith("lesson.pov *")
     if failure != "a folder took its name":

@@ -365,13 +365,13 @@ def test_the_method_menu_rerenders_and_the_difference_view_maps_its_error(qtbot,
     qtbot.waitUntil(lambda: w.render.done, timeout=WAIT_MS)
     robust = w.view.array().copy()
     w.display.views.setCurrentText("difference")
-    qtbot.waitUntil(lambda: "against float64 robust" in w.statusBar().currentMessage(), timeout=WAIT_MS)
-    assert not w.view.array().any() and " 0 of 576 pixels" in w.statusBar().currentMessage()
+    qtbot.waitUntil(lambda: "against float64 robust" in w.messages.text, timeout=WAIT_MS)
+    assert not w.view.array().any() and " 0 of 576 pixels" in w.messages.text
     w.methods.actions["naive"].trigger()
     w.methods.actions["float32"].trigger()
     assert w.render.method == ("naive", "float32")
-    qtbot.waitUntil(lambda: "textbook float32 against" in w.statusBar().currentMessage(), timeout=WAIT_MS)
-    n = int(w.statusBar().currentMessage().split(": ")[1].split(" of ")[0])
+    qtbot.waitUntil(lambda: "textbook float32 against" in w.messages.text, timeout=WAIT_MS)
+    n = int(w.messages.text.split(": ")[1].split(" of ")[0])
     assert n > 0.05 * 576
     colors = {tuple(c) for c in w.view.array().reshape(-1, 3)}
     assert colors <= {color for _, _, color, _ in LEVELS} and len(colors) > 1

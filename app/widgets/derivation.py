@@ -19,7 +19,7 @@ from rayscope.app.widgets.overlay import COLORS
 from rayscope.core.explain.constructions import construction
 
 INK, PAPER, BACK = QColor(30, 30, 30), QColor(250, 250, 250), QColor(250, 250, 250, 215)
-MIN_HEIGHT = 300         # px: the drawing slide-sized at 1280 x 800 (the width is the column's)
+MIN_HEIGHT = 160        # presentation mode's tabs under the step's notes and board: no more
 TEXT_SHARE = 0.45         # the formulas take at most this share of the panel's height
 THETA, ALPHA = QColor(90, 0, 140), QColor(200, 80, 0)       # the two angles' arcs, told apart
 
@@ -29,7 +29,7 @@ class Derivation(QWidget):
         super().__init__(parent)
         self.c = None
         self.drawn_labels = []           # [(text, QRectF)] of the last paint
-        self.setMinimumSize(260, MIN_HEIGHT)   # at 1280 x 800 the column is 320 wide: 300 x 300 at least
+        self.setMinimumSize(260, MIN_HEIGHT)   # (the normal layout's shares give 300 x 300 at 1280 x 800)
 
     def show_tree(self, tree):
         self.c = construction(tree)

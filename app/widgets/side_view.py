@@ -27,7 +27,7 @@ INK, PAPER = QColor(30, 30, 30), QColor(250, 250, 250)
 LABEL_BACK = QColor(250, 250, 250, 215)
 START_PX = 4             # the pointer moves this far before a press becomes a drag
 LIGHT_REACH_PX = 10
-MIN_HEIGHT = 300         # px: the drawing slide-sized at 1280 x 800 (the width is the column's)
+MIN_HEIGHT = 160        # presentation mode's tabs under the step's notes and board: no more
 _drags = itertools.count(1)
 
 
@@ -45,7 +45,7 @@ class SideView(QWidget):
         self.press = None                # (point, path, start position) of a press on a circle or a light
         self.key = None                  # the drag's merge key, while dragging
         self.shown_lights = []           # (i, a, b) of the lights drawn in the frame
-        self.setMinimumSize(240, MIN_HEIGHT)   # at 1280 x 800 the column is 320 wide: 300 x 300 at least
+        self.setMinimumSize(240, MIN_HEIGHT)   # (the normal layout's shares give 300 x 300 at 1280 x 800)
 
     def show_tree(self, scene, tree):
         self.scene, self.axes = scene, plane_axes(tree.ray.direction)
