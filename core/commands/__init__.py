@@ -12,21 +12,22 @@ one module per subcommand in this folder, each with add_parser(sub) and run(args
     rayscope lesson [--file FILE]             a lesson's steps (the lecture's by default)
     rayscope sweep SCENE PARAM ...            one image per value of a parameter: GIF, filmstrip, frames
     rayscope presets [--show NAME]            the material presets (render --preset, --compare: A/B)
+    rayscope exercise list|start|check        students write the lecture's formulas, checked pixel by pixel
 
 Every failure is one line on stderr and a non-zero exit; never a traceback.
 """
 import argparse
 import sys
 
-from rayscope.core.commands import (accuracy, bench, examples, export_pov, inspect, lesson, prepare, presets,
-                                    render, sweep)
+from rayscope.core.commands import (accuracy, bench, examples, exercise, export_pov, inspect, lesson, prepare,
+                                    presets, render, sweep)
 from rayscope.core.commands.common import Parser
 from rayscope.core.errors import RayscopeError, SceneError
 
 # In the order `rayscope --help` lists them.
 SUBCOMMANDS = {"render": render, "inspect": inspect, "accuracy": accuracy, "bench": bench,
                "export-pov": export_pov, "examples": examples, "prepare": prepare, "lesson": lesson,
-               "sweep": sweep, "presets": presets}
+               "sweep": sweep, "presets": presets, "exercise": exercise}
 COMMANDS = tuple(SUBCOMMANDS)
 WINDOW_USAGE = """\
 the window:
@@ -68,8 +69,7 @@ def main(argv=None):
         args = parser().parse_args(argv)
         if args.command is None:
             raise RayscopeError(f"name a command: {', '.join(COMMANDS)} (the window is `rayscope` itself)")
-        args.run(args)
-        return 0
+        return args.run(args) or 0           # a run() may return its exit code (exercise check: 1)
     except (SceneError, RayscopeError) as e:
         print(f"rayscope: {e}" if isinstance(e, RayscopeError) else str(e), file=sys.stderr)
         return 2

@@ -1,0 +1,203 @@
+"""A student's function against the lecture's, pixel by pixel: the function is called with what
+the renderer computes at each pixel of its exercise's scene (cases.py), and its value compared
+with the lecture's (reference.py) within values.TOLERANCE.
+
+What goes wrong in the student's code is one line naming the student's file and line, the
+function and the pixel: an exception (no frame of Rayscope's own), a value of the wrong kind or
+NaN (the line of the `return` that gave it), a call that does not return within the time limit,
+or a body still raising NotImplementedError. The check runs in the caller's process: the command
+line and the window run it in a child process (runner.py); a notebook calls it directly (api.py).
+"""
+import signal
+import sys
+import threading
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Optional
+
+from rayscope.core.teaching.exercises.cases import pixel_cases
+from rayscope.core.teaching.exercises.catalogue import BY_NAME
+from rayscope.core.teaching.exercises.pixels import scene_of
+from rayscope.core.teaching.exercises.reference import LECTURE
+from rayscope.core.teaching.exercises.values import TOLERANCE, BadValue, agrees, gap, read, short
+
+TIME_LIMIT = 10.0           # seconds for all of one function's calls
+
+
+@dataclass(frozen=True)
+class Disagreement:
+    """A pixel at which the student's value is not the lecture's."""
+    pixel: tuple
+    inputs: tuple           # (name, value) per parameter
+    yours: object
+    lecture: object
+    gap: float              # |yours - lecture's| / max(1, |lecture's|), the largest component's
+
+    def lines(self, indent="    "):
+        inputs = ", ".join(f"{name} = {short(value)}" for name, value in self.inputs)
+        return [f"{indent}inputs:    {inputs}", f"{indent}yours:     {short(self.yours)}",
+                f"{indent}lecture's: {short(self.lecture)}"]
+
+
+@dataclass(frozen=True)
+class FunctionResult:
+    """One function's check: how many pixels agree, the first and the worst that do not, and the one
+    line of what went wrong when the check could not finish (error)."""
+    name: str
+    scene: str
+    density: int
+    agree: int
+    total: int
+    first: Optional[Disagreement] = None
+    worst: Optional[Disagreement] = None
+    wrong: tuple = ()       # the disagreeing pixels (i, j)
+    error: Optional[str] = None
+    tolerance: float = TOLERANCE
+    seconds: float = 0.0
+
+    @property
+    def ok(self):
+        return self.error is None and self.agree == self.total
+
+    def _repr_html_(self):
+        from rayscope.core.teaching.exercises.html import result_html
+        return result_html(self)
+
+
+@dataclass(frozen=True)
+class FileResult:
+    """A student's file checked: one FunctionResult per exercise function found in it."""
+    path: str
+    results: tuple = ()
+    error: Optional[str] = None     # the file could not be read (syntax error, ...): one line
+    found: tuple = field(default=())
+
+    @property
+    def ok(self):
+        return self.error is None and bool(self.results) and all(r.ok for r in self.results)
+
+
+class TimeLimit(Exception):
+    pass
+
+
+@lru_cache(maxsize=None)
+def lecture_values(name):
+    """[((i, j), [(args, the lecture's value), ...]), ...] for exercise `name`."""
+    ref = LECTURE[name]
+    return [(pixel, [(args, ref(*args)) for args in calls]) for pixel, calls in pixel_cases(BY_NAME[name])]
+
+
+class time_limit:
+    """Raise TimeLimit in the running code after `seconds` (SIGALRM: the main thread of a Unix
+    process; elsewhere nothing, and runner.py's parent stops the child instead)."""
+
+    def __init__(self, seconds):
+        self.seconds = seconds
+        self.armed = (seconds is not None and hasattr(signal, "setitimer")
+                      and threading.current_thread() is threading.main_thread())
+
+    def __enter__(self):
+        if self.armed:
+            self.previous = signal.signal(signal.SIGALRM, self.ring)
+            signal.setitimer(signal.ITIMER_REAL, self.seconds)
+        return self
+
+    def ring(self, signum, frame):
+        raise TimeLimit()
+
+    def __exit__(self, *exc):
+        if self.armed:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, self.previous)
+        return False
+
+
+def student_line(tb, filename):
+    """The line of the innermost frame of the traceback in the student's file, or None."""
+    line = None
+    while tb is not None:
+        if tb.tb_frame.f_code.co_filename == filename:
+            line = tb.tb_lineno
+        tb = tb.tb_next
+    return line
+
+
+def return_line(fn, args):
+    """The line of the `return` by which fn(*args) returned (the call is made again, traced)."""
+    line = [fn.__code__.co_firstlineno]
+
+    def tracer(frame, event, arg):
+        if frame.f_code is not fn.__code__:
+            return None
+        if event == "return":
+            line[0] = frame.f_lineno
+        return tracer
+    before = sys.gettrace()
+    sys.settrace(tracer)
+    try:
+        with time_limit(1.0):
+            fn(*args)
+    except BaseException:
+        pass
+    finally:
+        sys.settrace(before)
+    return line[0]
+
+
+def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT):
+    """FunctionResult of fn against exercise `name` (by default fn's own name). shown_as: the
+    student's file as the messages name it (default: the file fn was defined in)."""
+    import time
+    name = name or fn.__name__
+    exercise = BY_NAME[name]
+    filename = fn.__code__.co_filename
+    shown = shown_as or filename
+    expected = lecture_values(name)
+    density = scene_of(exercise.scene).camera.density
+    agree, first, worst, wrong = 0, None, None, []
+    pixel, args = None, None
+    start = time.perf_counter()
+
+    def result(error=None):
+        return FunctionResult(name, exercise.scene, density, agree, len(expected), first, worst, tuple(wrong), error,
+                              seconds=time.perf_counter() - start)
+
+    def where(line):
+        return f"{shown}:{line}: {name} at pixel ({pixel[0]}, {pixel[1]})"
+    try:
+        with time_limit(seconds):
+            for pixel, calls in expected:
+                bad = None
+                for args, lecture in calls:
+                    raw = fn(*args)
+                    try:
+                        yours = read(exercise.returns, raw)
+                    except BadValue as e:
+                        return result(f"{where(return_line(fn, args))}: {e}")
+                    g = gap(yours, lecture)
+                    if not agrees(yours, lecture) and (bad is None or g > bad.gap):
+                        bad = Disagreement(pixel, tuple(zip(exercise.params, args)), yours, lecture, g)
+                if bad is None:
+                    agree += 1
+                    continue
+                wrong.append(pixel)
+                first = first or bad
+                if worst is None or bad.gap > worst.gap:
+                    worst = bad
+    except TimeLimit as e:
+        line = student_line(e.__traceback__, filename) or fn.__code__.co_firstlineno
+        return result(f"{where(line)}: stopped after {seconds:g} s: it did not return (an endless loop?)")
+    except NotImplementedError as e:
+        if student_line(e.__traceback__, filename) is not None and not str(e):
+            return result(f"{shown}:{fn.__code__.co_firstlineno}: {name} is not written yet "
+                          f"(its body still raises NotImplementedError)")
+        return result(f"{where(student_line(e.__traceback__, filename))}: NotImplementedError: {e}")
+    except RecursionError as e:
+        return result(f"{where(student_line(e.__traceback__, filename))}: RecursionError: {e}")
+    except (Exception, SystemExit) as e:
+        line = student_line(e.__traceback__, filename) or fn.__code__.co_firstlineno
+        text = str(e).splitlines()[0] if str(e) else ""
+        return result(f"{where(line)}: {type(e).__name__}{': ' + text if text else ''}")
+    return result()
+

@@ -1,0 +1,30 @@
+"""A checked file as the student reads it: per function "N of M pixels agree", and for the first
+disagreeing pixel its inputs, the student's value and the lecture's; what went wrong, one line."""
+from rayscope.core.teaching.exercises.values import TOLERANCE
+
+
+def function_lines(r):
+    if r.error is not None:
+        return [r.error]
+    lines = [f"{r.name}: {r.agree} of {r.total} pixels agree ({r.scene})"]
+    if r.first is not None:
+        i, j = r.first.pixel
+        lines.append(f"  first disagreeing pixel ({i}, {j}):")
+        lines += r.first.lines()
+    return lines
+
+
+def report_lines(result):
+    """The lines `rayscope exercise check` prints for a FileResult."""
+    if result.error is not None:
+        return [result.error]
+    checked = ", ".join(r.name for r in result.results)
+    lines = [f"{result.path}: {len(result.results)} function{'s' if len(result.results) != 1 else ''} "
+             f"checked against the lecture's ({checked}); a value agrees within {TOLERANCE:g} "
+             f"(relative above 1)"]
+    for r in result.results:
+        lines += function_lines(r)
+    right = sum(r.ok for r in result.results)
+    lines.append(f"{right} of {len(result.results)} functions agree at every pixel"
+                 + ("" if result.ok else "; the others are above"))
+    return lines
