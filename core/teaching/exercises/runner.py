@@ -1,7 +1,8 @@
 """A student's file checked in a child process, so that nothing it does (an endless loop, a crash,
 sys.exit, a flood of prints) can stop the caller: the command line waits for it, the window
-waits in a thread. Each function has its own time limit inside the child (checker.TIME_LIMIT); the
-parent stops a child that outlives all of them together with some slack, and says so in one line.
+waits in a thread. Each function has its own time limit inside the child (checker.TIME_LIMIT, a signal that
+interrupts the student's code where it is); a loop that no signal interrupts (inside one long C
+call) is ended by the parent STOP_SLACK seconds later, and either way the message is one line.
 """
 import contextlib
 import io
@@ -12,28 +13,35 @@ import time
 from rayscope.core.teaching.exercises.checker import TIME_LIMIT, FileResult, check_function
 from rayscope.core.teaching.exercises.student import StudentFileError, load
 
-START_SLACK = 30.0          # seconds for the child to start, import numpy and compute the scenes' facts
+START_SLACK = 30.0          # seconds for the child to start, import numpy and read the student's file
+STOP_SLACK = 5.0            # beyond a function's time limit, before the parent stops the child
 
 
-def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None):
-    """FileResult of the student's file, checked here (the child's work)."""
+def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=None):
+    """FileResult of the student's file, checked here (the child's work). starting(name, line):
+    called before each function's check."""
     shown = shown or str(path)
     try:
         _, found = load(path, shown)
     except StudentFileError as e:
         return FileResult(shown, error=str(e))
     chosen = [n for n in found if names is None or n in names]
-    results = tuple(check_function(found[n], n, shown, seconds) for n in chosen)
-    return FileResult(shown, results, found=tuple(found))
+    results = []
+    for n in chosen:
+        if starting is not None:
+            starting(n, found[n].__code__.co_firstlineno)
+        results.append(check_function(found[n], n, shown, seconds))
+    return FileResult(shown, tuple(results), found=tuple(found))
 
 
 def child(path, shown, seconds, names, conn):
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         try:
-            outcome = check_in_process(path, shown, seconds, names)
+            outcome = check_in_process(path, shown, seconds, names,
+                                       lambda name, line: conn.send(("starting", name, line)))
         except BaseException as e:               # Rayscope's own failure: still one line
             outcome = FileResult(shown, error=f"{shown}:1:1: the check itself failed: {type(e).__name__}: {e}")
-    conn.send(outcome)
+    conn.send(("done", outcome))
     conn.close()
 
 
@@ -47,23 +55,32 @@ def check_file(path, shown=None, seconds=TIME_LIMIT, names=None, cancelled=None)
     proc = ctx.Process(target=child, args=(os.fspath(path), shown, seconds, names, send), daemon=True)
     proc.start()
     send.close()
-    deadline = time.monotonic() + START_SLACK + seconds * 10
+    deadline = time.monotonic() + START_SLACK
+    running = None                               # (name, line) of the function being checked
     try:
         while True:
             if receive.poll(0.05):
                 try:
-                    return receive.recv()
+                    message = receive.recv()
                 except EOFError:
                     break
+                if message[0] == "done":
+                    return message[1]
+                running = message[1:]
+                deadline = time.monotonic() + seconds + STOP_SLACK
+                continue
             if cancelled is not None and cancelled():
                 return None
             if not proc.is_alive() and not receive.poll(0):
                 break
             if time.monotonic() > deadline:
-                return FileResult(shown, error=f"{shown}:1:1: the check was stopped after "
-                                               f"{START_SLACK + seconds * 10:g} s without an answer")
-        code = proc.exitcode
-        return FileResult(shown, error=f"{shown}:1:1: the file's code ended the check (exit code {code}): "
+                if running is None:
+                    return FileResult(shown, error=f"{shown}:1:1: the check did not start within {START_SLACK:g} s")
+                return FileResult(shown, error=f"{shown}:{running[1]}: {running[0]} was stopped after "
+                                               f"{seconds + STOP_SLACK:g} s: it did not return (an endless loop?)")
+        proc.join(2)
+        where = f"{shown}:{running[1]}: {running[0]}" if running else f"{shown}:1:1: the file"
+        return FileResult(shown, error=f"{where} ended the check's process (exit code {proc.exitcode}): "
                                        f"does it call os._exit, or crash Python?")
     finally:
         if proc.is_alive():

@@ -31,16 +31,22 @@ def short(value):
         return "None"
     if isinstance(value, float):
         return f"{value:.6g}"
+    if isinstance(value, complex):
+        return f"({value.real:.6g}{value.imag:+.6g}j)"
     if isinstance(value, (tuple, list)):
         return "(" + ", ".join(short(v) for v in value) + ")"
+    if hasattr(value, "tolist") and hasattr(value, "__len__"):          # a numpy array
+        return short(tuple(value.tolist()))
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
 
 
 def number(x, what):
     if isinstance(x, bool) or not isinstance(x, numbers.Real):
-        kind = "a complex number" if isinstance(x, numbers.Complex) else f"a {type(x).__name__}"
-        raise BadValue(f"{what} is {kind} ({short(x)}), not a real number")
+        if isinstance(x, numbers.Complex):
+            raise BadValue(f"{what} is a complex number (a negative number to a fractional power is complex "
+                           f"in Python)")
+        raise BadValue(f"{what} is a {type(x).__name__} ({short(x)}), not a real number")
     x = float(x)
     if math.isnan(x):
         raise BadValue(f"{what} is nan")
