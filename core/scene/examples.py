@@ -28,6 +28,10 @@ GROUPS = {
         "stress_inside": "the eye inside a sphere: t0 < 0, the far root, N = -N0; every method holds",
         "stress_nested": "glass holding diamond holding a core: nested refraction and TIR; float32 misroutes a few rays",
     },
+    "The exercises' scenes": {
+        "exercise_shading": "`rayscope exercise`: canvas_point, normal, the terms, reflect and the local sum are checked on it",
+        "exercise_glass": "`rayscope exercise`: hit_sphere and refract are checked on it (glass, a TIR bubble, a sphere behind the eye)",
+    },
     "Large scenes": {
         "bench_20": "20 spheres, one light, shadows, at 1000 x 1000",
         "bench_100": "100 spheres, one in five a mirror, at 2000 x 2000",
