@@ -29,6 +29,7 @@ def runs(tmp):
         "sweep": (["sweep", "mirror", "sphere[0].finish.phong_size", "--values", "5,50", "--density", "24",
                    "-o", str(tmp / "sweep.gif")], tmp / "sweep.gif"),
         "presets": (["presets"], None),
+        "exercise": (["exercise", "list"], None),
     }
 
 
@@ -54,6 +55,8 @@ def test_a_readme_command_runs(command, tmp_path):
         assert len(result.stdout.splitlines()) >= 12 + 2 and "lecture" in result.stdout
     if command == "presets":
         assert {"glass", "water", "diamond", "mirror", "chrome"} <= {line.split()[0] for line in result.stdout.splitlines()}
+    if command == "exercise":
+        assert [line.split("(")[0] for line in result.stdout.splitlines()][:2] == ["canvas_point", "hit_sphere"]
     if command == "inspect":
         assert '"ray"' in result.stdout
 

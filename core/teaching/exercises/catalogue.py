@@ -64,7 +64,7 @@ EXERCISES = (
              "(also a unit vector, pointing away from Q)."),
     Exercise("refract", ("d", "N", "mu"), "vector or None",
              "the refracted direction of d at a surface of normal N (Snell), or None for total internal reflection",
-             "SPEC section 3 (the lecture's 'Transparent')",
+             "slide 7's kt and η; Snell's law as SPEC section 3 writes it",
              "cos_i = -d·N, k = 1 - mu²(1 - cos_i²); k < 0 is total internal reflection, "
              "else T = mu·d + (mu·cos_i - sqrt(k))·N",
              GLASS,
