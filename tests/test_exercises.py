@@ -300,3 +300,16 @@ def test_the_top_level_scene_and_image_show_in_a_notebook():
     image = rayscope.render(scene)
     assert image.shape == (32, 32, 3) and image.pixels.any()
     assert image._repr_png_().startswith(b"\x89PNG") and scene._repr_png_().startswith(b"\x89PNG")
+
+
+@pytest.mark.parametrize("name", ["exercise_shading", "exercise_glass"])
+def test_the_scenes_drawn_with_the_lecture_s_functions_are_the_renderer_s_images(name):
+    """compose.py's tracer, made of the nine exercises, draws the numpy renderer's image with the
+    lecture's functions, and another with a student's wrong one: 'theirs' differs only by theirs."""
+    from rayscope.core.render.numpy_renderer import render_numpy
+    from rayscope.core.teaching.exercises.compose import render_with
+    lecture = render_with(name, {})
+    assert np.array_equal(lecture, render_numpy(scene_of(name))) and lecture.any()
+    wrong = {"exercise_shading": {"reflect": lambda N, L: tuple(-c for c in LECTURE["reflect"](N, L))},
+             "exercise_glass": {"refract": lambda d, N, mu: LECTURE["refract"](d, N, 1.0 / mu)}}[name]
+    assert (render_with(name, wrong) != lecture).any(axis=2).sum() >= 20

@@ -54,6 +54,10 @@ class FunctionResult:
     error: Optional[str] = None
     tolerance: float = TOLERANCE
     seconds: float = 0.0
+    # with detail (the window): every pixel's (pixel, inputs, yours, lecture's), the disagreeing call
+    # where one is, else the first; and the scene drawn with this function in place (compose.py)
+    pixels: tuple = ()
+    theirs: object = None
 
     @property
     def ok(self):
@@ -145,9 +149,10 @@ def return_line(fn, args):
     return line[0]
 
 
-def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT):
+def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT, detail=False):
     """FunctionResult of fn against exercise `name` (by default fn's own name). shown_as: the
-    student's file as the messages name it (default: the file fn was defined in)."""
+    student's file as the messages name it (default: the file fn was defined in). detail: keep
+    every pixel's values and draw the scene with fn in place (FunctionResult.pixels, .theirs)."""
     import time
     name = name or fn.__name__
     exercise = BY_NAME[name]
@@ -155,13 +160,21 @@ def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT):
     shown = shown_as or filename
     expected = lecture_values(name)
     density = scene_of(exercise.scene).camera.density
-    agree, first, worst, wrong = 0, None, None, []
+    agree, first, worst, wrong, values = 0, None, None, [], []
     pixel, args = None, None
     start = time.perf_counter()
 
     def result(error=None):
+        theirs = None
+        if detail and error is None:
+            from rayscope.core.teaching.exercises.compose import render_with
+            try:
+                with time_limit(seconds):
+                    theirs = render_with(exercise.scene, {name: fn})
+            except TimeLimit:
+                pass
         return FunctionResult(name, exercise.scene, density, agree, len(expected), first, worst, tuple(wrong), error,
-                              seconds=time.perf_counter() - start)
+                              seconds=time.perf_counter() - start, pixels=tuple(values), theirs=theirs)
 
     def where(line):
         return f"{shown}:{line}: {name} at pixel ({pixel[0]}, {pixel[1]})"
@@ -169,6 +182,7 @@ def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT):
         with time_limit(seconds):
             for pixel, calls in expected:
                 bad = None
+                shown_call = None
                 for args, lecture in calls:
                     raw = fn(*args)
                     try:
@@ -178,6 +192,10 @@ def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT):
                     g = gap(yours, lecture)
                     if not agrees(yours, lecture) and (bad is None or g > bad.gap):
                         bad = Disagreement(pixel, tuple(zip(exercise.params, args)), yours, lecture, g)
+                    if detail and shown_call is None:
+                        shown_call = (pixel, tuple(zip(exercise.params, args)), yours, lecture)
+                if detail:
+                    values.append(shown_call if bad is None else (pixel, bad.inputs, bad.yours, bad.lecture))
                 if bad is None:
                     agree += 1
                     continue

@@ -17,7 +17,7 @@ START_SLACK = 30.0          # seconds for the child to start, import numpy and r
 STOP_SLACK = 5.0            # beyond a function's time limit, before the parent stops the child
 
 
-def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=None):
+def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=None, detail=False):
     """FileResult of the student's file, checked here (the child's work). starting(name, line):
     called before each function's check."""
     shown = shown or str(path)
@@ -30,29 +30,30 @@ def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=
     for n in chosen:
         if starting is not None:
             starting(n, found[n].__code__.co_firstlineno)
-        results.append(check_function(found[n], n, shown, seconds))
+        results.append(check_function(found[n], n, shown, seconds, detail))
     return FileResult(shown, tuple(results), found=tuple(found))
 
 
-def child(path, shown, seconds, names, conn):
+def child(path, shown, seconds, names, detail, conn):
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         try:
             outcome = check_in_process(path, shown, seconds, names,
-                                       lambda name, line: conn.send(("starting", name, line)))
+                                       lambda name, line: conn.send(("starting", name, line)), detail)
         except BaseException as e:               # Rayscope's own failure: still one line
             outcome = FileResult(shown, error=f"{shown}:1:1: the check itself failed: {type(e).__name__}: {e}")
     conn.send(("done", outcome))
     conn.close()
 
 
-def check_file(path, shown=None, seconds=TIME_LIMIT, names=None, cancelled=None):
+def check_file(path, shown=None, seconds=TIME_LIMIT, names=None, cancelled=None, detail=False):
     """FileResult of the student's file, checked in a child process (spawned: a fresh interpreter,
-    nothing of this process's state). cancelled: a callable; when it returns True the child is
-    stopped and None returned (the window, when the file changed again)."""
+    nothing of this process's state); detail: see checker.check_function. cancelled: a callable;
+    when it returns True the child is stopped and None returned (the window, when the file changed
+    again)."""
     shown = shown or str(path)
     ctx = multiprocessing.get_context("spawn")
     receive, send = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=child, args=(os.fspath(path), shown, seconds, names, send), daemon=True)
+    proc = ctx.Process(target=child, args=(os.fspath(path), shown, seconds, names, detail, send), daemon=True)
     proc.start()
     send.close()
     deadline = time.monotonic() + START_SLACK
