@@ -1,11 +1,12 @@
 """The menu bar: File (open, recent, examples, save, export, quit), Edit (the document's undo),
 View (presentation mode, the drawings over the image, holding a look to compare, one entry per
-panel), Materials (app/presets_menu.py), Method, Lesson and Help."""
+panel), Materials (app/presets_menu.py), Method, Lesson, Exercise (app/exercise_menu.py) and Help."""
 from dataclasses import dataclass
 
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QMenu
 
+from rayscope.app.exercise_menu import exercise_menu
 from rayscope.app.help import show_about, show_help
 from rayscope.core.scene.examples import examples
 
@@ -21,6 +22,7 @@ class Menus:
     recent: QMenu
     examples: QMenu
     materials: QMenu = None
+    exercise: object = None             # app/exercise_menu.ExerciseMenu
 
     def all(self):
         return tuple(m for m in (self.file, self.edit, self.view, self.materials, self.method, self.lesson, self.help)
@@ -89,7 +91,8 @@ def menu_bar(bar, files, undo_stack, view_actions, docks, methods, lesson_action
     methods.fill(m)
     lesson = bar.addMenu("&Lesson")
     lesson.addActions(lesson_actions)
+    exercise = exercise_menu(bar, parent)   # app/exercise_menu.py: students' files, checked at each save
     h = bar.addMenu("&Help")
     _action(h, "Rayscope &Help", lambda: show_help(parent), QKeySequence.HelpContents)
     _action(h, "&About Rayscope", lambda: show_about(parent))
-    return Menus(f, e, v, m, lesson, h, recent, examples_menu, materials)
+    return Menus(f, e, v, m, lesson, h, recent, examples_menu, materials, exercise)

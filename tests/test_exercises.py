@@ -313,3 +313,35 @@ def test_the_scenes_drawn_with_the_lecture_s_functions_are_the_renderer_s_images
     wrong = {"exercise_shading": {"reflect": lambda N, L: tuple(-c for c in LECTURE["reflect"](N, L))},
              "exercise_glass": {"refract": lambda d, N, mu: LECTURE["refract"](d, N, 1.0 / mu)}}[name]
     assert (render_with(name, wrong) != lecture).any(axis=2).sum() >= 20
+
+
+def test_the_exercise_window_checks_in_the_background_and_again_at_each_save(qtbot, tmp_path):
+    """The view over an ExerciseCheck: the check does not hold the event loop; theirs, the
+    lecture's and the difference are shown; a click shows a pixel's values side by side; saving
+    the file checks it again."""
+    from rayscope.app.exercise_check import ExerciseCheck
+    from rayscope.app.widgets.exercise_view import ExerciseView
+    from rayscope.core.teaching.exercises.images import MARK
+    path = write(tmp_path, RIGHT.replace(*MISTAKES["reflect"]))
+    check = ExerciseCheck()
+    view = ExerciseView(check)
+    qtbot.addWidget(view)
+    results = []
+    check.checked.connect(results.append)
+    check.open(str(path))
+    assert results == [] and "checking" in view.file_label.text()       # it returned before the check did
+    qtbot.waitUntil(lambda: len(results) == 1, timeout=60000)
+    assert view.functions.count() == 9
+    reflect = [view.functions.item(k).text() for k in range(9)].index("✗ reflect: 0 of 448 pixels agree")
+    view.functions.setCurrentRow(reflect)
+    shown = {}
+    for k in range(3):
+        view.buttons.button(k).click()
+        shown[k] = view.image.array().copy()
+    assert (shown[2] == MARK).all(axis=2).sum() == 448                  # difference: every lit pixel marked
+    assert (shown[0] != shown[1]).any() and not (shown[1] == MARK).all(axis=2).any()
+    view.clicked(11.5, 7.5)
+    assert "pixel (11, 7)" in view.text.toHtml() and "the lecture's" in view.text.toHtml()
+    path.write_text(RIGHT)
+    qtbot.waitUntil(lambda: len(results) == 2, timeout=60000)
+    assert view.functions.item(reflect).text() == "✓ reflect: 448 of 448 pixels agree" and results[-1].ok
