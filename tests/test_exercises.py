@@ -345,3 +345,27 @@ def test_the_exercise_window_checks_in_the_background_and_again_at_each_save(qtb
     path.write_text(RIGHT)
     qtbot.waitUntil(lambda: len(results) == 2, timeout=60000)
     assert view.functions.item(reflect).text() == "✓ reflect: 448 of 448 pixels agree" and results[-1].ok
+
+
+def test_a_function_that_raises_at_some_pixels_is_counted_there_and_checked_at_the_others(tmp_path):
+    """Total internal reflection forgotten the other way: math.sqrt(k) raises where k < 0; the
+    pixels where it does not are still checked, and agree."""
+    path = write(tmp_path, RIGHT.replace("    if k < 0:\n        return None\n", ""))
+    line = path.read_text().splitlines().index("    return tuple(mu * d[c] + (mu * cos_i - math.sqrt(k)) * N[c] for c in range(3))") + 1
+    refract = check_in_process(tmp_path / "mine.py", "mine.py").results[7]
+    assert refract.name == "refract" and not refract.ok and refract.first is None
+    assert 0 < refract.agree < refract.total and len(refract.wrong) == refract.total - refract.agree
+    assert refract.error.startswith(f"mine.py:{line}: refract at pixel (") and "ValueError: math domain error" in refract.error
+    assert f"(and at {refract.total - refract.agree - 1} more pixels)" in refract.error
+
+
+def test_values_of_the_wrong_kind_are_named():
+    from rayscope.core.teaching.exercises.values import BadValue, read
+    assert read("point", [1, 2]) == (1.0, 2.0) and read("point", (1, 2, 0)) == (1.0, 2.0)
+    assert read("t", None) is None and read("vector or None", None) is None and read("t", np.float64(2)) == 2.0
+    for kind, value, says in (("vector", 0.5, "a number"), ("vector", (1, 2), "2 components"),
+                              ("rgb", None, "returned None"), ("t", (1.0,), "a sequence"),
+                              ("rgb", (1, float("nan"), 0), "component 1 is nan"), ("vector", "abc", "a str"),
+                              ("rgb", (1, 2j, 0), "complex"), ("t", float("inf"), "is inf")):
+        with pytest.raises(BadValue, match=says):
+            read(kind, value)

@@ -58,6 +58,7 @@ class FunctionResult:
     # where one is, else the first; and the scene drawn with this function in place (compose.py)
     pixels: tuple = ()
     theirs: object = None
+    complete: bool = True   # every pixel was checked (not: a time limit, a body not written yet)
 
     @property
     def ok(self):
@@ -152,7 +153,11 @@ def return_line(fn, args):
 def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT, detail=False):
     """FunctionResult of fn against exercise `name` (by default fn's own name). shown_as: the
     student's file as the messages name it (default: the file fn was defined in). detail: keep
-    every pixel's values and draw the scene with fn in place (FunctionResult.pixels, .theirs)."""
+    every pixel's values and draw the scene with fn in place (FunctionResult.pixels, .theirs).
+
+    A pixel at which fn raises or returns what is not the kind asked for disagrees, and the check
+    goes on; the first such is `error`, one line, with how many more pixels had a problem. An
+    endless loop (the time limit) or a body still raising NotImplementedError ends the check."""
     import time
     name = name or fn.__name__
     exercise = BY_NAME[name]
@@ -161,48 +166,68 @@ def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT, detail=Fals
     expected = lecture_values(name)
     density = scene_of(exercise.scene).camera.density
     agree, first, worst, wrong, values = 0, None, None, [], []
-    pixel, args = None, None
+    problem, problems = None, 0          # the first pixel's problem (one line), and how many pixels had one
+    pixel = None
     start = time.perf_counter()
 
-    def result(error=None):
+    def result(stop=None):
         theirs = None
-        if detail and error is None:
+        if detail and stop is None:
             from rayscope.core.teaching.exercises.compose import render_with
             try:
                 with time_limit(seconds):
                     theirs = render_with(exercise.scene, {name: fn})
             except TimeLimit:
                 pass
+        error = stop or problem
+        if stop is None and problems > 1:
+            error += f" (and at {problems - 1} more pixel{'s' if problems > 2 else ''})"
         return FunctionResult(name, exercise.scene, density, agree, len(expected), first, worst, tuple(wrong), error,
-                              seconds=time.perf_counter() - start, pixels=tuple(values), theirs=theirs)
+                              seconds=time.perf_counter() - start, pixels=tuple(values), theirs=theirs,
+                              complete=stop is None)
 
     def where(line):
         return f"{shown}:{line}: {name} at pixel ({pixel[0]}, {pixel[1]})"
+
+    def raised(e):
+        line = student_line(e.__traceback__, filename) or fn.__code__.co_firstlineno
+        text = str(e).splitlines()[0] if str(e) else ""
+        return f"{where(line)}: {type(e).__name__}{': ' + text if text else ''}"
     try:
         with time_limit(seconds):
             for pixel, calls in expected:
-                bad = None
-                shown_call = None
+                bad, trouble, shown_call = None, None, None
                 for args, lecture in calls:
-                    raw = fn(*args)
                     try:
-                        yours = read(exercise.returns, raw)
+                        yours = read(exercise.returns, fn(*args))
+                    except (TimeLimit, NotImplementedError):
+                        raise
                     except BadValue as e:
-                        return result(f"{where(return_line(fn, args))}: {e}")
+                        trouble = trouble or (None if problem else f"{where(return_line(fn, args))}: {e}")
+                        trouble = trouble or "bad"
+                        continue
+                    except (Exception, SystemExit) as e:
+                        trouble = trouble or (None if problem else raised(e))
+                        trouble = trouble or "raised"
+                        continue
                     g = gap(yours, lecture)
                     if not agrees(yours, lecture) and (bad is None or g > bad.gap):
                         bad = Disagreement(pixel, tuple(zip(exercise.params, args)), yours, lecture, g)
                     if detail and shown_call is None:
                         shown_call = (pixel, tuple(zip(exercise.params, args)), yours, lecture)
-                if detail:
+                if trouble is not None:
+                    problems += 1
+                    problem = problem or trouble
+                if detail and (bad is not None or shown_call is not None):
                     values.append(shown_call if bad is None else (pixel, bad.inputs, bad.yours, bad.lecture))
-                if bad is None:
+                if bad is None and trouble is None:
                     agree += 1
                     continue
                 wrong.append(pixel)
-                first = first or bad
-                if worst is None or bad.gap > worst.gap:
-                    worst = bad
+                if bad is not None:
+                    first = first or bad
+                    if worst is None or bad.gap > worst.gap:
+                        worst = bad
     except TimeLimit as e:
         line = student_line(e.__traceback__, filename) or fn.__code__.co_firstlineno
         return result(f"{where(line)}: stopped after {seconds:g} s: it did not return (an endless loop?)")
@@ -210,12 +235,5 @@ def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT, detail=Fals
         if student_line(e.__traceback__, filename) is not None and not str(e):
             return result(f"{shown}:{fn.__code__.co_firstlineno}: {name} is not written yet "
                           f"(its body still raises NotImplementedError)")
-        return result(f"{where(student_line(e.__traceback__, filename))}: NotImplementedError: {e}")
-    except RecursionError as e:
-        return result(f"{where(student_line(e.__traceback__, filename))}: RecursionError: {e}")
-    except (Exception, SystemExit) as e:
-        line = student_line(e.__traceback__, filename) or fn.__code__.co_firstlineno
-        text = str(e).splitlines()[0] if str(e) else ""
-        return result(f"{where(line)}: {type(e).__name__}{': ' + text if text else ''}")
+        return result(raised(e))
     return result()
-

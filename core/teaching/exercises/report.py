@@ -4,9 +4,13 @@ from rayscope.core.teaching.exercises.values import TOLERANCE
 
 
 def function_lines(r):
-    if r.error is not None:
+    """The function's count, its first problem's line (FILE:LINE: ..., at the line's start) and
+    its first disagreeing pixel; only the line where the check could not go through every pixel."""
+    if not r.complete:
         return [r.error]
     lines = [f"{r.name}: {r.agree} of {r.total} pixels agree ({r.scene})"]
+    if r.error is not None:
+        lines.append(r.error)
     if r.first is not None:
         i, j = r.first.pixel
         lines.append(f"  first disagreeing pixel ({i}, {j}):")

@@ -71,6 +71,8 @@ def read(kind, value):
             raise BadValue(f"returned {short(value)}: {e}; it should return {due}") from None
     if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or not hasattr(value, "__getitem__"):
         raise BadValue(f"returned {short(value)}, {a_kind(value)}; it should return {due}")
+    if kind == "point" and len(value) == 3 and value[2] == 0:       # (x, y, 0): the point in space is fine too
+        value = tuple(value)[:2]
     if len(value) != size:
         raise BadValue(f"returned {short(list(value) if not isinstance(value, tuple) else value)}, "
                        f"{len(value)} component{'s' if len(value) != 1 else ''}; it should return {due}")
