@@ -63,7 +63,7 @@ def run_start(args):
 
 def run_check(args):
     from rayscope.core.errors import RayscopeError
-    from rayscope.core.teaching.exercises.checker import TIME_LIMIT
+    from rayscope.core.teaching.exercises.results import TIME_LIMIT
     from rayscope.core.teaching.exercises.report import report_lines
     from rayscope.core.teaching.exercises.runner import check_file
     seconds = TIME_LIMIT if args.time_limit is None else args.time_limit

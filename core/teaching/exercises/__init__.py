@@ -7,6 +7,7 @@ cases.py       the calls each exercise's function gets at each pixel
 reference.py   the lecture's answers, from the kernels' own code
 values.py      a returned value read as the kind asked for; the tolerance
 checker.py     one function checked, pixel by pixel; the student's errors as one line
+results.py     what a check finds, as records that cross from the child process
 student.py     a student's file read: its functions, or its syntax error
 runner.py      a file checked in a child process, with time limits
 report.py      the check as the command line prints it

@@ -29,6 +29,5 @@ def report_lines(result):
     for r in result.results:
         lines += function_lines(r)
     right = sum(r.ok for r in result.results)
-    lines.append(f"{right} of {len(result.results)} functions agree at every pixel"
-                 + ("" if result.ok else "; the others are above"))
+    lines.append(f"{right} of {len(result.results)} functions agree at every pixel")
     return lines

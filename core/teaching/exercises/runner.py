@@ -10,8 +10,7 @@ import multiprocessing
 import os
 import time
 
-from rayscope.core.teaching.exercises.checker import TIME_LIMIT, FileResult, check_function
-from rayscope.core.teaching.exercises.student import StudentFileError, load
+from rayscope.core.teaching.exercises.results import TIME_LIMIT, FileResult
 
 START_SLACK = 30.0          # seconds for the child to start, import numpy and read the student's file
 STOP_SLACK = 5.0            # beyond a function's time limit, before the parent stops the child
@@ -20,6 +19,8 @@ STOP_SLACK = 5.0            # beyond a function's time limit, before the parent 
 def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=None, detail=False):
     """FileResult of the student's file, checked here (the child's work). starting(name, line):
     called before each function's check."""
+    from rayscope.core.teaching.exercises.checker import check_function
+    from rayscope.core.teaching.exercises.student import StudentFileError, load
     shown = shown or str(path)
     try:
         _, found = load(path, shown)
