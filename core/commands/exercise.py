@@ -4,6 +4,7 @@ as Python functions, and the check says which pixel a formula gets wrong (docs/e
     rayscope exercise list               the exercises, one a line: name and what it asks
     rayscope exercise start NAME [FILE]  a file with NAME's signature, docstring and a NotImplementedError
                                          body (NAME 'all': every exercise); FILE defaults to NAME.py
+                                         (exercises.py for all)
     rayscope exercise check FILE         every exercise function in FILE against the lecture's
 
 check exits 0 only if every pixel of every function found agrees; 1 if one disagrees, raises,
@@ -27,7 +28,7 @@ def add_parser(sub):
                                      "and a body that raises NotImplementedError. NAME 'all' writes every exercise. "
                                      "An existing file is never overwritten.")
     st.add_argument("name", metavar="NAME", help="an exercise (`rayscope exercise list`), or 'all'")
-    st.add_argument("file", metavar="FILE", nargs="?", help="the file to write (default NAME.py)")
+    st.add_argument("file", metavar="FILE", nargs="?", help="the file to write (default NAME.py; exercises.py for all)")
     st.set_defaults(run=run_start)
     ck = cmds.add_parser("check", help="check FILE's functions against the lecture's, pixel by pixel",
                          description="Render the exercise scenes with FILE's functions in place of the lecture's "
@@ -56,7 +57,7 @@ def run_list(args):
 
 def run_start(args):
     from rayscope.core.teaching.exercises.template import start
-    path = args.file or f"{args.name}.py"
+    path = args.file or ("exercises.py" if args.name == "all" else f"{args.name}.py")
     names = start(args.name, path)
     print(f"wrote {path}: {', '.join(names)}; fill in the bodies, then `rayscope exercise check {path}`")
 

@@ -36,6 +36,8 @@ def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=
 
 
 def child(path, shown, seconds, names, detail, conn):
+    import sys
+    sys.path.insert(0, os.path.dirname(os.path.abspath(path)))      # the student's own modules beside the file
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         try:
             outcome = check_in_process(path, shown, seconds, names,

@@ -34,6 +34,8 @@ def start(name, path):
     """Write the exercise `name` ('all' for every one) to `path`; never over an existing file."""
     names = None if name == "all" else [exercise(name).name]
     p = Path(path)
+    if p.is_dir():
+        raise RayscopeError(f"{path}: is a folder; name the file to write (e.g. {p / 'exercises.py'})")
     if p.exists():
         raise RayscopeError(f"{path}: already exists; not overwritten (name another file, or move it away)")
     if not p.parent.is_dir():
