@@ -171,6 +171,7 @@ def test_the_lecture_s_answers_are_the_inspector_s_numbers():
     """At a few pixels the inspector's ray tree (the renderer's own arithmetic) gives the same t, N0,
     R, diffuse, specular and refracted direction as the reference functions."""
     from rayscope.core.explain.ray_tree import inspect_pixel
+    statuses = set()
     for name, (i, j) in (("exercise_shading", (11, 7)), ("exercise_shading", (16, 16)), ("exercise_glass", (8, 14))):
         scene = scene_of(name)
         ray = inspect_pixel(scene, i, j).samples[0].ray
@@ -180,6 +181,11 @@ def test_the_lecture_s_answers_are_the_inspector_s_numbers():
         x, y = LECTURE["canvas_point"](i, j, scene.camera.screen_size, scene.camera.density)
         v = kernels()["vec"]
         assert v.normalize(v.sub((x, y, 0.0), ray.origin))[0] == ray.direction
+        assert LECTURE["ambient"](hit.finish.ka, hit.Ia, hit.O) == ray.ambient
+        lights = [(light.Ip, light.L, 0 if light.status.value == "blocked" else 1) for light in ray.lights]
+        statuses |= {light.status.value for light in ray.lights}
+        f = hit.finish
+        assert LECTURE["local"](f.ka, f.kd, f.ks, f.n, hit.O, hit.Ia, hit.N, hit.V, lights) == ray.local
         for light in ray.lights:
             assert LECTURE["reflect"](hit.N, light.L) == light.R
             if light.status.value == "reaches":
@@ -189,6 +195,7 @@ def test_the_lecture_s_answers_are_the_inspector_s_numbers():
             child = ray.children[0]
             assert LECTURE["refract"](ray.direction, hit.N, ray.transmission.mu) == child.direction
             assert ray.transmission.k > 0
+    assert {"reaches", "blocked"} <= statuses          # the local sum was held to a shadow too
 
 
 BROKEN = '''\
