@@ -376,3 +376,22 @@ def test_values_of_the_wrong_kind_are_named():
                               ("rgb", (1, 2j, 0), "complex"), ("t", float("inf"), "is inf")):
         with pytest.raises(BadValue, match=says):
             read(kind, value)
+
+
+def test_the_exercise_menu_starts_a_file_and_opens_it(qtbot, tmp_path):
+    from PySide6.QtWidgets import QMenuBar, QWidget
+    from rayscope.app.exercise_menu import exercise_menu
+    owner = QWidget()
+    qtbot.addWidget(owner)
+    bar = QMenuBar(owner)
+    menu = exercise_menu(bar, owner)
+    assert [a.text() for a in bar.actions()] == ["E&xercise"]
+    menu.save_name = lambda: str(tmp_path / "class.py")
+    results = []
+    menu.check.checked.connect(results.append)
+    menu.ask_start()
+    assert "def local(ka, kd, ks, n, O, Ia, N, V, lights):" in (tmp_path / "class.py").read_text()
+    assert menu.view.isVisible()
+    qtbot.waitUntil(lambda: len(results) == 1, timeout=60000)
+    assert not results[0].ok and all("not written yet" in r.error for r in results[0].results)
+    assert menu.view.functions.count() == 9
