@@ -51,6 +51,11 @@ at every hit of the ray tree.</td></tr>
 <tr><td><b>Scanline profile</b>, <b>Phong lobe</b> (tabs)</td><td>The clicked row's terms stacked
 along x (diffuse falls off as cos θ, the highlight is narrow for a large n); (R·V)^n against the
 angle α between R and V, with the clicked pixel's α marked.</td></tr>
+<tr><td><b>Exercise</b> (menu)</td><td>A student's Python file of the lecture's formulas
+(<i>Start a file to fill in…</i> writes one), checked against Rayscope's own pixel by pixel and again
+at each save: per function how many pixels agree; the image shows theirs, the lecture's, or the
+difference (disagreeing pixels in magenta); click a pixel for its inputs and both values
+(docs/exercises.md).</td></tr>
 </table>
 <h3>Keys</h3>
 <table cellpadding="4">

@@ -77,8 +77,9 @@ class ExerciseView(QWidget):
         row = max(0, self.functions.currentRow())
         self.functions.clear()
         for r in result.results:
-            self.functions.addItem(f"{'✓' if r.ok else '✗'} {r.name}: " +
-                                   (f"{r.agree} of {r.total} pixels agree" if r.error is None else "error"))
+            said = f"{r.agree} of {r.total} pixels agree" if r.complete else (
+                "not written yet" if "not written yet" in r.error else "stopped")
+            self.functions.addItem(f"{'✓' if r.ok else '✗'} {r.name}: {said}")
         if result.results:
             self.functions.setCurrentRow(min(row, len(result.results) - 1))
         else:
