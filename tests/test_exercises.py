@@ -395,3 +395,20 @@ def test_the_exercise_menu_starts_a_file_and_opens_it(qtbot, tmp_path):
     qtbot.waitUntil(lambda: len(results) == 1, timeout=60000)
     assert not results[0].ok and all("not written yet" in r.error for r in results[0].results)
     assert menu.view.functions.count() == 9
+
+
+def test_the_time_limit_holds_after_a_bad_value_s_line_was_looked_up():
+    """return_line calls the function again under a limit of its own; the function's limit goes on
+    after it, so a loop at a later pixel is still stopped, in this process (the notebook's case)."""
+    from rayscope.core.teaching.exercises.checker import check_function
+    calls = []
+
+    def reflect(N, L):
+        calls.append(1)
+        if len(calls) == 1:
+            return (1.0, 2.0)
+        while True:
+            pass
+    start = time.perf_counter()
+    result = check_function(reflect, seconds=1.5)
+    assert time.perf_counter() - start < 5 and "stopped after 1.5 s" in result.error and not result.ok

@@ -11,6 +11,7 @@ line and the window run it in a child process (runner.py); a notebook calls it d
 import signal
 import sys
 import threading
+import time
 from functools import lru_cache
 
 from rayscope.core.teaching.exercises.cases import pixel_cases
@@ -42,7 +43,9 @@ class time_limit:
                       and threading.current_thread() is threading.main_thread())
 
     def __enter__(self):
-        if self.armed:
+        if self.armed:                   # a limit inside another (return_line's): the outer one goes on after
+            self.outer = signal.getitimer(signal.ITIMER_REAL)[0]
+            self.started = time.monotonic()
             self.previous = signal.signal(signal.SIGALRM, self.ring)
             signal.setitimer(signal.ITIMER_REAL, self.seconds)
         return self
@@ -54,6 +57,8 @@ class time_limit:
         if self.armed:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, self.previous)
+            if self.outer > 0:
+                signal.setitimer(signal.ITIMER_REAL, max(1e-3, self.outer - (time.monotonic() - self.started)))
         return False
 
 
@@ -97,7 +102,6 @@ def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT, detail=Fals
     A pixel at which fn raises or returns what is not the kind asked for disagrees, and the check
     goes on; the first such is `error`, one line, with how many more pixels had a problem. An
     endless loop (the time limit) or a body still raising NotImplementedError ends the check."""
-    import time
     name = name or fn.__name__
     exercise = BY_NAME[name]
     filename = fn.__code__.co_filename
