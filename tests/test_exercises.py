@@ -412,3 +412,11 @@ def test_the_time_limit_holds_after_a_bad_value_s_line_was_looked_up():
     start = time.perf_counter()
     result = check_function(reflect, seconds=1.5)
     assert time.perf_counter() - start < 5 and "stopped after 1.5 s" in result.error and not result.ok
+
+
+def test_an_endless_loop_at_the_file_s_top_level_is_stopped_with_its_line(tmp_path, monkeypatch):
+    from rayscope.core.teaching.exercises import student
+    monkeypatch.setattr(student, "LOAD_LIMIT", 1.0)
+    write(tmp_path, "import math\n\nwhile True:\n    pass\n")
+    result = check_in_process(tmp_path / "mine.py", "mine.py")
+    assert result.error.startswith("mine.py:3:1: stopped after 1 s while the file loads")

@@ -8,22 +8,17 @@ NaN (the line of the `return` that gave it), a call that does not return within 
 or a body still raising NotImplementedError. The check runs in the caller's process: the command
 line and the window run it in a child process (runner.py); a notebook calls it directly (api.py).
 """
-import signal
 import sys
-import threading
 import time
 from functools import lru_cache
 
 from rayscope.core.teaching.exercises.cases import pixel_cases
 from rayscope.core.teaching.exercises.catalogue import BY_NAME
+from rayscope.core.teaching.exercises.clock import TimeLimit, time_limit
 from rayscope.core.teaching.exercises.pixels import scene_of
 from rayscope.core.teaching.exercises.reference import LECTURE
 from rayscope.core.teaching.exercises.results import TIME_LIMIT, Disagreement, FunctionResult
 from rayscope.core.teaching.exercises.values import BadValue, agrees, gap, read
-
-
-class TimeLimit(Exception):
-    pass
 
 
 @lru_cache(maxsize=None)
@@ -31,35 +26,6 @@ def lecture_values(name):
     """[((i, j), [(args, the lecture's value), ...]), ...] for exercise `name`."""
     ref = LECTURE[name]
     return [(pixel, [(args, ref(*args)) for args in calls]) for pixel, calls in pixel_cases(BY_NAME[name])]
-
-
-class time_limit:
-    """Raise TimeLimit in the running code after `seconds` (SIGALRM: the main thread of a Unix
-    process; elsewhere nothing, and runner.py's parent stops the child instead)."""
-
-    def __init__(self, seconds):
-        self.seconds = seconds
-        self.armed = (seconds is not None and hasattr(signal, "setitimer")
-                      and threading.current_thread() is threading.main_thread())
-
-    def __enter__(self):
-        if self.armed:                   # a limit inside another (return_line's): the outer one goes on after
-            self.outer = signal.getitimer(signal.ITIMER_REAL)[0]
-            self.started = time.monotonic()
-            self.previous = signal.signal(signal.SIGALRM, self.ring)
-            signal.setitimer(signal.ITIMER_REAL, self.seconds)
-        return self
-
-    def ring(self, signum, frame):
-        raise TimeLimit()
-
-    def __exit__(self, *exc):
-        if self.armed:
-            signal.setitimer(signal.ITIMER_REAL, 0)
-            signal.signal(signal.SIGALRM, self.previous)
-            if self.outer > 0:
-                signal.setitimer(signal.ITIMER_REAL, max(1e-3, self.outer - (time.monotonic() - self.started)))
-        return False
 
 
 def student_line(tb, filename):

@@ -7,6 +7,9 @@ from pathlib import Path
 
 from rayscope.core.errors import SceneError
 from rayscope.core.teaching.exercises.catalogue import EXERCISES
+from rayscope.core.teaching.exercises.clock import TimeLimit, time_limit
+
+LOAD_LIMIT = 10.0           # seconds for the file's own top-level code
 
 
 class StudentFileError(SceneError):
@@ -48,14 +51,18 @@ def load(path, shown=None):
     module = types.ModuleType("student")
     module.__file__ = filename
     try:
-        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()), \
+                time_limit(LOAD_LIMIT):
             exec(code, module.__dict__)
-    except (Exception, SystemExit) as e:
+    except (Exception, SystemExit, TimeLimit) as e:
         line, tb = 1, e.__traceback__
         while tb is not None:
             if tb.tb_frame.f_code.co_filename == filename:
                 line = tb.tb_lineno
             tb = tb.tb_next
+        if isinstance(e, TimeLimit):
+            raise StudentFileError(f"stopped after {LOAD_LIMIT:g} s while the file loads: its top-level code "
+                                   f"did not finish (an endless loop?)", shown, line, 1) from None
         text = first_line(e)
         raise StudentFileError(f"{type(e).__name__}{': ' + text if text else ''} (while the file loads)",
                                shown, line, 1) from None
