@@ -190,7 +190,7 @@ def test_the_lecture_s_answers_are_the_inspector_s_numbers():
             assert LECTURE["reflect"](hit.N, light.L) == light.R
             if light.status.value == "reaches":
                 assert LECTURE["diffuse"](hit.finish.kd, light.Ip, hit.O, hit.N, light.L) == light.diffuse
-                assert LECTURE["specular"](hit.finish.ks, light.Ip, hit.O, light.R, hit.V, hit.finish.n) == light.specular
+                assert LECTURE["specular"](f.ks, light.Ip, hit.O, light.R, hit.V, f.n) == light.specular
         if hit.finish.kt > 0:
             child = ray.children[0]
             assert LECTURE["refract"](ray.direction, hit.N, ray.transmission.mu) == child.direction
@@ -237,7 +237,8 @@ def test_broken_functions_each_give_one_line_with_the_student_s_file_and_line(tm
     text = out.stdout + out.stderr
     assert "Traceback" not in text and "rayscope/core" not in text and "site-packages" not in text
     line = {x.split(": ")[1].split(" at pixel")[0]: x for x in out.stdout.splitlines()[1:-1]}
-    assert line["normal"].startswith("mine.py:5: normal at pixel (") and "a number; it should return a vector" in line["normal"]
+    assert line["normal"].startswith("mine.py:5: normal at pixel (")
+    assert "a number; it should return a vector" in line["normal"]
     assert line["ambient"].startswith("mine.py:9: ambient at pixel (") and "2 components" in line["ambient"]
     assert line["diffuse"].startswith("mine.py:13: diffuse at pixel (") and "returned None" in line["diffuse"]
     assert line["specular"].startswith("mine.py:18: specular at pixel (") and "is nan" in line["specular"]
@@ -358,11 +359,13 @@ def test_a_function_that_raises_at_some_pixels_is_counted_there_and_checked_at_t
     """Total internal reflection forgotten the other way: math.sqrt(k) raises where k < 0; the
     pixels where it does not are still checked, and agree."""
     path = write(tmp_path, RIGHT.replace("    if k < 0:\n        return None\n", ""))
-    line = path.read_text().splitlines().index("    return tuple(mu * d[c] + (mu * cos_i - math.sqrt(k)) * N[c] for c in range(3))") + 1
+    sqrt = "    return tuple(mu * d[c] + (mu * cos_i - math.sqrt(k)) * N[c] for c in range(3))"
+    line = path.read_text().splitlines().index(sqrt) + 1
     refract = check_in_process(tmp_path / "mine.py", "mine.py").results[7]
     assert refract.name == "refract" and not refract.ok and refract.first is None
     assert 0 < refract.agree < refract.total and len(refract.wrong) == refract.total - refract.agree
-    assert refract.error.startswith(f"mine.py:{line}: refract at pixel (") and "ValueError: math domain error" in refract.error
+    assert refract.error.startswith(f"mine.py:{line}: refract at pixel (")
+    assert "ValueError: math domain error" in refract.error
     assert f"(and at {refract.total - refract.agree - 1} more pixels)" in refract.error
 
 

@@ -125,7 +125,8 @@ class ExerciseView(QWidget):
         if entry is None:
             return f"<p>pixel {pixel}: {r.name} is not called there (a miss, or no light reaches it)</p>"
         _, inputs, yours, lecture = entry
-        rows = "".join(f"<tr><td>{html.escape(n)}</td><td colspan=2>{html.escape(short(v))}</td></tr>" for n, v in inputs)
+        rows = "".join(f"<tr><td>{html.escape(n)}</td><td colspan=2>{html.escape(short(v))}</td></tr>"
+                       for n, v in inputs)
         return (f"<p><b>pixel {pixel}</b></p><table border=1 cellpadding=4>{rows}"
                 f"<tr><th></th><th>yours</th><th>the lecture's</th></tr>"
                 f"<tr><td>{html.escape(r.name)}</td><td>{html.escape(short(yours))}</td>"

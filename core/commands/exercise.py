@@ -15,7 +15,8 @@ import sys
 
 
 def add_parser(sub):
-    x = sub.add_parser("exercise", prog="rayscope exercise", help="exercises: write the lecture's formulas, checked pixel by pixel",
+    x = sub.add_parser("exercise", prog="rayscope exercise",
+                       help="exercises: write the lecture's formulas, checked pixel by pixel",
                        description="Students write the lecture's formulas as Python functions; "
                                    "`check` compares them with Rayscope's own, pixel by pixel.")
     cmds = x.add_subparsers(dest="exercise_command", title="exercise commands", parser_class=type(x),
