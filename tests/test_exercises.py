@@ -423,3 +423,14 @@ def test_an_endless_loop_at_the_file_s_top_level_is_stopped_with_its_line(tmp_pa
     write(tmp_path, "import math\n\nwhile True:\n    pass\n")
     result = check_in_process(tmp_path / "mine.py", "mine.py")
     assert result.error.startswith("mine.py:3:1: stopped after 1 s while the file loads")
+
+
+def test_nine_endless_loops_are_stopped_within_the_file_s_time(tmp_path, monkeypatch):
+    from rayscope.core.teaching.exercises import runner
+    monkeypatch.setattr(runner, "FILE_LIMIT", 2.0)
+    write(tmp_path, "\n".join(f"def {e.signature}:\n    while True:\n        pass\n\n" for e in EXERCISES))
+    start = time.perf_counter()
+    result = check_in_process(tmp_path / "mine.py", "mine.py", seconds=1.0)
+    assert time.perf_counter() - start < 10 and not result.ok
+    assert "stopped after 1 s" in result.results[0].error
+    assert result.results[-1].error == "mine.py:41: local was not checked: the file's 2 s ran out"

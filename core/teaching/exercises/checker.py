@@ -139,7 +139,7 @@ def check_function(fn, name=None, shown_as=None, seconds=TIME_LIMIT, detail=Fals
                         worst = bad
     except TimeLimit as e:
         line = student_line(e.__traceback__, filename) or fn.__code__.co_firstlineno
-        return result(f"{where(line)}: stopped after {seconds:g} s: it did not return (an endless loop?)")
+        return result(f"{where(line)}: stopped after {seconds:.3g} s: it did not return (an endless loop?)")
     except NotImplementedError as e:
         if student_line(e.__traceback__, filename) is not None and not str(e):
             return result(f"{shown}:{fn.__code__.co_firstlineno}: {name} is not written yet "

@@ -10,15 +10,18 @@ import multiprocessing
 import os
 import time
 
-from rayscope.core.teaching.exercises.results import TIME_LIMIT, FileResult
+from rayscope.core.teaching.exercises.catalogue import BY_NAME
+from rayscope.core.teaching.exercises.results import TIME_LIMIT, FileResult, FunctionResult
 
 START_SLACK = 30.0          # seconds for the child to start, import numpy and read the student's file
 STOP_SLACK = 5.0            # beyond a function's time limit, before the parent stops the child
+FILE_LIMIT = 40.0           # seconds for all of a file's functions (at least one function's limit)
 
 
 def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=None, detail=False):
-    """FileResult of the student's file, checked here (the child's work). starting(name, line):
-    called before each function's check."""
+    """FileResult of the student's file, checked here (the child's work). starting(name, line,
+    seconds): called before each function's check, with its time limit: `seconds`, or less where
+    the file's FILE_LIMIT is nearly spent (nine endless loops are stopped within it, not in 90 s)."""
     from rayscope.core.teaching.exercises.checker import check_function
     from rayscope.core.teaching.exercises.student import StudentFileError, load
     shown = shown or str(path)
@@ -27,11 +30,16 @@ def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=
     except StudentFileError as e:
         return FileResult(shown, error=str(e))
     chosen = [n for n in found if names is None or n in names]
-    results = []
+    results, budget, start = [], max(FILE_LIMIT, seconds), time.monotonic()
     for n in chosen:
+        line, left = found[n].__code__.co_firstlineno, budget - (time.monotonic() - start)
+        if left <= 0:
+            results.append(FunctionResult(n, BY_NAME[n].scene, 0, 0, 0, complete=False,
+                                          error=f"{shown}:{line}: {n} was not checked: the file's {budget:g} s ran out"))
+            continue
         if starting is not None:
-            starting(n, found[n].__code__.co_firstlineno)
-        results.append(check_function(found[n], n, shown, seconds, detail))
+            starting(n, line, min(seconds, left))
+        results.append(check_function(found[n], n, shown, min(seconds, left), detail))
     return FileResult(shown, tuple(results), found=tuple(found))
 
 
@@ -41,7 +49,7 @@ def child(path, shown, seconds, names, detail, conn):
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         try:
             outcome = check_in_process(path, shown, seconds, names,
-                                       lambda name, line: conn.send(("starting", name, line)), detail)
+                                       lambda *what: conn.send(("starting", *what)), detail)
         except BaseException as e:               # Rayscope's own failure: still one line
             outcome = FileResult(shown, error=f"{shown}:1:1: the check itself failed: {type(e).__name__}: {e}")
     conn.send(("done", outcome))
@@ -70,8 +78,8 @@ def check_file(path, shown=None, seconds=TIME_LIMIT, names=None, cancelled=None,
                     break
                 if message[0] == "done":
                     return message[1]
-                running = message[1:]
-                deadline = time.monotonic() + seconds + STOP_SLACK
+                running = message[1:]                     # (name, line, its time limit)
+                deadline = time.monotonic() + running[2] + STOP_SLACK
                 continue
             if cancelled is not None and cancelled():
                 return None
@@ -81,7 +89,7 @@ def check_file(path, shown=None, seconds=TIME_LIMIT, names=None, cancelled=None,
                 if running is None:
                     return FileResult(shown, error=f"{shown}:1:1: the check did not start within {START_SLACK:g} s")
                 return FileResult(shown, error=f"{shown}:{running[1]}: {running[0]} was stopped after "
-                                               f"{seconds + STOP_SLACK:g} s: it did not return (an endless loop?)")
+                                               f"{running[2] + STOP_SLACK:.3g} s: it did not return (an endless loop?)")
         proc.join(2)
         where = f"{shown}:{running[1]}: {running[0]}" if running else f"{shown}:1:1: the file"
         return FileResult(shown, error=f"{where} ended the check's process (exit code {proc.exitcode}): "
