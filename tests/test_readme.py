@@ -81,4 +81,5 @@ def test_the_wheel_holds_one_package_with_the_scenes(tmp_path):
     from rayscope.core.scene.examples import examples
     assert {f"rayscope/scenes/{name}.pov" for _, name, _, _ in examples()} <= set(names)
     assert "rayscope/core/render/kernels/trace.py" in names and "rayscope/app/widgets/overlay.py" in names
+    assert "rayscope/core/teaching/exercises/checker.py" in names and "rayscope/exercise.py" in names
     assert not [n for n in names if n.startswith(("rayscope/tests/", "rayscope/docs/"))]
