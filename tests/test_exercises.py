@@ -434,3 +434,11 @@ def test_nine_endless_loops_are_stopped_within_the_file_s_time(tmp_path, monkeyp
     assert time.perf_counter() - start < 10 and not result.ok
     assert "stopped after 1 s" in result.results[0].error
     assert result.results[-1].error == "mine.py:41: local was not checked: the file's 2 s ran out"
+
+
+def test_a_function_named_near_an_exercise_is_said_not_to_be_checked(tmp_path):
+    write(tmp_path, "def hitSphere(o, d, c, r):\n    return None\n\n\ndef ambient(ka, Ia, O):\n"
+                    "    return tuple(ka * Ia[c] * O[c] for c in range(3))\n")
+    result = check_in_process(tmp_path / "mine.py", "mine.py")
+    assert [r.name for r in result.results] == ["ambient"] and result.ok
+    assert result.notes == ("mine.py:1: hitSphere is not checked: no exercise has that name (did you mean 'hit_sphere'?)",)

@@ -28,6 +28,7 @@ def report_lines(result):
              f"(relative above 1)"]
     for r in result.results:
         lines += function_lines(r)
+    lines += list(result.notes)
     right = sum(r.ok for r in result.results)
     lines.append(f"{right} of {len(result.results)} functions agree at every pixel")
     return lines

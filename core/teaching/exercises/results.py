@@ -61,6 +61,7 @@ class FileResult:
     results: tuple = ()
     error: Optional[str] = None     # the file could not be read (syntax error, ...): one line
     found: tuple = field(default=())
+    notes: tuple = ()               # lines about functions not checked (a name near an exercise's)
 
     @property
     def ok(self):

@@ -26,7 +26,7 @@ def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=
     from rayscope.core.teaching.exercises.student import StudentFileError, load
     shown = shown or str(path)
     try:
-        _, found = load(path, shown)
+        _, found, notes = load(path, shown)
     except StudentFileError as e:
         return FileResult(shown, error=str(e))
     chosen = [n for n in found if names is None or n in names]
@@ -40,7 +40,7 @@ def check_in_process(path, shown=None, seconds=TIME_LIMIT, names=None, starting=
         if starting is not None:
             starting(n, line, min(seconds, left))
         results.append(check_function(found[n], n, shown, min(seconds, left), detail))
-    return FileResult(shown, tuple(results), found=tuple(found))
+    return FileResult(shown, tuple(results), found=tuple(found), notes=notes)
 
 
 def child(path, shown, seconds, names, detail, conn):

@@ -36,7 +36,8 @@ def read_source(path, shown):
 
 
 def load(path, shown=None):
-    """(module, {name: function}) of the exercise functions defined in the file at `path`;
+    """(module, {name: function}, notes) of the exercise functions defined in the file at `path`
+    (notes: misnamed());
     StudentFileError if it does not compile or raises while it runs. shown: the file's name in
     messages (default: path as given). The file's own prints are swallowed."""
     shown = shown or str(path)
@@ -71,8 +72,28 @@ def load(path, shown=None):
         fn = module.__dict__.get(exercise.name)
         if isinstance(fn, types.FunctionType):
             found[exercise.name] = fn
+    notes = misnamed(module, found, filename, shown)
     if not found:
         names = ", ".join(e.name for e in EXERCISES)
+        hint = f"; {notes[0].split(': ', 1)[1]}" if notes else ""
         raise StudentFileError(f"no exercise function in the file (the exercises: {names}; "
-                               f"`rayscope exercise start NAME FILE` writes one)", shown, 1, 1)
-    return module, found
+                               f"`rayscope exercise start NAME FILE` writes one){hint}", shown, 1, 1)
+    return module, found, notes
+
+
+def misnamed(module, found, filename, shown):
+    """A line for each function of the file whose name is near an exercise's but not it (hitSphere,
+    Reflect): it is not checked, and the student should know."""
+    import difflib
+    names = [e.name for e in EXERCISES if e.name not in found]
+    notes = []
+    for name, fn in module.__dict__.items():
+        if not isinstance(fn, types.FunctionType) or fn.__code__.co_filename != filename or name in found:
+            continue
+        near = difflib.get_close_matches(name.lower().replace("_", ""), [n.replace("_", "") for n in names],
+                                         n=1, cutoff=0.75)
+        if near:
+            meant = next(n for n in names if n.replace("_", "") == near[0])
+            notes.append(f"{shown}:{fn.__code__.co_firstlineno}: {name} is not checked: "
+                         f"no exercise has that name (did you mean '{meant}'?)")
+    return tuple(notes)
