@@ -17,6 +17,7 @@ from PySide6.QtWidgets import QApplication, QMenu, QTabBar, QToolBar, QWidget
 
 STATE_VERSION = 4          # saveState's version: a state saved by an older window is not restored
 FIT_MS = 3000              # how long after a switch of layout, or the first show, its shares fit the window
+REFIT_MS = 40              # a fitted column is fitted this long after its text or its panels change
 
 
 @dataclass(frozen=True)
@@ -158,7 +159,7 @@ def fitted_heights(column, heads, width, height, points, least):
     `points` down to SMALLEST_FITTED that leaves the last stack `least` px, set on them."""
     fitted = [dock.widget() for dock, stack, _ in heads if stack in column.fitted]
     room = height - least - 6 * len(heads)
-    inner = width - 12
+    inner = width - 24                 # the dock's frame and the label's margins, with room to spare
 
     def total(p):
         return sum(w.height_for(inner, p) for w in fitted)
@@ -186,6 +187,10 @@ class Layouts:
         self.stack_shares = {}                # stack -> its share, where the window gives it another
         self.fit_time = QTimer(self)
         self.fit_time.setSingleShot(True)
+        self.refit = QTimer(self)             # a fitted column fitted again once Qt has laid out a change
+        self.refit.setSingleShot(True)
+        self.refit.setInterval(REFIT_MS)
+        self.refit.timeout.connect(self.fit_twice)
 
     def set_layout(self, layout):
         """Build `layout` from the table of panels; leaving the normal one keeps how it was arranged."""
@@ -213,6 +218,12 @@ class Layouts:
             layout, stacks = self.fitting
             fit(self, layout, self.layout_docks, stacks, self.stack_shares)
 
+    def fit_twice(self):
+        """Fitted now, and again once the first fit's new type is laid out (Qt lays a dock's
+        change of font out after the sizes given with it, and gives the sizes back otherwise)."""
+        self.fit_layout()
+        QTimer.singleShot(REFIT_MS, self.fit_layout)
+
     def show_wanted(self):
         """The panels shown only while wanted (a lesson's notes, a clicked pixel's board), shown or
         hidden as the models are now, where this layout places them; a fitted column fitted again."""
@@ -220,7 +231,7 @@ class Layouts:
             if panel.wanted is not None and getattr(panel, self.layout_now.name) is not None:
                 self.layout_docks[name].setVisible(panel.wanted(self.layout_models))
         if any(c.fitted for c in self.layout_now.columns):
-            QTimer.singleShot(0, self.fit_layout)
+            self.refit.start()
 
     def share_stack(self, stack, share):
         """Give a stack of the normal layout another share of its column (None: the layout's own)."""

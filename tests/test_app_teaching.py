@@ -149,7 +149,7 @@ def test_presentation_mode_enlarges_the_type_and_never_shrinks_the_image(qtbot, 
         assert big[0] > fonts[0] and big[1] > fonts[1] and big[2] == [big[0]]
         assert window.docks["editor"].isHidden() and window.docks["objects"].isHidden()
         assert window.statusBar().isHidden() and window.menuBar().isHidden()
-        assert not window.docks["inspector"].isHidden() and not window.docks["properties"].isHidden()
+        assert not window.docks["board"].isHidden() and not window.docks["properties"].isHidden()
         assert window.view.image_rect().height() >= image
         window.presentation.setChecked(False)
         window.setGeometry(screen)                 # (the offscreen platform does not give it back itself)
@@ -166,7 +166,7 @@ def test_presentation_from_the_start_places_the_sliders_and_the_board(qtbot, tmp
     w.show()
     qtbot.wait(50)
     assert w.isFullScreen() and w.docks["editor"].isHidden() and w.docks["objects"].isHidden()
-    assert not w.docks["inspector"].isHidden() and not w.docks["properties"].isHidden()
+    assert w.docks["board"].isHidden() and not w.docks["properties"].isHidden()      # no pixel yet: no board
     w.close()
 
 

@@ -111,16 +111,21 @@ class LabelLayer:
 
     # -- painting ---------------------------------------------------------------------------
     def paint(self, p, view_rect):
+        """The labels placed first (they name what is drawn), then the legends where they cover
+        none of them, then both painted."""
         view = rect_tuple(view_rect)
-        anchors = [placer.point_box(t.anchor, 4) for t in self.texts]
-        for legend in self.legends:
-            self._paint_legend(p, legend, view, anchors)
         boxes = []
         for t in self.texts:
             t.font = _fitting(t.font, t.text, view[2] - 2 * placer.EDGE - 2 * PAD - 2)
             m = QFontMetricsF(t.font)
             boxes.append(placer.Label(m.horizontalAdvance(t.text) + 2 * PAD, m.height() + 2, t.anchor, t.prefer, t.gap))
-        for t, spot in zip(self.texts, placer.place(boxes, view, self.clear, self.lines)):
+        spots = placer.place(boxes, view, self.clear, self.lines)
+        anchors = [placer.point_box(t.anchor, 4) for t in self.texts]
+        self.clear += [spot.box for spot in spots if spot is not None]
+        self.lines += [spot.leader for spot in spots if spot is not None and spot.leader is not None]
+        for legend in self.legends:
+            self._paint_legend(p, legend, view, anchors)
+        for t, spot in zip(self.texts, spots):
             if spot is None:
                 continue
             box = qrect(spot.box)
@@ -133,7 +138,6 @@ class LabelLayer:
             p.setFont(t.font)
             p.setPen(t.color)
             p.drawText(box.adjusted(PAD, 0, -PAD + 1, 0), int(Qt.AlignVCenter | Qt.AlignLeft), t.text)
-            self.clear.append(spot.box)
             self.drawn.append((t.text, box))
         return self.drawn
 

@@ -194,10 +194,13 @@ def place_legend(width, height, view, clear=(), lines=(), margin=8, image=None, 
         return None
     if image is not None:
         ix, iy, iw, ih = image
-        for room in ((view[0], iy, ix - view[0], ih), (ix + iw, iy, view[0] + view[2] - ix - iw, ih),
-                     (ix, view[1], iw, iy - view[1]), (ix, iy + ih, iw, view[1] + view[3] - iy - ih)):
+        vx, vy, vw, vh = view                    # the view's bands around the image: below, left, right, above
+        for room in ((vx, iy + ih, vw, vy + vh - iy - ih), (vx, vy, ix - vx, vh), (ix + iw, vy, vx + vw - ix - iw, vh),
+                     (vx, vy, vw, iy - vy)):
             if room[2] >= width + 2 * EDGE and room[3] >= height + 2 * EDGE:
-                return (room[0] + EDGE, room[1] + room[3] - EDGE - height, width, height)   # its bottom left
+                box = (room[0] + EDGE, room[1] + room[3] - EDGE - height, width, height)   # its bottom left
+                if _free(box, view, clear):
+                    return box
         if largest is not None and width * height > largest:
             return None
         view = image

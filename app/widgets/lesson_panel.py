@@ -9,15 +9,16 @@ from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QComboBox, QGridLayout, QLabel, QPushButton, QTextBrowser, QVBoxLayout, QWidget
 
 
-def markdown_html(text):
-    """The lesson's little Markdown (**bold**, *italic*, `code`, paragraphs) as HTML."""
+def markdown_html(text, lead=""):
+    """The lesson's little Markdown (**bold**, *italic*, `code`, paragraphs) as HTML; `lead` (HTML)
+    opens the first paragraph."""
     out = []
-    for paragraph in text.split("\n\n"):
+    for k, paragraph in enumerate(text.split("\n\n")):
         s = html.escape(" ".join(paragraph.split()))
         s = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", s)
         s = re.sub(r"\*(.+?)\*", r"<i>\1</i>", s)
         s = re.sub(r"`(.+?)`", r"<code>\1</code>", s)
-        out.append(f"<p>{s}</p>")
+        out.append(f"<p>{lead if k == 0 else ''}{s}</p>")
     return "".join(out)
 
 

@@ -47,9 +47,9 @@ class Notes(QWidget):
                  f"{html.escape(step.slides)})</span>" if step.slides else ""
         parts = [f"<p style='font-size:large'><b>{step.number}. {html.escape(step.title)}</b>{slides}</p>"]
         if step.do:
-            parts.append("<p><b>Do:</b></p>" + markdown_html(step.do))
+            parts.append(markdown_html(step.do, "<b>Do:</b> "))
         if step.point:
-            parts.append("<p><b>Point out:</b></p>" + markdown_html(step.point))
+            parts.append(markdown_html(step.point, "<b>Point out:</b> "))
         if step.number < len(lesson.steps):
             parts.append(f"<p style='color:#555'>Next: {html.escape(lesson.steps[step.number].title)}</p>")
         return "".join(parts)
