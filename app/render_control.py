@@ -59,9 +59,9 @@ class RenderControl(QObject):
         the inspector's kernel is compiled, its own code runs uncompiled: core/render/inspect_now.py)."""
         return self.document.scene is not None
 
-    def _preparing(self, k, n, what):
+    def _preparing(self, k, n, what, compiling):
         from rayscope.core.render.prepare import progress_line
-        compiling = what.startswith("compiling") and k < n
+        compiling = compiling and k < n
         self.compile_text = f"{progress_line(k, n)} ({prepare_figure()})" if compiling else ""
         self.compileProgress.emit(self.compile_text)        # (the status bar's own label says it)
 

@@ -32,7 +32,7 @@ POLL_SECONDS = 0.25          # how often the compiling children are looked at wh
 
 class RenderWorker(QThread):
     ready = Signal(float)                    # warm-up seconds
-    preparing = Signal(int, int, str)        # kernels ready, of kernels, what is being prepared
+    preparing = Signal(int, int, str, bool)  # kernels ready, of kernels, what is being prepared, compiling or not
     passDone = Signal(object, object)        # image (uint8 copy), PassInfo
     termsDone = Signal(int, object)          # generation, terms (float32 density x density x k x 3)
     differenceDone = Signal(int, object, object)   # generation, the method's full image, float64 robust's
@@ -99,7 +99,7 @@ class RenderWorker(QThread):
             if self._stop:
                 return
             for k, kernel in enumerate(KERNELS, 1):      # loads from the cache, or compiles here
-                self._send(self.preparing, k - 1, len(KERNELS), f"loading {prepare.WHAT[kernel]}")
+                self._send(self.preparing, k - 1, len(KERNELS), f"loading {prepare.WHAT[kernel]}", False)
                 prepare.compile_kernel(kernel)
         except Exception as e:                # a broken install: say so in the window
             self._send(self.failed, f"the renderer could not start: {e}")
@@ -125,7 +125,7 @@ class RenderWorker(QThread):
             if left != said:
                 said = left
                 self._send(self.preparing, len(KERNELS) - len(left), len(KERNELS),
-                           f"compiling ({prepare.FIRST_COMPILE} on a first start)" if left else "loading them")
+                           f"compiling ({prepare.FIRST_COMPILE} on a first start)" if left else "loading them", bool(left))
             if not left:
                 return
             running = [c for c in self._children if c.poll() is None] or \

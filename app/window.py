@@ -77,9 +77,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.presentation.setShortcut(QKeySequence("F11"))
         self.presentation.setIconText("Presentation")
         self.pass_status = PassStatus(self.statusBar(), self.render, self)
-        self.front = None                     # the panel last brought forward (its name)
         self.look = WindowLook(document, self.display, self.aa, self.methods, self.marks, self.pixel, self.pin,
-                               self.presentation, self.panels["algorithm"], self.raise_panel, lambda: self.front, self)
+                               self.presentation, self.panels["algorithm"], self.raise_panel, self.front_panel, self)
         self.lesson_actions = lesson_actions(self.lesson, lambda: self.lesson.open_file(self),
                                              lambda: self.lesson.add_look(self.look.read(), self), self)
         self.menus = menu_bar(self.menuBar(), self.files, document.undo_stack,
@@ -119,15 +118,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         if panel.on_screen is not None:
             widget = self.panels[panel.name]
             dock.visibilityChanged.connect(lambda visible: panel.on_screen(widget, self.models, visible))
-        if panel.view:                        # a tab the user brings forward is the panel in front
-            dock.visibilityChanged.connect(lambda visible: self._in_front(panel.name, visible))
         return dock
-
-    def _in_front(self, name, visible):
-        if visible:
-            self.front = name
-        elif self.front == name:
-            self.front = None
 
     def _chart_room(self):
         shown = any(self.docks[c].isVisible() and not self.panels[c].visibleRegion().isEmpty() for c in CHARTS)
@@ -172,7 +163,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.presentation.toggled.connect(self._presentation)
         self.render.status.connect(say)
         self.render.readyChanged.connect(self._ready)
-        self.render.worker.preparing.connect(lambda k, n, what: self.view.set_message(
+        self.render.worker.preparing.connect(lambda k, n, what, compiling: self.view.set_message(
             f"Preparing the renderer…\n{k} of {n} kernels ready"))
         self.display.status.connect(say)
         self.hold.status.connect(say)
@@ -187,7 +178,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
 
     # -- layouts ----------------------------------------------------------------------
     def _presentation(self, on):
-        front = self.front
+        front = self.front_panel()
         self.set_layout(layouts.PRESENTATION if on else layouts.NORMAL)
         self.full_tools.set(on)                    # presentation's toolbar: one row that fits the screen
         step = self.lesson.step
@@ -205,8 +196,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         pixel board (always shown with a pixel), another panel becomes a tab of the column."""
         row = self.panel_rows[name]
         if getattr(row, self.layout_now.name) is None:
-            if name == "inspector":
-                self.front = name
+            if name == "inspector":                   # the pixel board stands for it, always shown
                 return
             if not self.docks[name].isVisible():
                 last = self.layout_now.columns[-1].stacks[-1][0]         # the column's tabs
@@ -214,7 +204,14 @@ class MainWindow(layouts.Layouts, QMainWindow):
                 self.tabifyDockWidget(self.docks[head], self.docks[name])
         self.docks[name].show()
         self.docks[name].raise_()
-        self.front = name if row.view else self.front
+
+    def front_panel(self):
+        """The panel explaining the pixel that is on screen (a --view name), or None."""
+        return next((p.name for p in PANELS if p.view and self.panel_drawn_on_screen(p.name)), None)
+
+    def panel_drawn_on_screen(self, name):
+        widget = self.panels[name]
+        return widget.isVisible() and not widget.visibleRegion().isEmpty()
 
     def panel_drawn(self, name):
         return self.panel_rows[name].drawn(self.panels[name])

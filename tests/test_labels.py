@@ -114,3 +114,24 @@ def test_a_legend_is_inside_and_covers_no_box_when_the_view_has_a_free_spot(w, h
         return
     # it covers a box: then no spot of the view was free for it (on the placer's grid or finer)
     assert not _some_free_spot(w, h, clear, step=max(12.0, min(w, h) / 3))
+
+
+def test_a_legend_goes_beside_the_image_where_the_view_has_room():
+    from rayscope.app.widgets.labels import overlaps, place_legend
+    image = (100, 0, 400, 400)                             # a view wider than its image: bands left and right
+    box = place_legend(80, 60, (0, 0, 600, 400), image=image, largest=0.1 * 400 * 400)
+    assert box is not None and not overlaps(box, image)
+
+
+def test_over_the_image_a_legend_covers_a_tenth_at_most_and_never_the_vectors():
+    from rayscope.app.widgets.labels import overlaps, place_legend, segment_crosses
+    image = (0, 0, 400, 400)                               # the image fills its view
+    largest = 0.1 * 400 * 400
+    assert place_legend(300, 200, image, image=image, largest=largest) is None       # 15 %: left out
+    arrows = [((20, 380), (200, 200)), ((200, 200), (380, 390))]   # from the clicked point to both bottom corners
+    point = (195, 195, 10, 10)
+    box = place_legend(120, 60, image, clear=[point], lines=arrows, image=image, largest=largest)
+    assert box is not None and box[2] * box[3] <= largest
+    assert not overlaps(box, point) and not any(segment_crosses(p, q, box) for p, q in arrows)
+    crowded = [((x, 0), (x, 400)) for x in range(10, 400, 40)]     # lines everywhere: no place at all
+    assert place_legend(120, 60, image, lines=crowded, image=image, largest=largest) is None

@@ -49,8 +49,9 @@ def resolve_view(name, n_lights):
     names = view_names(n_lights)
     wanted = " ".join(name.lower().split())
     wanted = ALIASES.get(wanted, re.sub(r"^light\s*(\d+)$", r"light \1", wanted))     # light0 = light 0
-    found = [v for v in names if v == wanted] or [v for v in names if v.startswith(wanted)] \
-        or [v for v in names if wanted in v]
+    lower = [v.lower() for v in names]          # ('normals N' typed as it is shown reads too)
+    found = [v for v, low in zip(names, lower) if low == wanted] or \
+        [v for v, low in zip(names, lower) if low.startswith(wanted)] or [v for v, low in zip(names, lower) if wanted in low]
     if len(found) != 1:
         raise RayscopeError(f"--show: no single view called {name!r}; the views of this scene: " + ", ".join(names))
     return found[0]
