@@ -125,8 +125,12 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.share_stack("pixel", 0.7 if shown else None)
 
     def _lesson_room(self, lesson):
-        """While a lesson runs its panel (with the object list) has half the left column."""
+        """While a lesson runs its panel (with the object list) has half the left column, in front
+        (presentation mode has the step's notes instead); the notes shown or hidden."""
         self.share_stack("objects", 0.5 if lesson is not None else None)
+        if lesson is not None and self.layout_now is layouts.NORMAL:
+            self.raise_panel("lesson")
+        self.show_wanted()
 
     def _toggle(self, text, tip):
         action = QAction(text, self)
@@ -154,7 +158,6 @@ class MainWindow(layouts.Layouts, QMainWindow):
         for chart in CHARTS:                  # a chart on screen has most of the right column
             self.docks[chart].visibilityChanged.connect(lambda visible: QTimer.singleShot(0, self._chart_room))
         self.lesson.lessonChanged.connect(self._lesson_room)
-        self.lesson.lessonChanged.connect(lambda lesson: self.show_wanted())
         self.lesson.stepShown.connect(self._step)
         self.lesson.failed.connect(lambda line: say(line, 20000))
         self.lesson.said.connect(say)
