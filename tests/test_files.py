@@ -82,3 +82,62 @@ def test_png_export_that_fails_keeps_the_previous_image(tmp_path, monkeypatch):
         save_png(np.full((4, 4, 3), 255, np.uint8), path)
     assert path.read_bytes() == before
     assert leftovers(tmp_path) == []
+
+
+# -- outputs that are not regular files, several outputs, names checked first ------------------
+
+def test_a_fifo_is_written_into_never_replaced(tmp_path):
+    import threading
+    fifo = tmp_path / "out.fifo"
+    os.mkfifo(fifo)
+    got = []
+    reader = threading.Thread(target=lambda: got.append(open(fifo, "rb").read()))
+    reader.start()
+    files.check_output(fifo, "the image")
+    write_whole(fifo, b"PNG bytes", "the image")
+    reader.join(10)
+    assert got == [b"PNG bytes"]
+    assert os.path.exists(fifo) and not os.path.isfile(fifo)      # still the FIFO
+    assert leftovers(tmp_path) == []
+
+
+def test_a_fifo_nobody_reads_is_refused_in_one_line_not_waited_on(tmp_path):
+    fifo = tmp_path / "out.fifo"
+    os.mkfifo(fifo)
+    with pytest.raises(RayscopeError, match=r"out.fifo: cannot write the image: it is a FIFO and no program reads from it$"):
+        write_whole(fifo, b"x", "the image")
+    assert not os.path.isfile(fifo)
+
+
+def test_a_character_device_is_written_into_and_its_error_said(tmp_path):
+    write_whole("/dev/null", b"x", "the image")
+    assert not os.path.isfile("/dev/null")
+    if os.path.exists("/dev/full"):
+        with pytest.raises(RayscopeError, match=r"^/dev/full: cannot write the image: no space left on device$"):
+            write_whole("/dev/full", b"x", "the image")
+        assert not os.path.isfile("/dev/full")
+
+
+def test_an_empty_name_is_said_to_be_empty():
+    for call in (lambda: files.check_output("", "the image"), lambda: write_whole("", b"x", "the image")):
+        with pytest.raises(RayscopeError, match=r"^cannot write the image: the output's name is empty$"):
+            call()
+
+
+def test_a_folder_no_file_can_be_made_in_is_found_before_the_work():
+    with pytest.raises(RayscopeError, match=r"^/proc/x.png: cannot write the GIF: "):
+        files.check_output("/proc/x.png", "the GIF")
+
+
+def test_several_outputs_are_written_all_or_none(tmp_path):
+    ok = tmp_path / "ok.gif"
+    with pytest.raises(RayscopeError, match=r"/proc/x.png: cannot write the filmstrip"):
+        files.write_all([(ok, b"gif", "the GIF"), ("/proc/x.png", b"png", "the filmstrip")])
+    assert not ok.exists() and leftovers(tmp_path) == []
+    files.write_all([(ok, b"gif", "the GIF"), (tmp_path / "b.png", b"png", "the filmstrip")])
+    assert ok.read_bytes() == b"gif" and (tmp_path / "b.png").read_bytes() == b"png"
+
+
+def test_the_same_file_named_twice_is_refused(tmp_path):
+    with pytest.raises(RayscopeError, match=r"a.gif: named twice as an output"):
+        files.check_outputs([(tmp_path / "a.gif", "the GIF"), (tmp_path / "a.gif", "the GIF")])
