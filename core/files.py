@@ -178,8 +178,8 @@ def _mode(path):
 
 
 def _reason(error, folder):
-    if isinstance(error, FileNotFoundError) and not os.path.isdir(folder):
-        return f"no such folder {folder}"
+    if isinstance(error, FileNotFoundError):
+        return f"no such folder {folder}" if not os.path.isdir(folder) else f"no file can be made in {folder}"
     if isinstance(error, BrokenPipeError):
         return "the program reading it stopped reading"
     return (error.strerror or str(error)).lower()
