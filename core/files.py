@@ -13,6 +13,7 @@ import errno
 import os
 import stat
 import tempfile
+import time
 
 from rayscope.core.errors import RayscopeError
 
@@ -20,6 +21,8 @@ try:
     import fcntl
 except ImportError:                     # Windows: no FIFOs of this kind, no O_NONBLOCK
     fcntl = None
+
+FIFO_WAIT = 2.0                         # seconds a FIFO's reader is waited for
 
 
 def write_whole(path, data, what="the file"):
@@ -145,12 +148,19 @@ def _stage(path, data, what):
 def _write_node(path, data, what):
     """Write into a FIFO or character device in place (never created, truncated or replaced). A
     FIFO nobody reads is refused rather than waited on for ever."""
-    try:
-        fd = os.open(path, os.O_WRONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
-    except OSError as e:
-        if e.errno == errno.ENXIO:
-            raise RayscopeError(f"{path}: cannot write {what}: it is a FIFO and no program reads from it") from None
-        raise RayscopeError(f"{path}: cannot write {what}: {_reason(e, os.path.dirname(path))}") from None
+    waited = 0.0
+    while True:
+        try:
+            fd = os.open(path, os.O_WRONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
+            break
+        except OSError as e:
+            if e.errno == errno.ENXIO and waited < FIFO_WAIT:       # its reader may be starting
+                time.sleep(0.05)
+                waited += 0.05
+                continue
+            if e.errno == errno.ENXIO:
+                raise RayscopeError(f"{path}: cannot write {what}: it is a FIFO and no program reads from it") from None
+            raise RayscopeError(f"{path}: cannot write {what}: {_reason(e, os.path.dirname(path))}") from None
     try:
         if fcntl is not None:
             fcntl.fcntl(fd, fcntl.F_SETFL, fcntl.fcntl(fd, fcntl.F_GETFL) & ~os.O_NONBLOCK)
