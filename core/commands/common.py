@@ -37,20 +37,11 @@ def density_override(scene, density):
 
 
 def check_writable(path, what="the image"):
-    """Refuse, before any rendering, an output that cannot be written: say why."""
-    full = os.path.abspath(path)
-    folder = os.path.dirname(full)
-    if os.path.isdir(full):
+    """Refuse, before any rendering, an output that cannot be written: say why (core.files)."""
+    from rayscope.core.files import check_output
+    if os.path.isdir(path):
         raise RayscopeError(f"{path}: cannot write {what}: it is a folder")
-    if not os.path.isdir(folder):
-        up = folder
-        while up and not os.path.exists(up):
-            up = os.path.dirname(up)
-        if up and not os.path.isdir(up):
-            raise RayscopeError(f"{path}: cannot write {what}: {up} is a file, not a folder")
-        raise RayscopeError(f"{path}: cannot write {what}: no such folder {folder}")
-    if not os.access(folder, os.W_OK) or (os.path.exists(full) and not os.access(full, os.W_OK)):
-        raise RayscopeError(f"{path}: cannot write {what}: permission denied")
+    check_output(path, what)
 
 
 def wait_for_kernels(kernels):

@@ -38,7 +38,7 @@ def run(args):
     from rayscope.core.scene.examples import scene_path
     from rayscope.core.scene.reader import read_file
     outputs = list(args.output)
-    if not outputs and not args.frames:
+    if not outputs and args.frames is None:
         raise RayscopeError("a sweep needs an output: -o OUT.gif, -o OUT.png or --frames DIR")
     start = None if args.start is None else parse_number(args.start, "--from")
     stop = None if args.stop is None else parse_number(args.stop, "--to")

@@ -4,8 +4,12 @@ import io
 from rayscope.core.files import write_whole
 
 
-def save_png(image, path):
+def png_bytes(image):
     from PIL import Image
     encoded = io.BytesIO()
     Image.fromarray(image, "RGB").save(encoded, format="PNG")
-    write_whole(path, encoded.getvalue(), "the image")
+    return encoded.getvalue()
+
+
+def save_png(image, path, what="the image"):
+    write_whole(path, png_bytes(image), what)

@@ -146,15 +146,18 @@ def render_frames(scenes, aa=1, method="robust", precision="float64", progress=N
     return images
 
 
+def frame_outputs(folder, images):
+    """(folder/frame-000.png, its PNG bytes, what) of each image: as `rayscope render` writes it."""
+    from rayscope.core.render.png import png_bytes
+    return [(os.path.join(folder, FRAME_NAME.format(k)), png_bytes(image), "the frames") for k, image in enumerate(images)]
+
+
 def write_frames(folder, images):
-    """folder/frame-000.png, ...: each image as `rayscope render` writes it (png.save_png)."""
-    from rayscope.core.render.png import save_png
-    paths = []
-    for k, image in enumerate(images):
-        path = os.path.join(folder, FRAME_NAME.format(k))
-        save_png(image, path)
-        paths.append(path)
-    return paths
+    """folder/frame-000.png, ...: each image as `rayscope render` writes it, all or none."""
+    from rayscope.core.files import write_all
+    outputs = frame_outputs(folder, images)
+    write_all(outputs)
+    return [path for path, _, _ in outputs]
 
 
 def _labelled(image, label, strip, size=None, background=(255, 255, 255), ink=(20, 20, 20)):
@@ -180,12 +183,17 @@ def strip_height(width):
 def write_gif(path, images, labels, seconds_per_frame=0.8):
     """An animated GIF (looping), one frame per image with its label in a strip under it."""
     from rayscope.core.files import write_whole
+    write_whole(path, gif_bytes(images, labels, seconds_per_frame), "the GIF")
+
+
+def gif_bytes(images, labels, seconds_per_frame=0.8):
+    """The bytes of write_gif's GIF."""
     size = max(image.shape[1] for image in images)
     frames = [_labelled(image, label, strip_height(size), size) for image, label in zip(images, labels)]
     encoded = io.BytesIO()
     frames[0].save(encoded, format="GIF", save_all=True, append_images=frames[1:], loop=0,
                    duration=round(seconds_per_frame * 1000), disposal=1)
-    write_whole(path, encoded.getvalue(), "the GIF")
+    return encoded.getvalue()
 
 
 def filmstrip_layout(n, columns=None):
@@ -200,9 +208,16 @@ def filmstrip_layout(n, columns=None):
 
 def write_filmstrip(path, images, labels, title="", columns=None, gap=8):
     """One PNG for a handout: `title` on top, the frames side by side (in rows when many), each
-    label under its frame."""
-    from PIL import Image, ImageDraw
+    label under its frame. Returns its size."""
     from rayscope.core.files import write_whole
+    data, size = filmstrip_bytes(images, labels, title, columns, gap)
+    write_whole(path, data, "the filmstrip")
+    return size
+
+
+def filmstrip_bytes(images, labels, title="", columns=None, gap=8):
+    """(the PNG bytes of write_filmstrip's sheet, its size)."""
+    from PIL import Image, ImageDraw
     h = w = max(image.shape[1] for image in images)
     strip = strip_height(w)
     cols, rows = filmstrip_layout(len(images), columns)
@@ -218,23 +233,24 @@ def write_filmstrip(path, images, labels, title="", columns=None, gap=8):
         sheet.paste(_labelled(image, label, strip, w), (gap + c * (w + gap), head + gap + r * (h + strip + gap)))
     encoded = io.BytesIO()
     sheet.save(encoded, format="PNG")
-    write_whole(path, encoded.getvalue(), "the filmstrip")
-    return sheet.size
+    return encoded.getvalue(), sheet.size
 
 
-def check_output(path, what):
-    """Refuse, before any rendering, an output that cannot be written."""
-    full = os.path.abspath(path)
-    folder = os.path.dirname(full)
-    if os.path.isdir(full):
-        raise RayscopeError(f"{path}: cannot write {what}: it is a folder")
-    if not os.path.isdir(folder):
-        raise RayscopeError(f"{path}: cannot write {what}: no such folder {folder}")
-    if not os.access(folder, os.W_OK) or (os.path.exists(full) and not os.access(full, os.W_OK)):
-        raise RayscopeError(f"{path}: cannot write {what}: permission denied")
+def output_kind(out):
+    """What -o OUT writes: "the GIF" or "the filmstrip"; another name is one line."""
+    from rayscope.core.files import check_output
+    if out == "":
+        check_output(out, "the sweep's output")         # says the name is empty
+    if not out.lower().endswith((".gif", ".png")):
+        raise RayscopeError(f"{out}: -o needs OUT.gif (an animated GIF) or OUT.png (a filmstrip)")
+    return "the GIF" if out.lower().endswith(".gif") else "the filmstrip"
 
 
 def check_folder(path):
+    """The frames' folder: made where absent, and a frame tried in it (core.files.check_output)."""
+    from rayscope.core.files import check_output
+    if path == "":
+        raise RayscopeError("cannot write the frames: the folder's name (--frames) is empty")
     if os.path.exists(path) and not os.path.isdir(path):
         raise RayscopeError(f"{path}: cannot write the frames: it is a file, not a folder")
     try:
@@ -243,6 +259,7 @@ def check_folder(path):
         raise RayscopeError(f"{path}: cannot write the frames: {(e.strerror or str(e)).lower()}") from None
     if not os.access(path, os.W_OK):
         raise RayscopeError(f"{path}: cannot write the frames: permission denied")
+    check_output(os.path.join(path, FRAME_NAME.format(0)), "the frames")
 
 
 def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>", aa=1, method="robust",
@@ -257,11 +274,9 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
     from rayscope.core.render import renderer as R
     from rayscope.core.scene import paths
     from rayscope.core.scene.keywords import MAX_DENSITY
+    from rayscope.core.files import check_outputs, write_all
     outputs = list(outputs)
-    for out in outputs:
-        if not out.lower().endswith((".gif", ".png")):
-            raise RayscopeError(f"{out}: -o needs OUT.gif (an animated GIF) or OUT.png (a filmstrip)")
-        check_output(out, "the GIF" if out.lower().endswith(".gif") else "the filmstrip")
+    check_outputs([(out, output_kind(out)) for out in outputs])     # every output, before any work
     R.check_aa(aa)
     R.options(method, precision)
     p = paths.check(parsed.scene, param)
@@ -277,7 +292,7 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
             raise RayscopeError(f"--density must be an integer from 1 to {MAX_DENSITY}, found {density}")
     swept = sweep_scenes(parsed, p, values, filename)
     scenes = [scene if density is None else scene.with_density(density) for _, _, scene in swept]
-    if frames:
+    if frames is not None:
         check_folder(frames)
     labels = [f"{p} = {value_text(v, integer)}" for v, _, _ in swept]
     n = len(scenes)
@@ -286,14 +301,16 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
                            cancelled)
     if images is None:
         return None
-    written = []
-    if frames:
-        write_frames(frames, images)
+    written, files = [], []                 # written all or none (core.files.write_all)
+    if frames is not None:
+        files += frame_outputs(frames, images)
         written.append(os.path.join(frames, FRAME_NAME.format(0)) + (f" .. {FRAME_NAME.format(n - 1)}" if n > 1 else ""))
     for out in outputs:
         if out.lower().endswith(".gif"):
-            write_gif(out, images, labels, seconds)
+            files.append((out, gif_bytes(images, labels, seconds), "the GIF"))
         else:
-            write_filmstrip(out, images, [value_text(v, integer) for v, _, _ in swept], str(p), columns)
+            data, _ = filmstrip_bytes(images, [value_text(v, integer) for v, _, _ in swept], str(p), columns)
+            files.append((out, data, "the filmstrip"))
         written.append(out)
+    write_all(files)
     return written
