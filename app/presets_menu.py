@@ -5,7 +5,7 @@ finish as the user's own preset in presets.user_path() (never truncating that fi
 
 The same menu is the Objects panel's "Material preset" button and its right-click submenu. It is
 filled again each time it opens, so a preset saved (here or by hand in the file) is in it."""
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QObject, QTimer, Signal
 from PySide6.QtGui import QAction, QColor, QIcon, QPixmap
 from PySide6.QtWidgets import QMenu, QProxyStyle, QStyle, QWidget
 
@@ -36,7 +36,8 @@ class PresetsMenu(QObject):
         self.document, self.swatches = document, swatches
         self.key = None                 # the object selected in the Objects list
         self.library = None             # the presets, read by fill() (each time the menu opens)
-        self.user_error = None          # the user's file's mistake (one line), when it does not read
+        self.user_error = None          # the user's file's first mistake (one line), when it has one
+        self._told = []                 # the mistakes said on the message line already
         self.menu = QMenu("Ma&terials", parent if isinstance(parent, QWidget) else None)
         self.menu.setToolTipsVisible(True)
         self.menu_style = SwatchIcons()             # a swatch a class can see (a menu's icons are 16 px)
@@ -68,13 +69,18 @@ class PresetsMenu(QObject):
         self._enable()
 
     def reload(self):
-        """The shipped presets and the user's own, read again (a broken file of one's own: the
-        shipped ones, and its one line said)."""
-        try:
-            self.library, self.user_error = P.load(P.user_path()), None
-        except SceneError as e:
-            self.library, self.user_error = P.shipped(), str(e)
-            self.said.emit(f"Your presets file does not read: {e}")
+        """The shipped presets and the user's own, read again. A broken file of one's own blocks
+        nothing: its good presets load, and its mistake is said on the message line once (again
+        only when it changes), and kept in the menu's last line."""
+        self.library = P.load(P.user_path(), lenient=True)
+        problems = [str(e) for e in self.library.problems]
+        self.user_error = problems[0] if problems else None
+        if problems and problems != self._told:
+            more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+            line = f"Your presets file: {problems[0]}{more}; its other presets are read"
+            QTimer.singleShot(0, lambda: self.said.emit(line))    # (the first read is in __init__,
+                                                                  # before the window listens)
+        self._told = problems
         return self.library
 
     def apply(self, name):
@@ -136,7 +142,7 @@ class PresetsMenu(QObject):
             action.triggered.connect(lambda checked=False, name=preset.name: self.apply(name))
             self.menu.addAction(action)
         if self.user_error:
-            self.menu.addAction(f"(your presets file does not read: {self.user_error})").setEnabled(False)
+            self.menu.addAction(f"(left out of your presets file: {self.user_error})").setEnabled(False)
         self.menu.addSeparator()
         self.menu.addAction(self.save_action)
         self._enable()

@@ -325,3 +325,30 @@ def test_a_tall_view_stacks_a_above_b_where_that_gives_larger_images():
     assert b.width() > (420 - 16) / 2                           # larger than side by side would give
     region = compare.live_region(QRectF(0, 0, 420, 900), a, b)
     assert region.top() > a.bottom() and not region.intersects(a)   # B's drawings stay off A
+
+
+def test_a_broken_presets_file_of_ones_own_is_said_once_and_its_good_presets_load(qtbot, tmp_path):
+    """The window's Materials menu on a user file with one broken preset: the shipped presets and
+    the good one of the file are there, and the mistake reaches the message line once (the menu
+    is read again each time it opens), again only when it changes."""
+    from rayscope.app.presets_menu import PresetsMenu
+    own = P.user_path()
+    own.parent.mkdir(parents=True)
+    own.write_text("preset broken { finish { ambient -1 } }\n// mine\npreset mine { color { rgb <0, 0, 1> } }\n")
+    menu = PresetsMenu(Document(SCENE, "two.pov", ""), Swatches(str(tmp_path / "swatches")))
+    said = []
+    menu.said.connect(said.append)
+    for _ in range(3):
+        menu.menu.aboutToShow.emit()
+    names = [a.data() for a in menu.preset_actions()]
+    assert names == P.names() + ["mine"]
+    qtbot.waitUntil(lambda: len(said) > 0, timeout=2000)
+    qtbot.wait(50)
+    assert said == [f"Your presets file: {own}:1:34: ambient must be >= 0, found -1; its other presets are read"]
+    assert any("left out of your presets file" in a.text() for a in menu.menu.actions())
+    own.write_text("preset mine { color { rgb <0, 0, 1> } } preset other { colour { } }\n")
+    menu.menu.aboutToShow.emit()
+    menu.menu.aboutToShow.emit()
+    qtbot.waitUntil(lambda: len(said) == 2, timeout=2000)
+    qtbot.wait(50)
+    assert len(said) == 2 and "unknown preset part 'colour'" in said[1]

@@ -191,13 +191,55 @@ def test_a_mistake_in_a_presets_file_is_file_line_col(tmp_path, text, where):
     assert str(e.value) == f"{path}:{where}"
 
 
-def test_a_broken_user_file_is_one_line_with_its_place():
+def test_a_broken_user_file_is_one_warning_line_and_blocks_nothing(capsys):
     own = P.user_path()
     own.parent.mkdir(parents=True)
-    own.write_text("// mine\npreset a { color { rgb <1, 1, 1> } finish { ambient -1 } }\n")
-    with pytest.raises(SceneError) as e:
-        M.cmd_presets(argparse.Namespace(show=None))
-    assert str(e.value) == f"{own}:2:53: ambient must be >= 0, found -1"
+    own.write_text("// mine\npreset a { color { rgb <1, 1, 1> } finish { ambient -1 } }\n"
+                   "// good\npreset b { color { rgb <0, 0, 1> } }\n")
+    M.cmd_presets(argparse.Namespace(show=None))
+    out, err = capsys.readouterr()
+    assert err == f"rayscope: warning: {own}:2:53: ambient must be >= 0, found -1 (that preset is left out; the others are read)\n"
+    names = [line.split()[0] for line in out.splitlines()]
+    assert names == P.names() + ["b"]
+
+
+BROKEN = """\
+// red
+preset red_one { color { rgb <1, 0, 0> } }
+preset bad { color { rgb <1, 1, 1> } finish { ambient -1 } }
+preset open_one { color { rgb <0, 1, 0> }
+preset odd { color { rgb <0, 1, @> } }
+preset blue_one { color { rgb <0, 0, 1> } finish { phong_size 10 } }
+preset glass { }
+prest typo { }
+preset last { finish { diffuse 0.5 } }
+"""
+
+
+def test_a_broken_file_read_leniently_keeps_its_good_presets_and_says_each_mistake_once(tmp_path):
+    path = tmp_path / "mine.inc"
+    path.write_text(BROKEN)
+    lib = P.load(path, lenient=True)
+    assert [p.name for p in lib if p.user] == ["red_one", "blue_one", "last"]
+    assert lib.names()[:len(P.names())] == P.names()
+    assert [str(e) for e in lib.problems] == [
+        f"{path}:3:55: ambient must be >= 0, found -1",
+        f"{path}:5:1: expected '}}' to close preset 'open_one', found 'preset'",
+        f"{path}:5:33: unexpected character '@'",
+        f"{path}:8:1: expected 'preset', found 'prest' (did you mean 'preset'?)",
+        f"{path}:7:8: preset 'glass' is a shipped preset's name: give yours another",
+    ]
+    assert lib.get("blue_one").finish.n == 10 and lib.get("red_one").O == (1, 0, 0)
+    with pytest.raises(SceneError, match=r":5:33: unexpected character '@'$"):    # strict: the first
+        P.load(path)
+
+
+def test_an_unreadable_user_file_still_gives_the_shipped_presets(tmp_path):
+    path = tmp_path / "mine.inc"
+    path.write_bytes(b"preset a { }\xff")
+    lib = P.load(path, lenient=True)
+    assert lib.names() == P.names() and len(lib.problems) == 1
+    assert str(lib.problems[0]).startswith(f"{path}:1:1: ")
 
 
 # -- the user's own -----------------------------------------------------------------------------

@@ -10,6 +10,7 @@ check_same_density and compare_image.
 The presets are the shipped ones and the user's own, in presets.user_path() (the app's data folder).
 """
 import argparse
+import sys
 
 import numpy as np
 
@@ -42,8 +43,13 @@ def add_render_args(r):
 
 
 def library():
-    """The shipped presets and the user's own (presets.user_path(), when it exists)."""
-    return P.load(P.user_path())
+    """The shipped presets and the user's own (presets.user_path(), when it exists). A broken
+    user file blocks nothing: each mistake is a warning line on stderr (a command reads the
+    library once, so says it once), and its good presets are read."""
+    lib = P.load(P.user_path(), lenient=True)
+    for line in lib.warnings():
+        print(f"rayscope: {line}", file=sys.stderr, flush=True)
+    return lib
 
 
 # -- rayscope presets ---------------------------------------------------------------------------

@@ -29,7 +29,7 @@ import rayscope
 from rayscope.core.errors import RayscopeError, SceneError
 from rayscope.core.files import write_whole
 from rayscope.core.scene import edit, paths
-from rayscope.core.scene.lexer import END, PUNCT, WORD, Source, tokenize
+from rayscope.core.scene.lexer import END, WORD, Source, tokenize
 from rayscope.core.scene.model import Finish
 from rayscope.core.scene.reader import _Reader, read_scene, read_text, reread, suggestion
 from rayscope.core.scene.writer import finish_fields, vector
@@ -82,44 +82,84 @@ def user_path():
 
 # -- reading -----------------------------------------------------------------------------------
 
-def read_presets(text, filename="<text>", user=False):
-    """The presets of a file's text, in its order; a mistake is a SceneError at file:line:col."""
-    source = Source(text, filename)
+def read_presets(text, filename="<text>", user=False, problems=None):
+    """The presets of a file's text, in its order; a mistake is a SceneError at file:line:col.
+    With `problems` (a list) a broken preset is left out and its SceneError appended there,
+    once; the file's good presets are read all the same (each `preset` word starts one anew)."""
+    found = None if problems is None else []
+    source, bad = _lenient_source(text, filename, found)
     reader = _Reader(source, tokenize(source))
     out, first = [], {}
     while reader.peek().kind != END:
-        word = reader.take()
-        if word.kind != WORD or word.text != "preset":
-            hint = suggestion(word.text, ["preset"]) if word.kind == WORD else ""
-            raise reader.fail(f"expected 'preset', found {_describe(word)}{hint}", word)
-        name = reader.take()
-        if name.kind != WORD:
-            raise reader.fail(f"expected the preset's name (one word), found {_describe(name)}", name)
-        if name.text in first:
-            raise reader.fail(f"duplicate preset {name.text!r} (first given at line {first[name.text]})", name)
-        first[name.text] = name.line
-        reader.expect("{", "'{'")
-        parts, seen = {}, {}
-        while True:
-            token = reader.take()
-            if token.kind == PUNCT and token.text == "}":
-                break
-            if token.kind != WORD:
-                raise reader.fail(f"expected 'color', 'finish' or '}}' in preset, found {_describe(token)}", token)
-            if token.text not in PARTS:
-                raise reader.fail(f"unknown preset part {token.text!r}{suggestion(token.text, PARTS)}", token)
-            if token.text in seen:
-                raise reader.fail(f"duplicate {token.text!r} in preset (first given at line {seen[token.text]})", token)
-            seen[token.text] = token.line
-            path = f"preset.{token.text}"
-            if token.text == "color":
-                parts["color"] = reader.sphere_color(path)[0]
-            else:
-                parts["finish"] = reader.block(path, token, reader.finish)
-        start, description = _description(text, word.start)
-        out.append(Preset(name.text, description, parts.get("color", (1.0, 1.0, 1.0)), parts.get("finish", Finish()),
-                          filename, word.line, user, (start, token.end)))
+        start = reader.pos
+        try:
+            preset = _preset(reader, text, filename, user, first)
+        except SceneError as e:
+            if problems is None:
+                raise
+            if not any(reader.tokens[start].start <= offset <= e.offset for offset in bad):
+                found.append(e)          # (not the lexer's mistake again, read as a space)
+            reader.pos = _next_preset(reader.tokens, start + 1)
+            continue
+        if any(preset.span[0] <= offset < preset.span[1] for offset in bad):
+            continue                     # a character the lexer refused is in it (said already)
+        first[preset.name] = preset.line
+        out.append(preset)
+    if problems is not None:
+        problems.extend(sorted(found, key=lambda e: e.offset))
     return out
+
+
+def _preset(reader, text, filename, user, first):
+    """One `preset NAME { color ... finish ... }`, read by the scene reader's own block and parts
+    loop (the sphere's: the same messages, `preset` for `sphere`)."""
+    word = reader.take()
+    if word.kind != WORD or word.text != "preset":
+        hint = suggestion(word.text, ["preset"]) if word.kind == WORD else ""
+        raise reader.fail(f"expected 'preset', found {_describe(word)}{hint}", word)
+    name = reader.take()
+    if name.kind != WORD:
+        raise reader.fail(f"expected the preset's name (one word), found {_describe(name)}", name)
+    if name.text in first:
+        raise reader.fail(f"duplicate preset {name.text!r} (first given at line {first[name.text]})", name)
+    try:
+        parts = reader.block("preset", word, lambda path: reader.parts(path, "preset", PARTS))
+    except SceneError as e:
+        if e.message == "unknown preset part 'preset'":      # the next preset: this one's '}' is missing
+            raise SceneError(f"expected '}}' to close preset {name.text!r}, found 'preset'", e.filename, e.line,
+                             e.col, e.offset, e.length) from None
+        raise
+    closing = reader.tokens[reader.pos - 1]
+    start, description = _description(text, word.start)
+    return Preset(name.text, description, parts.get("color", (1.0, 1.0, 1.0)), parts.get("finish", Finish()),
+                  filename, word.line, user, (start, closing.end))
+
+
+def _next_preset(tokens, i):
+    """The index of the next `preset` word from i (the word is never valid inside a preset)."""
+    while tokens[i].kind != END and not (tokens[i].kind == WORD and tokens[i].text == "preset"):
+        i += 1
+    return i
+
+
+def _lenient_source(text, filename, problems):
+    """(the Source to read, the offsets of characters the lexer refused). Strict (problems None):
+    the text as it is. Lenient: each refused character (or unterminated comment's opening) is
+    said in `problems` and read as spaces, so the offsets stay and the rest of the file reads."""
+    bad = []
+    while True:
+        source = Source(text, filename)
+        if problems is None:
+            return source, bad
+        try:
+            tokenize(source)
+            return source, bad
+        except SceneError as e:
+            if len(bad) >= 100:
+                raise
+            problems.append(e)
+            bad.append(e.offset)
+            text = text[:e.offset] + " " * e.length + text[e.offset + e.length:]
 
 
 def _describe(token):
@@ -146,9 +186,14 @@ def read_presets_file(path, user=False):
 class Library:
     """Presets by name: the shipped ones, then the user's own."""
 
-    def __init__(self, presets, user_file=None):
+    def __init__(self, presets, user_file=None, problems=()):
         self.presets = {p.name: p for p in presets}
         self.user_file = user_file
+        self.problems = list(problems)      # the user file's mistakes, when loaded leniently
+
+    def warnings(self):
+        """One line per mistake of the user's file, for a command's stderr or the window's message."""
+        return [f"warning: {e} (that preset is left out; the others are read)" for e in self.problems]
 
     def names(self):
         return list(self.presets)
@@ -174,19 +219,30 @@ class Library:
         return apply(parsed_or_text, sphere_index, self.get(preset), filename)
 
 
-def load(user_file=None):
+def load(user_file=None, lenient=False):
     """The Library of the shipped presets and, when `user_file` names a file that exists, the
-    user's own after them. A user's preset may not take a shipped one's name."""
+    user's own after them. A user's preset may not take a shipped one's name. lenient: a broken
+    user file blocks nothing: its good presets are read, and each mistake is kept, once, in the
+    Library's `problems` (SceneErrors at file:line:col) for the caller to say."""
     shipped = read_presets_file(SHIPPED)
-    own = []
+    own, problems = [], ([] if lenient else None)
     if user_file is not None and os.path.exists(user_file):
-        text = read_text(user_file)
-        own = read_presets(text, str(user_file), user=True)
+        try:
+            text = read_text(user_file)
+        except SceneError as e:
+            if problems is None:
+                raise
+            problems.append(e)
+            text = ""
+        own = read_presets(text, str(user_file), user=True, problems=problems)
         taken = {p.name: p for p in shipped}
         for p in own:
             if p.name in taken:
-                raise _clash(text, user_file, p)
-    return Library(shipped + own, user_file)
+                if problems is None:
+                    raise _clash(text, user_file, p)
+                problems.append(_clash(text, user_file, p))
+        own = [p for p in own if p.name not in taken]
+    return Library(shipped + own, user_file, problems or [])
 
 
 def _clash(text, filename, preset):

@@ -269,18 +269,23 @@ class _Reader:
         self.optional_comma()
         radius, _ = self.number(f"{path}.radius", "the radius (a number)")
         self.check(radius > 0, f"sphere radius must be > 0, found {radius:g}", f"{path}.radius")
+        parts, closing = self.parts(path, "sphere")
+        return Sphere(center, radius, parts.get("color", (1.0, 1.0, 1.0)), parts.get("finish", Finish())), closing
+
+    def parts(self, path, block, allowed=kw.SPHERE_PARTS):
+        """The `color` and `finish` of a sphere (or a preset: presets.py) up to its closing brace,
+        each at most once: ({"color": O, "finish": Finish}, the closing token)."""
         parts, seen = {}, {}
         while True:
             token = self.take()
             if token.kind == PUNCT and token.text == "}":
-                sphere = Sphere(center, radius, parts.get("color", (1.0, 1.0, 1.0)), parts.get("finish", Finish()))
-                return sphere, token
+                return parts, token
             if token.kind != WORD:
-                raise self.fail(f"expected 'color', 'finish' or '}}' in sphere, found {_describe(token)}", token)
-            if token.text not in kw.SPHERE_PARTS:
-                raise self.fail(f"unknown sphere part {token.text!r}{suggestion(token.text, kw.SPHERE_PARTS)}", token)
+                raise self.fail(f"expected 'color', 'finish' or '}}' in {block}, found {_describe(token)}", token)
+            if token.text not in allowed:
+                raise self.fail(f"unknown {block} part {token.text!r}{suggestion(token.text, allowed)}", token)
             if token.text in seen:
-                raise self.fail(f"duplicate {token.text!r} in sphere (first given at line {seen[token.text].line})", token)
+                raise self.fail(f"duplicate {token.text!r} in {block} (first given at line {seen[token.text].line})", token)
             seen[token.text] = token
             part_path = f"{path}.{token.text}"
             if token.text == "color":
