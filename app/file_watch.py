@@ -4,7 +4,9 @@ reload it; with unsaved changes here, asking before they are replaced.
 Editors and git often replace a file (write a new one, rename it over the old): the watcher then
 loses the file, so its folder is watched too, and every change is looked at after CHECK_DELAY_MS,
 when the writer is done. A change is only the file's text differing from what the document last
-read or wrote (`Document.disk_text`): our own saves and mere touches ask nothing.
+read or wrote (`Document.disk_text`): our own saves and mere touches ask nothing. A change the
+user chose to keep the text over is asked about once here (`seen`), but `disk_text` stays what was
+read, so that Save asks again before it overwrites that change (app/files.py).
 """
 import os
 
@@ -33,6 +35,7 @@ class FileWatch(QObject):
         self.ask = QMessageBox.question         # replaceable, so tests never block on a dialog
         self.asking = False
         self.gone_told = False
+        self.seen = None                        # the changed text last asked about and kept
         self.document.fileChanged.connect(self.watch)
         self.watch(self.document.path)
 
@@ -41,6 +44,7 @@ class FileWatch(QObject):
         if old:
             self.watcher.removePaths(old)
         self.gone_told = False
+        self.seen = None
         if path:
             self.watcher.addPaths([p for p in (path, os.path.dirname(path)) if os.path.exists(p)])
 
@@ -58,7 +62,7 @@ class FileWatch(QObject):
                 self.said.emit(f"{path} was removed on disk; Save writes it again", 15000)
             return
         self.gone_told = False
-        if text == self.document.disk_text:
+        if text == self.document.disk_text or text == self.seen:
             return
         self.asking = True
         try:
@@ -69,7 +73,7 @@ class FileWatch(QObject):
             self.document.load(text, os.path.basename(path), path)
             self.said.emit(f"Reloaded {path}: it changed on disk", 6000)
         else:
-            self.document.disk_text = text      # asked once per change; Save overwrites it
+            self.seen = text                    # asked once per change; Save asks before it overwrites
             self.said.emit(f"{path} changed on disk; kept the text here", 6000)
 
     def _ask_reload(self, path):

@@ -90,7 +90,12 @@ class Files(QObject):
 
     def _write(self, path):
         """Write the whole text or nothing (core.files); on failure the text, the file on disk
-        and the unsaved state stay as they were."""
+        and the unsaved state stay as they were. Over the document's own file changed on disk
+        since it was last read or written here (another window, another editor), it asks first,
+        every time."""
+        if not self.overwrite_ok(path):
+            self.said.emit(f"Not saved: {path} changed on disk; the text here is kept (Save As writes it elsewhere)", 10000)
+            return False
         try:
             write_whole(path, self.document.text, "the scene")
         except RayscopeError as e:
@@ -100,6 +105,26 @@ class Files(QObject):
         self._remember(path)
         self.said.emit(f"Saved {path}", 4000)
         return True
+
+    def changed_on_disk(self, path):
+        """Whether `path`, the document's own file, holds other text than it had when the document
+        last read or wrote it (a file removed since is no change: Save writes it again)."""
+        if os.path.abspath(path) != os.path.abspath(self.document.path or "") or not os.path.exists(path):
+            return False
+        try:
+            return read_text(path) != self.document.disk_text
+        except SceneError:
+            return True                     # unreadable as text now: something else wrote it
+
+    def overwrite_ok(self, path):
+        if not self.changed_on_disk(path):
+            return True
+        name = os.path.basename(path)
+        answer = self.ask(self.parent_widget, "The file changed on disk",
+                          f"{name} changed on disk since it was opened or saved here.\n"
+                          f"Overwrite it with the text here (what was written there is lost)?",
+                          QMessageBox.Yes | QMessageBox.No, QMessageBox.No)
+        return answer == QMessageBox.Yes
 
     def export_png(self, path=None):
         image = self.image()

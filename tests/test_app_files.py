@@ -274,6 +274,37 @@ def test_an_outside_change_asks_before_replacing_unsaved_changes(qtbot, tmp_path
     qtbot.waitUntil(lambda: len(questions) == 1, timeout=5000)
     assert "unsaved changes" in questions[0]
     assert window.document.text == mine and window.document.is_modified()
-    assert window.files.save()                           # ours wins, as the user chose; no second question
     qtbot.wait(600)
-    assert scene_file.read_text() == mine and len(questions) == 1
+    assert len(questions) == 1                           # the same change is not asked about twice
+    saves = []
+    window.files.ask = lambda parent, title, text, *a: saves.append(text) or QMessageBox.Yes
+    assert window.files.save()                           # the save asks again before it overwrites it
+    assert scene_file.read_text() == mine and len(saves) == 1 and "changed on disk" in saves[0]
+
+
+def test_saving_over_a_file_changed_on_disk_asks_every_time(qtbot, tmp_path, scene_file):
+    """Two windows on one file: each save over the other's asks, every time; No keeps both texts."""
+    first, second = make_window(qtbot, tmp_path, scene_file, tmp_path / "r1"), make_window(qtbot, tmp_path, scene_file, tmp_path / "r2")
+    for window in (first, second):
+        window.file_watch.ask = lambda *a: QMessageBox.No
+    answers, asked = [QMessageBox.No, QMessageBox.Yes, QMessageBox.No], []
+    second.files.ask = lambda parent, title, text, *a: asked.append(text) or answers.pop(0)
+    first.files.ask = lambda parent, title, text, *a: asked.append(text) or QMessageBox.Yes
+    type_in(first, SCENE + "// first\n")
+    assert first.files.save() and asked == []            # the file is as it read it: no question
+    type_in(second, SCENE + "// second\n")
+    assert not second.files.save()                       # No: the first's text stays on disk
+    assert scene_file.read_text() == SCENE + "// first\n" and second.document.is_modified()
+    assert len(asked) == 1 and "lesson.pov changed on disk since it was opened or saved here" in asked[0]
+    assert second.files.save()                           # asked again, Yes: written
+    assert scene_file.read_text() == SCENE + "// second\n" and len(asked) == 2
+    type_in(first, SCENE + "// first again\n")
+    assert first.files.save() and len(asked) == 3        # the first now asks over the second's
+    type_in(second, SCENE + "// second again\n")
+    assert not second.files.save() and len(asked) == 4   # and the second again, every time
+    assert scene_file.read_text() == SCENE + "// first again\n"
+    type_in(second, SCENE + "// mine\n")
+    second.files.ask = lambda *a: asked.append(a[2]) or QMessageBox.Yes
+    assert second.files.save() and len(asked) == 5
+    type_in(second, SCENE + "// mine, again\n")
+    assert second.files.save() and len(asked) == 5       # its own write is no change on disk
