@@ -109,7 +109,7 @@ class Files(QObject):
     def changed_on_disk(self, path):
         """Whether `path`, the document's own file, holds other text than it had when the document
         last read or wrote it (a file removed since is no change: Save writes it again)."""
-        if os.path.abspath(path) != os.path.abspath(self.document.path or "") or not os.path.exists(path):
+        if os.path.abspath(path) != os.path.abspath(self.document.path or "") or not os.path.isfile(path):
             return False
         try:
             return read_text(path) != self.document.disk_text
