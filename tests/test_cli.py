@@ -56,6 +56,8 @@ def test_a_bad_scene_is_one_line_with_its_place(tmp_path, capsys, content, where
     (["render", "--default", "-o", "/nonexistent-dir/x.png"], "rayscope: /nonexistent-dir/x.png: cannot write the image: no such folder /nonexistent-dir"),
     (["render", "--default", "-o", "afile/x.png"], "rayscope: afile/x.png: cannot write the image: "),
     (["render", "--default", "-o", "."], "rayscope: .: cannot write the image: it is a folder"),
+    (["render", "--default", "-o", ""], "rayscope: cannot write the image: the output's name is empty"),
+    (["render", "--default", "-o", "/proc/x.png"], "rayscope: /proc/x.png: cannot write the image: no file can be made in /proc"),
     (["render", "--default", "-o", "x.png", "--density", "0"], "rayscope: --density must be an integer from 1 to 16384, found 0"),
     (["render", "--default", "-o", "x.png", "--aa", "0"], "rayscope: antialiasing must be from 1 to 16"),
     (["render", "--default", "-o", "x.png", "--method", "quick"], "rayscope: unknown method 'quick'"),

@@ -125,6 +125,18 @@ def test_a_bad_param_or_value_is_one_line_and_nothing_is_written(tmp_path, scene
     assert not out.exists() and not (tmp_path / "f").exists()
 
 
+def test_one_unwritable_output_of_several_is_found_before_rendering_and_nothing_is_written(tmp_path, scene_file,
+                                                                                           capsys, monkeypatch):
+    from rayscope.core.teaching import sweep
+    monkeypatch.setattr(sweep, "render_frames", lambda *a, **k: pytest.fail("rendered before the outputs were checked"))
+    ok = tmp_path / "ok.gif"
+    assert rayscope("sweep", str(scene_file), "sphere[0].radius", "--values", "5,6", "-o", str(ok), "-o", "/proc/x.png") == 2
+    assert capsys.readouterr().err == "rayscope: /proc/x.png: cannot write the filmstrip: no file can be made in /proc\n"
+    assert rayscope("sweep", str(scene_file), "sphere[0].radius", "--values", "5,6", "-o", str(ok), "-o", "") == 2
+    assert capsys.readouterr().err == "rayscope: cannot write the sweep's output: the output's name is empty\n"
+    assert not ok.exists() and os.listdir(tmp_path) == [scene_file.name]
+
+
 def test_outputs_are_checked_before_rendering(tmp_path, scene_file, capsys):
     assert rayscope("sweep", str(scene_file), "sphere[0].radius", "--values", "5", "-o", str(tmp_path / "x.jpg")) == 2
     assert "-o needs OUT.gif" in capsys.readouterr().err
