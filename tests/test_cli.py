@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from rayscope.core.commands import main
+from rayscope.core.commands import COMMANDS, main
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -173,3 +173,21 @@ def test_render_show_writes_the_term_views_of_the_window(tmp_path):
         assert main(["render", "--default", "--density", "32", "--show", name, "-o", str(out)]) == 0
         assert np.array_equal(np.asarray(Image.open(out)), view(terms, window_name, scene.max_trace_level)), name
     assert main(["render", "--default", "--show", "speculr", "-o", str(tmp_path / "x.png")]) == 2
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_subcommands_help_begins_with_its_own_usage_and_describes_each_option(command, capsys):
+    import argparse
+
+    from rayscope.core.commands import parser
+    with pytest.raises(SystemExit) as e:
+        main([command, "--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"usage: rayscope {command} "), out.splitlines()[0]
+    sub = next(a for a in parser()._actions if isinstance(a, argparse._SubParsersAction)).choices[command]
+    assert sub.description and " ".join(sub.description.split())[:40] in " ".join(out.split())
+    for action in sub._actions:
+        assert action.help, f"{command}: {action.option_strings or action.dest} has no help"
+        shown = action.option_strings[0] if action.option_strings else (action.metavar or action.dest)
+        assert shown in out

@@ -56,9 +56,12 @@ def parser():
                      "       rayscope {" + ",".join(COMMANDS) + "} ...",
                epilog=WINDOW_USAGE, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"rayscope {__version__}")
-    sub = p.add_subparsers(dest="command", parser_class=Parser, title="commands")
+    sub = p.add_subparsers(dest="command", parser_class=Parser, title="commands", prog="rayscope")
     for module in SUBCOMMANDS.values():
         module.add_parser(sub)
+    for choice in sub._choices_actions:         # `rayscope X --help`: its usage line, then what it does
+        command = sub.choices[choice.dest]
+        command.description = command.description or (choice.help[0].upper() + choice.help[1:] + ".")
     return p
 
 
