@@ -13,9 +13,9 @@ from rayscope.core.render.renderer import REFERENCE
 from rayscope.app.render_worker import RenderWorker
 
 
-def prepare_figure():
-    from rayscope.core.render.prepare import FIRST_COMPILE
-    return f"{FIRST_COMPILE} on a first start; the inspector answers meanwhile"
+def prepare_figure(what):
+    """The worker's "compiling, 12 s so far (estimate)" as the status bar says it."""
+    return f"{what.removeprefix('compiling, ')}; the inspector answers meanwhile"
 
 
 class RenderControl(QObject):
@@ -62,7 +62,7 @@ class RenderControl(QObject):
     def _preparing(self, k, n, what):
         from rayscope.core.render.prepare import progress_line
         compiling = what.startswith("compiling") and k < n
-        self.compile_text = f"{progress_line(k, n)} ({prepare_figure()})" if compiling else ""
+        self.compile_text = f"{progress_line(k, n)}, {prepare_figure(what)}" if compiling else ""
         self.compileProgress.emit(self.compile_text)
         self.status.emit(f"Renderer: {self.compile_text}" if compiling else f"Renderer: {k} of {n} kernels ready, {what}")
 

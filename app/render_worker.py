@@ -76,7 +76,8 @@ class RenderWorker(QThread):
             self._stop = True
             self._stop_pass[0] = 1
             self._cv.notify()
-        self.wait()          # compiling children go on: they write the cache for the next start
+        self.wait()
+        prepare.end_children()      # no compile left behind when the window closes (nor a zombie, nor a lock)
         self._outbox.put(None)
         self._poster.join(timeout=5)
 
@@ -119,13 +120,15 @@ class RenderWorker(QThread):
         command started before is compiling them still; until they are in the cache, answer
         requests with numpy previews. Children that end without the kernels (killed) are started
         again, twice at most; after that the kernels are compiled here."""
-        said, starts = None, 0
+        said, starts, began, told = None, 0, time.perf_counter(), 0.0
+        estimate = prepare.estimate_text()
         while not self._stop:
             left = prepare.missing(KERNELS)
-            if left != said:
-                said = left
+            seconds = time.perf_counter() - began
+            if left != said or (left and seconds - told >= 5):      # what is measured: kernels, seconds
+                said, told = left, seconds
                 self._send(self.preparing, len(KERNELS) - len(left), len(KERNELS),
-                           f"compiling ({prepare.FIRST_COMPILE} on a first start)" if left else "loading them")
+                           f"compiling, {seconds:.0f} s so far ({estimate})" if left else "loading them")
             if not left:
                 return
             running = [c for c in self._children if c.poll() is None] or \

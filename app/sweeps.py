@@ -58,7 +58,7 @@ class Sweeps(QObject):
             return
         from rayscope.core.render import prepare
         self._cancel.clear()
-        waits = f" (the render kernel compiles first, {prepare.FIRST_COMPILE})" if prepare.missing(["render_rows"]) else ""
+        waits = f" (the render kernel compiles first, {prepare.estimate_text()})" if prepare.missing(["render_rows"]) else ""
         self.progress = QProgressDialog(f"Sweeping {request.path}: {len(values)} frames…{waits}", "Cancel", 0,
                                         len(values), self.parent_widget)
         self.progress.setWindowTitle("Sweep")

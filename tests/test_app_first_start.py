@@ -9,6 +9,7 @@ from PySide6.QtCore import QSettings  # noqa: E402
 
 from rayscope.app.document import Document  # noqa: E402
 from rayscope.app.window import MainWindow  # noqa: E402
+from rayscope.core.render import prepare  # noqa: E402
 from rayscope.core.render.renderer import render  # noqa: E402
 from rayscope.core.scene.examples import examples  # noqa: E402
 from rayscope.core.scene.reader import read_scene  # noqa: E402
@@ -37,6 +38,7 @@ def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_
     assert any(c.poll() is None for c in window.render.worker._children)
     assert "numpy preview" in window.pass_status.label.text()
     assert window.render.compile_text.startswith("compiling: ") and " of 5 kernels ready" in window.render.compile_text
+    assert " s so far (its time on this machine not measured yet); the inspector answers" in window.render.compile_text
     # a click is answered while the kernels compile (the inspector's own code, uncompiled)
     assert window.render.can_inspect()
     tree = window.pixel.inspect(24, 24)
@@ -49,10 +51,10 @@ def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_
     assert shown[-1][0][24, 30, 0] > 0 and shown[-1][0][24, 30, 1] == 0
     children = window.render.worker._children
     window.document.undo_stack.setClean()                  # no "save your changes?" question
+    assert children and all(prepare.lock_file(g).exists() for g in prepare.GROUPS)
     window.close()
-    assert any(c.poll() is None for c in children)         # they go on compiling for the next start
-    for child in children:
-        child.kill()
+    assert all(c.poll() is not None for c in children)     # no compile left behind, none a zombie
+    assert not any(prepare.lock_file(g).exists() for g in prepare.GROUPS)
 
 
 def test_file_examples_lists_every_bundled_scene_and_opens_one_as_a_copy(qtbot, tmp_path):

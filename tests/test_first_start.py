@@ -1,8 +1,10 @@
 """A first start: images before the kernels are compiled, from the numpy renderer, which must
 agree with the kernels to 1/255; the kernels compiled in other processes; a cold command line."""
+import json
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -118,10 +120,40 @@ def test_prepare_compiles_a_kernel_into_the_cache_in_a_child(tmp_path, monkeypat
     """The child writes numba's cache, where the parent then finds it (the window's first start)."""
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))
     assert prepare.missing([prepare.INSPECT]) == [prepare.INSPECT]
-    child, = prepare.start([[prepare.INSPECT]])
-    assert child.wait(timeout=600) == 0
+    child = prepare.start_once_in_background([prepare.INSPECT], detached=False)
+    lock = prepare.lock_file([prepare.INSPECT])
+    assert lock.read_text() == str(child.pid)
+    deadline = time.time() + 600
+    while os.path.exists(f"/proc/{child.pid}") and time.time() < deadline:     # reaped unasked: no zombie
+        time.sleep(0.2)
+    assert not os.path.exists(f"/proc/{child.pid}") and child.returncode == 0
+    assert not lock.exists()                                  # and its lock is gone with it
     assert prepare.missing([prepare.INSPECT]) == []
     assert kernel_cache.is_cached(prepare.INSPECT)
+    times = json.loads((tmp_path / "numba" / prepare.COMPILE_TIMES).read_text())
+    assert times[prepare.INSPECT] > 0                         # what the compile took here, kept
+
+
+def test_the_compile_estimate_is_this_machines_last_compile_never_a_fixed_figure(tmp_path, monkeypatch):
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))
+    assert prepare.last_compile_seconds() is None
+    assert prepare.estimate_text() == "its time on this machine not measured yet"
+    prepare.record_compile(prepare.GROUPS[0], 41.26)
+    prepare.record_compile(prepare.GROUPS[1], 97.04)
+    assert prepare.last_compile_seconds() == 97.0            # the two groups compile side by side
+    assert prepare.estimate_text() == "about 97 s, as the last compile on this machine took"
+    prepare.record_compile(prepare.GROUPS[1], 63.0)          # the last compile, not the first
+    assert prepare.estimate_text().startswith("about 63 s")
+
+
+def test_a_lock_left_by_a_killed_child_is_removed_by_the_next_look(tmp_path, monkeypatch):
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))
+    gone = subprocess.Popen([sys.executable, "-c", "pass"])
+    gone.wait()
+    lock = prepare.lock_file([prepare.RENDER])
+    lock.parent.mkdir(parents=True)
+    lock.write_text(str(gone.pid))
+    assert not prepare.compiling([prepare.RENDER]) and not lock.exists()
 
 
 def test_the_kernels_cache_goes_to_rayscopes_folder_even_when_numba_was_imported_first(tmp_path):

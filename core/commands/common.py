@@ -60,7 +60,7 @@ def say_preview(what):
     ready = len(prepare.KERNELS) - len(prepare.missing())
     prepare.start_missing()
     print(f"rayscope: first run: {what}; {prepare.progress_line(ready)} (they compile in the background, "
-          f"{prepare.FIRST_COMPILE}; `rayscope prepare` waits for them)", file=sys.stderr, flush=True)
+          f"{prepare.estimate_text()}; `rayscope prepare` waits for them)", file=sys.stderr, flush=True)
 
 
 def numpy_first_run(scene, args):

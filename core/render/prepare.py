@@ -6,10 +6,20 @@ window's five kernels compile in two children; the children write numba's on-dis
 (kernel_cache.py), from which the caller then loads the kernels in about a second.
 `python -m rayscope.core.render.prepare KERNEL...` is the child; `rayscope prepare` (run())
 compiles every kernel in the foreground with a progress line.
+
+No child is left as a zombie or leaves its lock file: a thread of the parent waits for each child
+(and then removes its lock), the child removes its own lock when it ends (also on SIGTERM), and a
+lock whose process is gone is removed by whoever finds it. end_children() ends this process's
+children (the window calls it when it closes). What a compile takes is not a fixed figure: each
+child writes how long its kernels took (COMPILE_TIMES, in the cache folder) and the messages say
+that as the estimate, beside the kernels ready and the seconds so far.
 """
+import json
 import os
+import signal
 import subprocess
 import sys
+import threading
 import time
 
 from rayscope.core.render import kernel_cache
@@ -24,10 +34,9 @@ WHAT = {RENDER: "the render kernel", TERMS: "the term views' kernel", INSPECT: "
 GROUPS = ((RENDER,), (TERMS, INSPECT, RECORD, SHADE))
 CHILD_NICE = 10          # the compiling children yield the cores to the window
 STALE_SECONDS = 900      # a compile takes one to three minutes
-# The first compile of every kernel, measured on an idle 2-core machine (docs/performance.md):
-# what the README, the status bar and the command line say
-FIRST_COMPILE = "about 80 s"
 POLL_SECONDS = 0.5
+COMPILE_TIMES = "compile-seconds.json"      # in kernel_cache.active_dir(): each group's last compile
+_OWN = []                                   # (child, its lock file) started by this process
 
 
 def missing(kernels=KERNELS):
@@ -40,15 +49,52 @@ def groups_of(kernels):
     return [g for g in ([k for k in group if k in kernels] for group in GROUPS) if g]
 
 
-def start(groups, detached=False, nice=True):
+def start(groups, detached=False, nice=True, locks=None):
     """One child process for each group of kernel names (compiled in order), at low priority.
-    detached: the child outlives the caller (a command that prepares the next run)."""
+    detached: the child outlives the caller (a command that prepares the next run). Each child is
+    waited for by a thread of this process (no zombie), which then removes its lock (of `locks`)."""
     out = subprocess.DEVNULL
     env = dict(os.environ, RAYSCOPE_PREPARE_NICE=str(CHILD_NICE if nice else 0))
-    return [subprocess.Popen([sys.executable, "-m", "rayscope.core.render.prepare", *group],
-                             stdin=subprocess.DEVNULL, stdout=out, stderr=out, env=env,
-                             start_new_session=detached)
-            for group in groups if group]
+    children = []
+    for k, group in enumerate(g for g in groups if g):
+        child = subprocess.Popen([sys.executable, "-m", "rayscope.core.render.prepare", *group],
+                                 stdin=subprocess.DEVNULL, stdout=out, stderr=out, env=env,
+                                 start_new_session=detached)
+        lock = None if locks is None else locks[k]
+        _OWN.append((child, lock))
+        threading.Thread(target=_reap, args=(child, lock), name="prepare-reaper", daemon=True).start()
+        children.append(child)
+    return children
+
+
+def _reap(child, lock):
+    child.wait()
+    if lock is not None:
+        remove_lock(lock, child.pid)
+
+
+def remove_lock(lock, pid):
+    """Remove `lock` when it is `pid`'s (a later child's lock of the same kernels stays)."""
+    try:
+        if int(lock.read_text()) == pid:
+            lock.unlink()
+    except (OSError, ValueError):
+        pass
+
+
+def end_children():
+    """End every compiling child this process started (killed, waited for, its lock removed):
+    the window closing leaves no compile behind."""
+    for child, lock in _OWN:
+        if child.poll() is None:
+            child.kill()
+            try:
+                child.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                pass
+        if lock is not None:
+            remove_lock(lock, child.pid)
+    _OWN.clear()
 
 
 def lock_file(kernels):
@@ -59,15 +105,32 @@ def lock_file(kernels):
 
 def compiling(kernels):
     """Whether a child, of this process or of another (a window opened before), is compiling
-    `kernels` now. A lock older than STALE_SECONDS is taken for a dead one whose pid was reused."""
+    `kernels` now. A lock older than STALE_SECONDS is taken for a dead one whose pid was reused;
+    a lock whose process is gone is removed."""
     lock = lock_file(kernels)
     try:
         if time.time() - lock.stat().st_mtime > STALE_SECONDS:
             return False
-        os.kill(int(lock.read_text()), 0)
-        return True
+        pid = int(lock.read_text())
     except (OSError, ValueError):
-        return False                         # no lock, or its process is gone
+        return False                         # no lock
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        remove_lock(lock, pid)               # its process is gone: the lock is left over
+        return False
+    except OSError:
+        return False
+    return not _is_zombie(pid)
+
+
+def _is_zombie(pid):
+    """A child of another process that ended but was not waited for still answers kill(pid, 0)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] == "Z"
+    except (OSError, IndexError):
+        return False
 
 
 def start_once_in_background(kernels, detached=True, nice=True):
@@ -76,8 +139,10 @@ def start_once_in_background(kernels, detached=True, nice=True):
         return None
     lock = lock_file(kernels)
     lock.parent.mkdir(parents=True, exist_ok=True)
-    child, = start([kernels], detached=detached, nice=nice)
+    child, = start([kernels], detached=detached, nice=nice, locks=[lock])
     lock.write_text(str(child.pid))
+    if child.poll() is not None:             # done before the lock was written (loaded from the cache)
+        remove_lock(lock, child.pid)
     return child
 
 
@@ -85,6 +150,50 @@ def start_missing(detached=True):
     """Compile every missing kernel in the background (GROUPS' children), unless a child is at
     it already; the children started."""
     return [c for c in map(start_once_in_background, groups_of(missing())) if c is not None]
+
+
+# -- what a compile takes on this machine ---------------------------------------------------------
+
+def _times_file():
+    return kernel_cache.active_dir() / COMPILE_TIMES
+
+
+def record_compile(kernels, seconds):
+    """Keep how long the child compiling `kernels` took (its group's entry in COMPILE_TIMES)."""
+    path = _times_file()
+    try:
+        times = json.loads(path.read_text())
+    except (OSError, ValueError):
+        times = {}
+    times["-".join(kernels)] = round(seconds, 1)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        temporary = path.with_name(f".{path.name}.{os.getpid()}")
+        temporary.write_text(json.dumps(times, indent=1))
+        os.replace(temporary, path)
+    except OSError:
+        pass
+
+
+def last_compile_seconds():
+    """The seconds every kernel took on this machine's last compile (the groups compile side by
+    side: the longest of them), or None where none was measured here yet."""
+    try:
+        times = json.loads(_times_file().read_text())
+    except (OSError, ValueError):
+        return None
+    known = [times.get("-".join(group)) for group in GROUPS]
+    known = [t for t in known if isinstance(t, (int, float))]
+    return max(known) if known else None
+
+
+def estimate_text():
+    """The compile's estimate as the messages say it: from this machine's last compile, or that it
+    is not known yet (then the messages say what is measured: kernels ready, seconds so far)."""
+    seconds = last_compile_seconds()
+    if seconds is None:
+        return "its time on this machine not measured yet"
+    return f"about {seconds:.0f} s, as the last compile on this machine took"
 
 
 def progress_line(ready, total=len(KERNELS)):
@@ -128,6 +237,7 @@ def wait_for(kernels=KERNELS, out=None, detached=True):
     start_time = time.perf_counter()
     total, tty = len(KERNELS), out.isatty()
     groups = groups_of(missing())
+    estimate = estimate_text()
     children = [c for c in (start_once_in_background(g, detached=detached, nice=False) for g in groups) if c]
     said = None
     try:
@@ -136,7 +246,7 @@ def wait_for(kernels=KERNELS, out=None, detached=True):
             left = missing()
             ready, seconds = total - len(left), time.perf_counter() - start_time
             bar = "#" * (4 * ready) + "." * (4 * (total - ready))
-            line = f"rayscope: [{bar}] {progress_line(ready, total)}, {seconds:.0f} s ({FIRST_COMPILE} in all)"
+            line = f"rayscope: [{bar}] {progress_line(ready, total)}, {seconds:.0f} s so far ({estimate})"
             if tty:
                 print(f"\r{line}", end="", file=out, flush=True)
             elif ready != said:
@@ -172,10 +282,23 @@ def run(out=None):
     return seconds
 
 
+def _child(kernels):
+    """The child: compile `kernels` (or load them), keep how long a real compile took, and remove
+    its own lock when it ends, however it ends (SIGTERM included)."""
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
+    began, todo = time.perf_counter(), missing(kernels)
+    try:
+        for kernel in kernels:
+            compile_kernel(kernel)
+        if todo:
+            record_compile(kernels, time.perf_counter() - began)
+    finally:
+        remove_lock(lock_file(kernels), os.getpid())
+
+
 if __name__ == "__main__":
     try:
         os.nice(int(os.environ.get("RAYSCOPE_PREPARE_NICE", CHILD_NICE)))
     except (OSError, AttributeError, ValueError):
         pass
-    for kernel in sys.argv[1:]:
-        compile_kernel(kernel)
+    _child(sys.argv[1:])
