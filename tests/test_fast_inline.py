@@ -31,3 +31,24 @@ def test_the_blocks_of_one_copy_share_one_scope_and_a_second_copy_is_new():
     second = [copier.deepcopy(b) for b in original]
     assert not {id(b) for b in second} & {id(b) for b in first}
     assert second[0].scope is not first[0].scope
+
+
+def test_where_numbas_layout_differs_the_inliner_is_left_plain(monkeypatch):
+    """The fallback: another numba whose inliner has no module-level copy, or whose IR the
+    self-check does not copy as expected, keeps numba's own inlining."""
+    import copy
+    assert fast_inline.ACTIVE and fast_inline._self_check()
+    monkeypatch.setattr(inline_closurecall, "copy", copy)
+    monkeypatch.setattr(fast_inline, "_self_check", lambda: False)
+    assert fast_inline.install() is False and inline_closurecall.copy is copy
+    monkeypatch.delattr(inline_closurecall, "copy")
+    assert fast_inline.install() is False and not hasattr(inline_closurecall, "copy")
+
+
+def test_a_block_without_a_scope_is_copied_plainly():
+    class Odd(ir.Block):
+        def __init__(self):
+            self.body = [1, [2]]
+    odd = Odd()
+    copied = fast_inline._BlockCopier().deepcopy(odd)
+    assert copied.body == [1, [2]] and copied.body[1] is not odd.body[1]

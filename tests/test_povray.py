@@ -1,4 +1,5 @@
 """The POV-Ray export: z mirrored, the camera window, the finish mapping, the differences noted."""
+import os
 import re
 import shutil
 
@@ -57,10 +58,14 @@ def test_export_writes_the_file(tmp_path):
     assert "+Ilecture.pov" in text and "sphere { <10, 0, 20>, 35" in text
 
 
-@pytest.mark.skipif(shutil.which("povray") is None, reason="povray is not installed")
 def test_povray_renders_the_ambient_and_diffuse_as_we_do(tmp_path):
-    """Where the models agree (opaque, no highlight), POV-Ray's image is ours."""
+    """Where the models agree (opaque, no highlight), POV-Ray's image is ours. CI installs POV-Ray
+    and sets RAYSCOPE_NEEDS_POVRAY (.ci/run): there a missing povray fails instead of skipping."""
     from PIL import Image
+    if shutil.which("povray") is None:
+        if os.environ.get("RAYSCOPE_NEEDS_POVRAY"):
+            pytest.fail("povray is not installed, and this run needs it (RAYSCOPE_NEEDS_POVRAY)")
+        pytest.skip("povray is not installed")
 
     from rayscope.core.render.renderer import render
     sc = Scene(camera=Camera((0.0, 0.0, 80.0), 60.0, 32), Ia=(0.3, 0.3, 0.3),

@@ -6,8 +6,14 @@ variables, for trace_sample's hundreds of blocks some 7 million Var copies, 60 %
 kernel's compile (cProfile, docs/performance.md "The first compile"). Here the blocks of one copy
 share one memo, so that the scope is copied once, as the blocks shared it in the original. The
 IR is the same (the tests compare the kernels' images bit for bit); only the Python objects that
-hold it are fewer. If numba's inliner is not laid out as expected (another numba), nothing is
-changed.
+hold it are fewer.
+
+This leans on numba's internals (inline_closurecall's module-level `copy`, ir.Block's `scope`),
+so pyproject.toml bounds numba above by the newest release it was tried with. Where another numba
+lays them out otherwise, the fallback is numba's own plain inlining: install() changes nothing
+when the layout differs or its self-check (one small IR copied, as the inliner copies it) fails,
+and a copy that meets what it does not expect is made by copy.deepcopy itself. `ACTIVE` says
+which of the two the kernels are compiled with.
 """
 import copy as _copy
 
@@ -32,17 +38,44 @@ class _BlockCopier:
     def deepcopy(self, x, memo=None, _nil=[]):
         if memo is not None or not isinstance(x, _ir.Block):
             return _copy.deepcopy(x, memo)
-        if x.scope is not self._scope or id(x) in self._memo:
-            self._scope, self._memo = x.scope, {}
+        scope = getattr(x, "scope", None)
+        if scope is None:                               # not the Block this was written for
+            return _copy.deepcopy(x)
+        if scope is not self._scope or id(x) in self._memo:
+            self._scope, self._memo = scope, {}
         return _copy.deepcopy(x, self._memo)
 
 
+def _self_check():
+    """Whether the copier copies a small IR as numba's inliner needs it: the blocks of one copy
+    share one new scope, each block's variables in it, the original untouched."""
+    try:
+        loc = _ir.Loc("fast_inline.py", 1)
+        scope = _ir.Scope(None, loc)
+        blocks = []
+        for k in range(2):
+            block = _ir.Block(scope, loc)
+            block.append(_ir.Assign(_ir.Const(k, loc), scope.define(f"x{k}", loc), loc))
+            blocks.append(block)
+        copier = _BlockCopier()
+        copies = [copier.deepcopy(b) for b in blocks]
+        return (copies[0].scope is copies[1].scope is not scope
+                and copies[1].body[0].target.scope is copies[0].scope
+                and [b.body[0].target.name for b in copies] == ["x0", "x1"]
+                and copier.deepcopy(blocks[0]).scope is not copies[0].scope)
+    except Exception:                                  # (another numba's IR)
+        return False
+
+
 def install():
-    """Have numba's inliner copy blocks through _BlockCopier (once)."""
-    if _inline is None or getattr(_inline, "copy", None) is not _copy:
+    """Have numba's inliner copy blocks through _BlockCopier (once); False, and numba's own
+    inlining left as it is, where its layout is not the one this was written for."""
+    if _inline is None or _ir is None or getattr(_inline, "copy", None) is not _copy:
+        return isinstance(getattr(_inline, "copy", None), _BlockCopier)
+    if not hasattr(_ir, "Block") or not _self_check():
         return False
     _inline.copy = _BlockCopier()
     return True
 
 
-install()
+ACTIVE = install()
