@@ -5,7 +5,7 @@ import time
 from PySide6.QtCore import QObject, Signal
 
 from rayscope.core.errors import RayscopeError
-from rayscope.core.render.limits import check_image_fits
+from rayscope.core.render.limits import check_image_fits, window_bytes_per_pixel
 from rayscope.core.render.pack import pack
 from rayscope.core.render.relight import shading_only
 from rayscope.core.render.renderer import REFERENCE
@@ -79,7 +79,8 @@ class RenderControl(QObject):
             return
         if self.scene is None or scene.camera.density != self.scene.camera.density:
             try:                 # (it reads the free memory: not at every slider event)
-                check_image_fits(scene.camera.density)
+                check_image_fits(scene.camera.density,        # what the window holds, not a command
+                                 window_bytes_per_pixel(len(scene.lights), self.want_terms, self.want_difference))
             except RayscopeError as e:
                 self.status.emit(str(e))
                 return

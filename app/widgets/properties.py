@@ -12,7 +12,7 @@ from PySide6.QtWidgets import (QApplication, QColorDialog, QDoubleSpinBox, QForm
                                QMessageBox, QPushButton, QScrollArea, QSlider, QVBoxLayout, QWidget)
 
 from rayscope.app.widgets.params import TABLE, kind_of, scene_size, title, value_at
-from rayscope.core.render.limits import BYTES_PER_PIXEL
+from rayscope.core.render.limits import WINDOW_BYTES_PER_PIXEL
 from rayscope.core.scene import paths
 
 SLIDER_STEPS = 1000
@@ -333,7 +333,7 @@ class Properties(QScrollArea):
         """A density this large is asked for first: what it will cost, before it starts."""
         pixels = density * density
         text = (f"A density of {density} is {pixels / 1e6:.0f} million pixels per pass: about "
-                f"{pixels * BYTES_PER_PIXEL / 2**30:.1f} GiB of memory, and each pass does "
+                f"{pixels * WINDOW_BYTES_PER_PIXEL / 2**30:.1f} GiB of memory, and each pass does "
                 f"{pixels // (300 * 300)} times the work of the lecture's 300 x 300. Render it?")
         return self.ask(self, "A very large image", text, QMessageBox.Yes | QMessageBox.No,
                         QMessageBox.No) == QMessageBox.Yes

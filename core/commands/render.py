@@ -1,6 +1,8 @@
 """`rayscope render SCENE -o OUT.png`: the image as an 8-bit PNG, or one view of it (--show), with
 presets written in (--preset) or beside another scene (--compare)."""
 
+import sys
+
 from rayscope.core.commands import presets as M
 from rayscope.core.commands.common import (add_scene_args, check_writable, density_override, load,
                                            numpy_first_run, say_preview, wait_for_kernels)
@@ -62,9 +64,19 @@ def render_image(scene, args):
     from rayscope.core.render import renderer as R
     if numpy_first_run(scene, args):
         return numpy_render(scene, args)
+    from rayscope.core.render import long_work as W
     wait_for_kernels(["render_rows"])
     R.warm_up(args.method, args.precision)          # compile (or load) before the clock starts
-    result = R.render(scene, args.aa, args.method, args.precision)
+    estimate = W.estimate(scene, args.aa, args.method, args.precision)
+    if not estimate.long:
+        result = R.render(scene, args.aa, args.method, args.precision)
+    else:                                           # said before it starts, then followed
+        print(f"rayscope: a long render: {estimate.sentence()}; Ctrl+C stops it", file=sys.stderr, flush=True)
+        line = W.ProgressLine(sys.stderr)
+        try:
+            result = W.render(scene, args.aa, args.method, args.precision, progress=line)
+        finally:
+            line.done()
     return result.image, result.seconds, result.rays
 
 

@@ -52,7 +52,9 @@ def run(args):
     began = time.perf_counter()
     written = make_sweep(parsed, args.param, values, outputs, args.frames, filename=os.path.basename(path),
                          aa=args.aa, method=args.method, precision=args.precision, density=args.density,
-                         columns=args.columns, seconds=args.seconds, rounded=args.values is None, progress=progress)
+                         columns=args.columns, seconds=args.seconds, rounded=args.values is None, progress=progress,
+                         announce=lambda sentence: print(f"sweep: a long sweep: {sentence}; Ctrl+C stops it",
+                                                         file=sys.stderr, flush=True))
     n = len(values)
     print(f"sweep: {n} frame{'s' if n != 1 else ''} of {args.param} in {time.perf_counter() - began:.1f} s: "
           f"{', '.join(written)}", file=sys.stderr)

@@ -123,7 +123,8 @@ def _first_number(p):
 
 # -- the frames -------------------------------------------------------------------------------
 
-def render_frames(scenes, aa=1, method="robust", precision="float64", progress=None, cancelled=None):
+def render_frames(scenes, aa=1, method="robust", precision="float64", progress=None, cancelled=None,
+                  announce=None):
     """The 8-bit image of each Scene, from the compiled render kernel (renderer.render, as
     `rayscope render` calls it). progress(k, n, seconds) after each frame; None where
     `cancelled()` turns true before the last frame."""
@@ -135,6 +136,11 @@ def render_frames(scenes, aa=1, method="robust", precision="float64", progress=N
     if prepare.missing(["render_rows"]):
         prepare.wait_for(["render_rows"])
     R.warm_up(method, precision)
+    if announce is not None:             # a long sweep is said before it starts (render/long_work.py)
+        from rayscope.core.render import long_work as W
+        estimate = W.total(W.estimate(scene, aa, method, precision) for scene in scenes)
+        if estimate.long:
+            announce(estimate.sentence())
     images = []
     for k, scene in enumerate(scenes):
         if cancelled is not None and cancelled():
@@ -264,7 +270,7 @@ def check_folder(path):
 
 def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>", aa=1, method="robust",
                precision="float64", density=None, columns=None, seconds=0.8, rounded=False, progress=None,
-               cancelled=None):
+               cancelled=None, announce=None):
     """The whole sweep of `parsed` (a reader.Parsed: a file's, or the window's current text): every
     value and output checked first, then the frames rendered and `outputs` (OUT.gif, OUT.png)
     and the `frames` folder written. progress(k, n, seconds, label) after each frame; a
@@ -298,7 +304,7 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
     n = len(scenes)
     images = render_frames(scenes, aa, method, precision,
                            (lambda k, total, t: progress(k, total, t, labels[k - 1])) if progress else None,
-                           cancelled)
+                           cancelled, announce)
     if images is None:
         return None
     written, files = [], []                 # written all or none (core.files.write_all)
