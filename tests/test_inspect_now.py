@@ -43,11 +43,20 @@ def test_the_uncompiled_kernel_records_what_the_compiled_one_does(name, method, 
 
 
 def test_the_json_is_the_same_byte_for_byte(monkeypatch):
+    """The compiled kernel's JSON against the uncompiled code's: each path forced, and each seen
+    to be the one that ran (were the kernel not cached, the first would be the second's too)."""
     scene = read_file(SCENES["lecture"]).scene
+    ran = []
+    real = inspect_now.uncompiled()
+    monkeypatch.setattr(inspect_now, "uncompiled", lambda name="render": ran.append("uncompiled") or real)
+    monkeypatch.setattr(inspect_now, "compiled_ready", lambda: True)
     compiled_json = ray_tree.tree_to_json(ray_tree.inspect_pixel(scene, 118, 96))
+    assert ran == [] and compiled.inspect_sample.signatures        # the compiled kernel ran
     monkeypatch.setattr(inspect_now, "compiled_ready", lambda: False)
-    assert ray_tree.tree_to_json(ray_tree.inspect_pixel(scene, 118, 96)) == compiled_json
-    json.loads(compiled_json)
+    uncompiled_json = ray_tree.tree_to_json(ray_tree.inspect_pixel(scene, 118, 96))
+    assert ran and set(ran) == {"uncompiled"}                      # and now the uncompiled code
+    assert uncompiled_json == compiled_json
+    assert json.loads(compiled_json)["rgb8"] == [0, 106, 0]
 
 
 def test_the_uncompiled_copy_leaves_the_compiled_kernels_alone():
