@@ -18,12 +18,12 @@ from rayscope.core.errors import RayscopeError
 QT_NOISE = ("This plugin does not support", "Populating font family aliases")
 
 
-def screenshot_target(argv):
-    """The --screenshot file named in argv, or None."""
+def screenshot_target(argv, option="--screenshot"):
+    """The file `option` (--screenshot, or its --labels) names in argv, or None."""
     for k, word in enumerate(argv):
-        if word == "--screenshot" and k + 1 < len(argv):
+        if word == option and k + 1 < len(argv):
             return argv[k + 1]
-        if word.startswith("--screenshot="):
+        if word.startswith(option + "="):
             return word.split("=", 1)[1]
     return None
 
@@ -36,6 +36,9 @@ def check_screenshot(argv):
         return None
     try:
         check_writable(target, "the screenshot")
+        labels = screenshot_target(argv, "--labels")
+        if labels is not None:
+            check_writable(labels, "the labels")
     except RayscopeError as e:
         return f"rayscope: {e}"
     return None

@@ -157,15 +157,30 @@ def drawn_labels(window):
     return {"views": views}
 
 
-def write_labels(window, path):
+def write_screenshot(window, path, labels=None):
+    """The window's picture as PNG at `path`, and its labels' JSON at `labels` when given: both or
+    neither, each written whole (core/files.py: a FIFO or a device is written into, never
+    replaced). False, with its one line said, when they cannot be written."""
     import json
-    try:
-        with open(path, "w", encoding="utf-8") as f:
-            json.dump(drawn_labels(window), f, indent=1, ensure_ascii=False)
-        return True
-    except OSError as e:
-        print(f"rayscope: {path}: cannot write the labels ({e.strerror})", file=sys.stderr)
+
+    from PySide6.QtCore import QBuffer, QByteArray, QIODevice
+
+    from rayscope.core.files import write_all
+    data = QByteArray()
+    buffer = QBuffer(data)
+    buffer.open(QIODevice.WriteOnly)
+    if not window.grab().save(buffer, "PNG"):
+        print(f"rayscope: {path}: cannot write the screenshot: it could not be encoded as PNG", file=sys.stderr)
         return False
+    outputs = [(path, bytes(data), "the screenshot")]
+    if labels:
+        outputs.append((labels, json.dumps(drawn_labels(window), indent=1, ensure_ascii=False), "the labels"))
+    try:
+        write_all(outputs)
+    except RayscopeError as e:
+        print(f"rayscope: {e}", file=sys.stderr)
+        return False
+    return True
 
 
 def _run(args, text, name, path):
@@ -212,13 +227,7 @@ def _run(args, text, name, path):
         if args.view and not window.panel_drawn(args.view):
             QTimer.singleShot(200, shoot)               # a plot waits for its data (the terms, a measurement)
             return
-        if window.grab().save(args.screenshot, "PNG"):
-            result["code"] = 0
-            if args.labels and not write_labels(window, args.labels):
-                result["code"] = 2
-        else:
-            print(f"rayscope: {args.screenshot}: cannot write the screenshot", file=sys.stderr)
-            result["code"] = 2
+        result["code"] = 0 if write_screenshot(window, args.screenshot, args.labels) else 2
         window.document.undo_stack.setClean()
         window.close()
 

@@ -15,6 +15,11 @@ def test_a_screenshot_that_cannot_be_written_is_refused_at_once(tmp_path, capsys
                                        f"no such folder {tmp_path / 'nosuch'}\n")
     assert launch.main([f"--screenshot={tmp_path / 'afile' / 'x.png'}"]) == 2
     assert capsys.readouterr().err.endswith(f"{tmp_path / 'afile'} is a file, not a folder\n")
+    assert launch.main(["--screenshot", str(tmp_path / "x.png"), "--labels", "/proc/x.json"]) == 2
+    assert capsys.readouterr().err == "rayscope: /proc/x.json: cannot write the labels: no file can be made in /proc\n"
+    assert launch.main(["--screenshot", ""]) == 2
+    assert capsys.readouterr().err == "rayscope: cannot write the screenshot: the output's name is empty\n"
+    assert not (tmp_path / "x.png").exists()
 
 
 def test_a_display_with_no_server_is_one_line():
