@@ -171,7 +171,7 @@ def test_the_timer_writes_the_copy_off_the_gui_thread_and_a_discard_waits_for_it
     assert window.recovery.written is None and not window.recovery.lock.isLocked()
 
 
-def test_a_failed_autosave_is_said_in_the_status_bar_and_tried_again(qtbot, tmp_path, scene_file, monkeypatch):
+def test_a_failed_autosave_is_said_on_the_message_line_and_tried_again(qtbot, tmp_path, scene_file, monkeypatch):
     folder = tmp_path / "recovery"
     window = make_window(qtbot, tmp_path, scene_file, folder)
     write_whole, failures = recovery.write_whole, iter([True])
@@ -182,7 +182,7 @@ def test_a_failed_autosave_is_said_in_the_status_bar_and_tried_again(qtbot, tmp_
         write_whole(path, data, what)
     monkeypatch.setattr(recovery, "write_whole", full_once)
     said = []
-    window.statusBar().messageChanged.connect(said.append)
+    window.messages.changed.connect(said.append)        # the message line (app/messages.py)
     type_in(window, TYPED)
     window.recovery.autosave()
     qtbot.waitUntil(lambda: any(line.startswith("Autosave failed") for line in said), timeout=2000)
