@@ -11,7 +11,7 @@ from rayscope.app.document import Document  # noqa: E402
 from rayscope.app.window import MainWindow  # noqa: E402
 from rayscope.core.render import prepare  # noqa: E402
 from rayscope.core.render.renderer import render  # noqa: E402
-from rayscope.core.scene.examples import examples  # noqa: E402
+from rayscope.core.scene.examples import GROUPS, examples  # noqa: E402
 from rayscope.core.scene.reader import read_scene  # noqa: E402
 
 SMALL = ("camera { density 48 }\nlight_source { <-100, 125, 150>, rgb <1, 1, 1> }\n"
@@ -63,7 +63,7 @@ def test_file_examples_lists_every_bundled_scene_and_opens_one_as_a_copy(qtbot, 
     names = [a.text() for a in actions]
     assert names == [name for _, name, _, _ in examples()]
     sections = [a.text() for a in window.menus.examples.actions() if a.isSeparator()]
-    assert sections == ["The lecture's ideas", "Where methods fail", "Large scenes"]
+    assert sections == list(GROUPS) and sections[:2] == ["The lecture's ideas", "Where methods fail"]
     mirror = actions[names.index("mirror")]
     assert "kr" in mirror.toolTip()
     mirror.trigger()

@@ -188,6 +188,9 @@ def test_every_subcommands_help_begins_with_its_own_usage_and_describes_each_opt
     sub = next(a for a in parser()._actions if isinstance(a, argparse._SubParsersAction)).choices[command]
     assert sub.description and " ".join(sub.description.split())[:40] in " ".join(out.split())
     for action in sub._actions:
+        if isinstance(action, argparse._SubParsersAction):     # its commands, each described
+            assert all(choice.help and choice.dest in out for choice in action._choices_actions), command
+            continue
         assert action.help, f"{command}: {action.option_strings or action.dest} has no help"
         shown = action.option_strings[0] if action.option_strings else (action.metavar or action.dest)
         assert shown in out
