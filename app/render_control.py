@@ -5,7 +5,7 @@ import time
 from PySide6.QtCore import QObject, Signal
 
 from rayscope.core.errors import RayscopeError
-from rayscope.core.render.limits import check_image_fits
+from rayscope.core.render.limits import check_image_fits, window_bytes_per_pixel
 from rayscope.core.render.pack import pack
 from rayscope.core.render.relight import shading_only
 from rayscope.core.render.renderer import REFERENCE
@@ -13,9 +13,9 @@ from rayscope.core.render.renderer import REFERENCE
 from rayscope.app.render_worker import RenderWorker
 
 
-def prepare_figure():
-    from rayscope.core.render.prepare import FIRST_COMPILE
-    return f"{FIRST_COMPILE} on a first start; the inspector answers meanwhile"
+def prepare_figure(what):
+    """The worker's "compiling, 12 s so far (estimate)" as the status bar says it."""
+    return f"{what.removeprefix('compiling, ')}; the inspector answers meanwhile"
 
 
 class RenderControl(QObject):
@@ -62,7 +62,7 @@ class RenderControl(QObject):
     def _preparing(self, k, n, what, compiling):
         from rayscope.core.render.prepare import progress_line
         compiling = compiling and k < n
-        self.compile_text = f"{progress_line(k, n)} ({prepare_figure()})" if compiling else ""
+        self.compile_text = f"{progress_line(k, n)}, {prepare_figure(what)}" if compiling else ""
         self.compileProgress.emit(self.compile_text)        # (the status bar's own label says it)
 
     def start(self):
@@ -77,7 +77,8 @@ class RenderControl(QObject):
             return
         if self.scene is None or scene.camera.density != self.scene.camera.density:
             try:                 # (it reads the free memory: not at every slider event)
-                check_image_fits(scene.camera.density)
+                check_image_fits(scene.camera.density,        # what the window holds, not a command
+                                 window_bytes_per_pixel(len(scene.lights), self.want_terms, self.want_difference))
             except RayscopeError as e:
                 self.status.emit(str(e), 0)
                 return
