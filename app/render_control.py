@@ -71,6 +71,12 @@ class RenderControl(QObject):
     def stop(self):
         self.worker.stop()
 
+    def cancel(self):
+        """Stop a long render where it is: the image keeps its last pass until the next edit."""
+        self.worker.cancel()
+        self.done = True
+        self.status.emit("Render stopped: the image is its last pass; the next edit renders again", 0)
+
     def request(self, scene=None):
         scene = scene if scene is not None else self.document.scene
         if scene is None:

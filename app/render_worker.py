@@ -44,6 +44,7 @@ class RenderWorker(QThread):
         self._pending = None                 # (generation, packed, want_terms, want_difference, dragging)
         self._ahead = None                   # a scene to record the rays of while no render waits (record_ahead)
         self._stop = False
+        self._dropped = False                # the render in hand cancelled (until the next request)
         self._stop_pass = np.zeros(1, np.int64)   # set with each request: the kernel drops the rest of its pass
         self._children = []
         self.schedule = Schedule()
@@ -70,6 +71,12 @@ class RenderWorker(QThread):
         with self._cv:
             self._ahead = packed
             self._cv.notify()
+
+    def cancel(self):
+        """Drop the render in hand (the window's Cancel of a long render); the next request renders."""
+        with self._cv:
+            self._dropped = True
+            self._stop_pass[0] = 1
 
     def stop(self):
         with self._cv:
@@ -155,10 +162,11 @@ class RenderWorker(QThread):
                 return job
             job, self._pending = self._pending, None
             self._stop_pass[0] = 0
+            self._dropped = False
             return job
 
     def _cancelled(self):
-        return self._pending is not None or self._stop
+        return self._pending is not None or self._stop or self._dropped
 
     def _settle(self, seconds):
         """Wait up to `seconds` for a newer request; whether one is waiting."""
