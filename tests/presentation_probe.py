@@ -7,7 +7,7 @@ import sys
 import tempfile
 
 from PySide6.QtCore import QSettings
-from PySide6.QtWidgets import QApplication, QToolButton
+from PySide6.QtWidgets import QToolButton
 
 from rayscope.app.document import Document
 from rayscope.app.main import make_app

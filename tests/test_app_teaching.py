@@ -17,7 +17,6 @@ from rayscope.core.render.kernels.layout import A_LIGHTS  # noqa: E402
 from rayscope.core.explain.term_views import FULL, to_8bit, unclamped, view  # noqa: E402
 from rayscope.app.window import MainWindow  # noqa: E402
 from rayscope.core.explain.board import format_tree  # noqa: E402
-from rayscope.core.explain.pixel_tree import RayKind  # noqa: E402
 from rayscope.core.explain.ray_tree import inspect_pixel, tree_to_json  # noqa: E402
 from rayscope.core.render.renderer import render  # noqa: E402
 
