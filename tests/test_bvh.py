@@ -94,3 +94,72 @@ def test_a_walk_from_inside_a_sphere_with_its_exit_in_hand_finds_the_plain_loops
         assert bvh_walk(spheres, nodes, o, d, t_exit, k, ROBUST, FLOAT64) == expected
         inside_hits_elsewhere += expected[0] != k
     assert inside_hits_elsewhere > 100          # the overlapping spheres were put to the test
+
+
+def well_formed(nodes, centers, radii):
+    """Every sphere in exactly one leaf, inside its box; every subtree inside its root's box."""
+    leaves = [int(k) for row in nodes if row[COUNT] > 0 for k in row[ITEMS:ITEMS + int(row[COUNT])]]
+    assert sorted(leaves) == list(range(len(radii)))
+    assert nodes[0, SKIP] == len(nodes)
+    big = np.finfo(float).max
+    for i, row in enumerate(nodes):
+        assert i < row[SKIP] <= len(nodes)
+        for k in (int(k) for k in row[ITEMS:ITEMS + int(row[COUNT])]):
+            with np.errstate(over="ignore"):
+                assert np.all(row[BX0:BX0 + 3] <= np.maximum(centers[k] - radii[k], -big))
+                assert np.all(row[BX1:BX1 + 3] >= np.minimum(centers[k] + radii[k], big))
+        for c in range(i + 1, int(row[SKIP])):
+            assert np.all(nodes[c, BX0:BX0 + 3] >= row[BX0:BX0 + 3])
+            assert np.all(nodes[c, BX1:BX1 + 3] <= row[BX1:BX1 + 3])
+
+
+HUGE_SCENE = """camera { location <0, 0, 80> screen_size 60 density 24 }
+light_source { <-100, 125, 150>, rgb <1, 1, 1> }
+sphere { <1e160, 0, -1e161>, 1e160 }
+sphere { <0, -1e200, 0>, 1e200 }
+""" + "".join(f"sphere {{ <{i - 15}, {i % 5 - 2}, {-i}>, 1 }}\n" for i in range(30))
+
+
+def test_a_scene_with_spheres_of_1e160_and_more_builds_and_renders():
+    """Issue 41.1: areas of 1e160 overflowed to inf, every split cost was nan and the build failed."""
+    from rayscope.core.scene.reader import read_scene
+    scene = read_scene(HUGE_SCENE, "huge.pov").scene
+    packed = pack(scene, bvh=True)
+    well_formed(packed.nodes, packed.spheres[:, :3], packed.spheres[:, 3])
+    assert np.array_equal(render(scene, bvh=True).image, render(scene, bvh=False).image)
+
+
+def test_the_largest_finite_spheres_get_a_tree():
+    big = np.finfo(float).max
+    rng = np.random.default_rng(5)
+    centers, radii = rng.uniform(-10, 10, (40, 3)), rng.uniform(0.5, 2, 40)
+    centers[3], radii[3] = (big, -big, big / 2), big
+    centers[7], radii[7] = (-big, 0, 0), 1e300
+    centers[9:20] = centers[9]                      # centres that do not spread: split in half
+    well_formed(build(centers, radii), centers, radii)
+
+
+@pytest.mark.parametrize("file,density", [("cover_500.pov", 40), ("bench_100.pov", 40), ("cover_wide.pov", 40)])
+def test_reference_scenes_render_as_with_the_plain_loop(file, density):
+    """The compiled build gives the images of the plain loop (so of the Python build it replaced)."""
+    from rayscope.core.scene.examples import SCENES
+    from rayscope.core.scene.reader import read_file
+    scene = read_file(SCENES / file).scene.with_density(density)
+    assert np.array_equal(render(scene, bvh=True).image, render(scene, bvh=False).image)
+
+
+def test_moving_one_sphere_refits_the_last_tree():
+    """A drag moves one sphere: its tree is refitted (the same rows, new boxes), not built again."""
+    from rayscope.core.render import bvh
+    scene = random_scene(4, 60)
+    first = pack(scene).nodes
+    spheres = list(scene.spheres)
+    spheres[10] = Sphere((25.0, -20.0, -50.0), 4.0, spheres[10].O, spheres[10].finish)
+    moved = Scene(scene.camera, scene.Ia, scene.lights, tuple(spheres), scene.background)
+    packed = pack(moved)
+    assert np.array_equal(packed.nodes[:, COUNT:], first[:, COUNT:])        # the same tree
+    assert np.array_equal(packed.nodes[:, SKIP], first[:, SKIP])
+    well_formed(packed.nodes, packed.spheres[:, :3], packed.spheres[:, 3])
+    fresh = bvh.build(packed.spheres[:, :3], packed.spheres[:, 3])      # what a rebuild would give
+    assert fresh.shape != first.shape or not np.array_equal(fresh[:, COUNT:], first[:, COUNT:])
+    assert np.array_equal(render(moved, bvh=None).image, render(moved, bvh=False).image)

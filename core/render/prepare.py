@@ -103,6 +103,8 @@ def compile_kernel(name):
     m, p = renderer.options("robust", "float64")
     if name == RENDER:
         renderer.warm_up()
+        from rayscope.core.render.bvh import build, refit      # the BVH's build, compiled beside it
+        refit(build(np.zeros((1, 3)), np.ones(1)), np.zeros((1, 3)), np.ones(1))
     elif name == TERMS:
         render_terms(packed, m, p, 0, 1, np.zeros((1, 1, A_LIGHTS + 1, 3), np.float32))
     elif name == INSPECT:
