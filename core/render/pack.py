@@ -14,10 +14,14 @@ MAX_TRACE_LEVEL_CAP = 1000
 
 def pack(scene, bvh=None):
     """The kernels' one scene argument (records.PackedScene). bvh: None uses the BVH from BVH_MIN_SPHERES spheres on; True or False forces it on or off."""
-    spheres = np.zeros((len(scene.spheres), SPHERE_W))
-    for k, sp in enumerate(scene.spheres):
-        f = sp.finish
-        spheres[k] = (*sp.center, sp.radius, *sp.O, f.ka, f.kd, f.ks, f.n, f.kt, f.eta, f.kr)
+    spheres = getattr(scene.spheres, "packed", None)     # the reader's (fast_reader.SphereTuple)
+    if spheres is not None:
+        spheres = spheres.copy()          # the kernels' own: the scene's stays as it was read
+    else:
+        spheres = np.zeros((len(scene.spheres), SPHERE_W))
+        for k, sp in enumerate(scene.spheres):
+            f = sp.finish
+            spheres[k] = (*sp.center, sp.radius, *sp.O, f.ka, f.kd, f.ks, f.n, f.kt, f.eta, f.kr)
     lights = np.zeros((len(scene.lights), LIGHT_W))
     for i, light in enumerate(scene.lights):
         lights[i] = (*light.P, *light.Ip)

@@ -39,7 +39,13 @@ class Source:
     def __init__(self, text, filename="<text>"):
         self.text = text
         self.filename = filename
-        self._line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
+        self._starts = None               # of the lines: counted when a place is first asked for
+
+    @property
+    def _line_starts(self):
+        if self._starts is None:
+            self._starts = [0] + [m.end() for m in re.finditer("\n", self.text)]
+        return self._starts
 
     def position(self, offset):
         line = bisect.bisect_right(self._line_starts, offset)

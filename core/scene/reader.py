@@ -22,8 +22,18 @@ class Parsed:
     text: str
 
 
+# From this many characters on, the text is read by fast_reader.py (compiled; loading it takes a
+# moment that a small scene does not repay), which gives the same Parsed or leaves it to _Reader.
+FAST_FROM = 100_000
+
+
 def read_scene(text, filename="<text>"):
     source = Source(text, filename)
+    if len(text) >= FAST_FROM:
+        from rayscope.core.scene.fast_reader import read_fast
+        parsed = read_fast(source)
+        if parsed is not None:
+            return parsed
     return _Reader(source).scene()
 
 

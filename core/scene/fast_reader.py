@@ -1,0 +1,200 @@
+"""Large scenes read at file speed: the tokens and the spheres in compiled code (fast_scan.py),
+the few other statements by reader.py's own methods, the spans kept in arrays (Spans).
+
+read_fast(source) gives what reader._Reader(source).scene() gives, or None where it cannot be
+sure of that (any error; a character beyond ASCII outside a comment): the caller then reads the text with reader.py,
+which gives the error as it always has. So every error keeps its message and its place.
+"""
+import bisect
+import re
+from collections.abc import Mapping
+
+import numpy as np
+
+from rayscope.core.errors import SceneError
+from rayscope.core.render.kernels.layout import SPHERE_W
+from rayscope.core.scene import keywords as kw
+from rayscope.core.scene import fast_scan as fs
+from rayscope.core.scene.lexer import END, NUMBER, PUNCT, WORD, Token
+from rayscope.core.scene.model import Finish, Scene, Sphere
+
+WORDS = ("sphere", "color", "rgb", "finish") + tuple(kw.FINISH_FIELDS)
+_TABLE = np.zeros((len(WORDS), max(map(len, WORDS))), np.uint8)
+for _w, _word in enumerate(WORDS):
+    _TABLE[_w, :len(_word)] = np.frombuffer(_word.encode(), np.uint8)
+_LENGTHS = np.array([len(w) for w in WORDS], np.int64)
+_KIND = {fs.NUMBER: NUMBER, fs.WORD: WORD, fs.PUNCT: PUNCT}
+
+# a sphere's part -> its slot in the span arrays
+_PARTS = {"": fs.S_SPHERE, ".center": fs.S_CENTER, ".radius": fs.S_RADIUS, ".color": fs.S_COLOR,
+          ".color.rgb": fs.S_RGB, ".finish": fs.S_FINISH}
+_PARTS.update({f".center[{a}]": fs.S_C0 + a for a in range(3)})
+_PARTS.update({f".color.rgb[{a}]": fs.S_R0 + a for a in range(3)})
+_PARTS.update({f".finish.{word}": fs.S_F0 + j for j, word in enumerate(kw.FINISH_FIELDS)})
+_SLOT_NAMES = sorted(_PARTS.items(), key=lambda item: item[1])
+_SPHERE_KEY = re.compile(r"sphere\[(0|[1-9][0-9]*)\](.*)\Z", re.S)
+
+
+class SphereTuple(tuple):
+    """The spheres, with their packed array (`packed`, the layout of kernels/layout.py) beside
+    them: pack() takes that instead of packing sphere by sphere."""
+    packed = None
+
+
+class Spans(Mapping):
+    """reader.py's map of paths to (start, end), with the spheres' parts in an array
+    (spheres, SLOTS, 2; -1 where a part is absent) and the rest in a dict."""
+
+    def __init__(self, other, spheres):
+        self._other = other
+        self._spheres = spheres
+
+    def __getitem__(self, path):
+        if path.startswith("sphere["):
+            match = _SPHERE_KEY.match(path)
+            if match and match.group(2) in _PARTS and int(match.group(1)) < len(self._spheres):
+                start, end = self._spheres[int(match.group(1)), _PARTS[match.group(2)]]
+                if start >= 0:
+                    return int(start), int(end)
+            raise KeyError(path)
+        return self._other[path]
+
+    def __iter__(self):
+        yield from self._other
+        for k in range(len(self._spheres)):
+            for name, slot in _SLOT_NAMES:
+                if self._spheres[k, slot, 0] >= 0:
+                    yield f"sphere[{k}]{name}"
+
+    def __len__(self):
+        return len(self._other) + int(np.count_nonzero(self._spheres[:, :, 0] >= 0))
+
+
+def scan(text):
+    """(the UTF-8 bytes, the tokens as arrays (kinds, starts, ends, ids, values, flags), a function
+    from byte offsets to the text's offsets), or None where the text holds what is not a token (a
+    bad character, an unterminated comment)."""
+    buf = np.frombuffer(text.encode("utf-8", "surrogatepass"), np.uint8)
+    count, kinds, starts, ends, ids, values, flags, bad = fs.scan(buf, _TABLE, _LENGTHS)
+    if bad >= 0:
+        return None
+    tokens = [a[:count] for a in (kinds, starts, ends, ids, values, flags)]
+    kinds, starts, ends, ids, values, flags = tokens
+    later = np.flatnonzero((buf & 0xC0) == 0x80) if len(buf) != len(text) else None  # UTF-8's 2nd.. bytes
+
+    def chars(offsets):
+        return offsets if later is None else offsets - np.searchsorted(later, offsets)
+    slow = np.flatnonzero(flags)                # numbers beyond the exact fast path: Python's own
+    if len(slow):
+        a, b = chars(starts[slow]).tolist(), chars(ends[slow]).tolist()
+        parsed = np.array([float(text[i:j]) for i, j in zip(a, b)])
+        finite = np.isfinite(parsed)             # (the others stay flagged: reader.py names them)
+        values[slow[finite]] = parsed[finite]
+        flags[slow[finite]] = 0
+    return buf, tokens, chars
+
+
+def read_fast(source):
+    text = source.text
+    scanned = scan(text)
+    if scanned is None:
+        return None
+    buf, (kinds, starts, ends, ids, values, flags), chars = scanned
+    count = len(kinds)
+    n = int(np.count_nonzero((kinds == fs.WORD) & (ids == 0)))
+    packed = np.zeros((n, SPHERE_W))
+    f = Finish()
+    packed[:, 4:] = (1.0, 1.0, 1.0, f.ka, f.kd, f.ks, f.n, f.kt, f.eta, f.kr)
+    sphere_spans = np.full((n, fs.SLOTS, 2), -1, np.int64 if len(text) >= 2 ** 31 else np.int32)
+    closings = np.flatnonzero((kinds == fs.PUNCT) & (buf[starts] == ord("}")))
+    newlines = chars(np.flatnonzero(buf == ord("\n")))
+    parts, spans, first = {"lights": []}, {}, set()
+    t = k = 0
+    while t < count:
+        if kinds[t] == fs.WORD and ids[t] == 0:
+            t, read = fs.read_spheres(buf, kinds, starts, ends, ids, values, flags, t, count, packed, sphere_spans, k)
+            if not read:
+                return None
+            k += read
+            continue
+        if kinds[t] != fs.WORD:
+            return None
+        word = buf[starts[t]:ends[t]].tobytes().decode("ascii")
+        if word not in kw.STATEMENTS or word in first:
+            return None
+        if word != "light_source":
+            first.add(word)
+        c = bisect.bisect_left(closings, t)     # the statement's '}': these hold no other block
+        if c == len(closings):
+            return None
+        j = int(closings[c])
+        try:
+            value, reader = _statement(source, word, len(parts["lights"]), _tokens(text, t, j + 1, kinds, chars(starts[t:j + 1]), chars(ends[t:j + 1]), newlines))
+        except SceneError:
+            return None
+        if reader.peek().kind != END:
+            return None
+        spans.update(reader.spans)
+        if word == "light_source":
+            parts["lights"].append(value)
+        elif word == "global_settings":
+            parts.update(value)
+        else:
+            parts[{"light_ambient": "Ia"}.get(word, word)] = value
+        t = j + 1
+    if k != n:
+        return None
+    parts["lights"] = tuple(parts["lights"])
+    parts["spheres"] = spheres(packed)
+    if len(buf) != len(text):
+        sphere_spans = np.where(sphere_spans >= 0, chars(sphere_spans), -1).astype(sphere_spans.dtype)
+    from rayscope.core.scene.reader import Parsed
+    return Parsed(Scene(**parts), Spans(spans, sphere_spans), text)
+
+
+def _statement(source, word, lights, tokens):
+    from rayscope.core.scene.reader import _Reader
+    reader = _Reader(source, tokens)
+    start = reader.take()
+    if word == "camera":
+        return reader.block("camera", start, reader.camera), reader
+    if word in ("light_ambient", "background"):
+        return reader.block(word, start, reader.single_color), reader
+    if word == "light_source":
+        return reader.block(f"light_source[{lights}]", start, reader.light_source), reader
+    return reader.block("global_settings", start, reader.global_settings), reader
+
+
+def _tokens(text, t0, t1, kinds, starts, ends, newlines):
+    """reader.py's tokens t0..t1 (then END), each with its line and column; starts and ends: of
+    these tokens only, as offsets in the text."""
+    def place(offset):
+        line = int(np.searchsorted(newlines, offset)) + 1
+        return line, offset - (int(newlines[line - 2]) + 1 if line > 1 else 0) + 1
+    out = []
+    for t in range(t0, t1):
+        a, b = int(starts[t - t0]), int(ends[t - t0])
+        out.append(Token(_KIND[int(kinds[t])], text[a:b], a, b, *place(a)))
+    end = int(ends[-1])
+    out.append(Token(END, "", end, end, *place(end)))
+    return out
+
+
+def spheres(packed):
+    """The Sphere of each packed row, equal to reader.py's (equal finishes and colors shared; made
+    without the frozen dataclass's __init__, which takes three times as long)."""
+    finishes, colors, out = {}, {}, []
+    new = object.__new__
+    for row in packed.tolist():
+        O = tuple(row[4:7])
+        O = colors.setdefault(O, O)
+        key = tuple(row[7:14])
+        finish = finishes.get(key)
+        if finish is None:
+            finish = finishes[key] = Finish(*key)
+        sphere = new(Sphere)
+        sphere.__dict__.update(center=(row[0], row[1], row[2]), radius=row[3], O=O, finish=finish)
+        out.append(sphere)
+    result = SphereTuple(out)
+    result.packed = packed
+    return result

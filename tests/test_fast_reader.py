@@ -1,0 +1,55 @@
+"""Large scenes are read by fast_reader.py: the same Scene and spans as reader.py's, and for a bad
+input the same error (the fast path declines it and reader.py reads the text)."""
+import pytest
+
+from rayscope.core.errors import SceneError
+from rayscope.core.render.pack import pack
+from rayscope.core.scene import reader
+from rayscope.core.scene.examples import SCENES
+from rayscope.core.scene.fast_reader import read_fast
+from rayscope.core.scene.lexer import Source
+
+NAMES = sorted(p.name for p in SCENES.glob("*.pov"))
+
+
+def slow(text, name="f.pov"):
+    return reader._Reader(Source(text, name)).scene()
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_every_example_scene_reads_as_reader_py_reads_it(name):
+    text = (SCENES / name).read_text()
+    fast, expected = read_fast(Source(text, name)), slow(text, name)
+    assert fast is not None
+    assert fast.scene == expected.scene
+    assert dict(fast.spans) == expected.spans and len(fast.spans) == len(expected.spans)
+    assert (pack(fast.scene).spheres == pack(expected.scene).spheres).all()
+
+
+NUMBERS = "sphere { <1e-5, 123456789012345678901234, .5>, 5. color rgb <0.1, 2.5e+1, 0> finish { index 1.000000000000000111 ambient 0.30000000000000004 } }"
+
+
+def test_numbers_beyond_the_exact_fast_path_read_as_python_reads_them():
+    text = NUMBERS + "\n" + " " * reader.FAST_FROM
+    parsed = reader.read_scene(text)
+    assert parsed.scene == slow(text).scene
+    assert parsed.scene.spheres[0].center == (1e-5, 123456789012345678901234.0, 0.5)
+    assert parsed.scene.spheres[0].finish.ka == 0.30000000000000004
+
+
+BAD = ["sphere { <0, 0, 0>, -1 }", "sphere { <0, 0, 0>, 1 finish { ambient 1 ambient 2 } }",
+       "sphere { <0, 0, 1e400>, 1 }", "sphere { <0, 0, 0> 1 color rgb <1, -1, 0> }", "camera { density 0 }",
+       "sphere { <0, 0, 0>, 1 } /* open", "sphere { <0, 0, 0>, 1 } @", "camera { } camera { }",
+       "sphere { <0, 0, 0>, 1 finish { phong_sise 3 } }", "sphere { <0, 0, 0>, 1"]
+
+
+@pytest.mark.parametrize("bad", BAD)
+def test_a_bad_large_scene_gets_reader_pys_error(bad):
+    good = (SCENES / "cover_500.pov").read_text()
+    text = good + bad + "\n" + good.split("\n", 6)[-1] * (1 + reader.FAST_FROM // len(good))
+    assert len(text) >= reader.FAST_FROM
+    with pytest.raises(SceneError) as fast:
+        reader.read_scene(text, "big.pov")
+    with pytest.raises(SceneError) as expected:
+        slow(text, "big.pov")
+    assert str(fast.value) == str(expected.value) and fast.value.line > 2000
