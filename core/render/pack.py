@@ -14,7 +14,7 @@ MAX_TRACE_LEVEL_CAP = 1000
 
 def pack(scene, bvh=None):
     """The kernels' one scene argument (records.PackedScene). bvh: None uses the BVH from BVH_MIN_SPHERES spheres on; True or False forces it on or off."""
-    spheres = getattr(scene.spheres, "packed", None)     # the reader's (fast_reader.SphereTuple)
+    spheres = getattr(scene.spheres, "packed", None)     # the reader's (fast_reader.Spheres)
     if spheres is not None:
         spheres = spheres.copy()          # the kernels' own: the scene's stays as it was read
     else:

@@ -7,7 +7,8 @@ which gives the error as it always has. So every error keeps its message and its
 """
 import bisect
 import re
-from collections.abc import Mapping
+import weakref
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -35,10 +36,54 @@ _SLOT_NAMES = sorted(_PARTS.items(), key=lambda item: item[1])
 _SPHERE_KEY = re.compile(r"sphere\[(0|[1-9][0-9]*)\](.*)\Z", re.S)
 
 
-class SphereTuple(tuple):
-    """The spheres, with their packed array (`packed`, the layout of kernels/layout.py) beside
-    them: pack() takes that instead of packing sphere by sphere."""
-    packed = None
+class Spheres(Sequence):
+    """A scene's spheres as one packed array (`packed`, the layout of kernels/layout.py), each
+    Sphere made when it is asked for: a tuple of Sphere objects to every reader of the Scene
+    (equal to one, hashed as one), without 100,000 of them kept; pack() takes the array whole."""
+
+    def __init__(self, packed):
+        self.packed = packed
+        self._finishes = {}
+        self._made = weakref.WeakValueDictionary()   # the same object while anyone holds it
+
+    def __len__(self):
+        return len(self.packed)
+
+    def __getitem__(self, k):
+        if isinstance(k, slice):
+            return tuple(self[i] for i in range(*k.indices(len(self))))
+        k = range(len(self))[k]                 # (IndexError past the end, as a tuple's)
+        sphere = self._made.get(k)
+        if sphere is None:
+            row = self.packed[k].tolist()
+            key = tuple(row[7:14])
+            finish = self._finishes.get(key)
+            if finish is None:
+                finish = self._finishes[key] = Finish(*key)
+            sphere = self._made[k] = Sphere((row[0], row[1], row[2]), row[3], (row[4], row[5], row[6]), finish)
+        return sphere
+
+    def __iter__(self):
+        return (self[k] for k in range(len(self)))
+
+    def __eq__(self, other):
+        if isinstance(other, Spheres):
+            return self.packed.shape == other.packed.shape and bool((self.packed == other.packed).all())
+        if isinstance(other, (tuple, Sequence)) and not isinstance(other, (str, list)):
+            return len(other) == len(self) and all(a == b for a, b in zip(self, other))
+        return NotImplemented
+
+    def __hash__(self):
+        return hash(tuple(self))
+
+    def __add__(self, other):
+        return tuple(self) + tuple(other)
+
+    def __radd__(self, other):
+        return tuple(other) + tuple(self)
+
+    def __repr__(self):
+        return repr(tuple(self))
 
 
 class Spans(Mapping):
@@ -145,7 +190,7 @@ def read_fast(source):
     if k != n:
         return None
     parts["lights"] = tuple(parts["lights"])
-    parts["spheres"] = spheres(packed)
+    parts["spheres"] = Spheres(packed)
     if len(buf) != len(text):
         sphere_spans = np.where(sphere_spans >= 0, chars(sphere_spans), -1).astype(sphere_spans.dtype)
     from rayscope.core.scene.reader import Parsed
@@ -180,21 +225,3 @@ def _tokens(text, t0, t1, kinds, starts, ends, newlines):
     return out
 
 
-def spheres(packed):
-    """The Sphere of each packed row, equal to reader.py's (equal finishes and colors shared; made
-    without the frozen dataclass's __init__, which takes three times as long)."""
-    finishes, colors, out = {}, {}, []
-    new = object.__new__
-    for row in packed.tolist():
-        O = tuple(row[4:7])
-        O = colors.setdefault(O, O)
-        key = tuple(row[7:14])
-        finish = finishes.get(key)
-        if finish is None:
-            finish = finishes[key] = Finish(*key)
-        sphere = new(Sphere)
-        sphere.__dict__.update(center=(row[0], row[1], row[2]), radius=row[3], O=O, finish=finish)
-        out.append(sphere)
-    result = SphereTuple(out)
-    result.packed = packed
-    return result
