@@ -119,14 +119,17 @@ class _Entry:
 
 def read_lesson(path):
     """The Lesson in the file at `path`, every step checked; a mistake is a one-line SceneError."""
+    from rayscope.core.scene.reader import decode
     path = str(path)
     try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-    except UnicodeDecodeError as e:
-        raise RayscopeError(f"{path}: cannot read the lesson: not UTF-8 text (byte {e.start})") from None
+        with open(path, "rb") as f:
+            data = f.read()
     except OSError as e:
         raise RayscopeError(f"{path}: cannot read the lesson: {(e.strerror or str(e)).lower()}") from None
+    try:
+        text = decode(data, path)          # UTF-8 with or without a byte-order mark, CRLF or LF
+    except SceneError as e:
+        raise RayscopeError(str(e)) from None
     return read_lesson_text(text, path)
 
 

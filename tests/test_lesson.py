@@ -256,3 +256,11 @@ def test_comments_continuations_and_line_ends():
             "    two\r\n# a comment again\r\ndo = x\r\n")
     step, = read_lesson_text(text, "my.lesson").steps
     assert step.point == "one # not a comment: text\n\ntwo" and step.do == "x"
+
+
+def test_a_lesson_and_its_scene_with_a_byte_order_mark_and_crlf_read(tmp_path):
+    """What Windows Notepad writes (issue 41.3), in the lesson and in the scene it names."""
+    (tmp_path / "s.pov").write_bytes(b"\xef\xbb\xbfsphere { <0, 0, 0>, 3 }\r\n")
+    (tmp_path / "my.lesson").write_bytes(b"\xef\xbb\xbf[step]\r\ntitle = A\r\nscene = s.pov\r\n")
+    lesson = read_lesson(tmp_path / "my.lesson")
+    assert lesson.steps[0].title == "A"

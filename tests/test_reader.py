@@ -154,3 +154,38 @@ def test_tokens_know_their_place_after_comments_and_blank_lines():
         line = text.count("\n", 0, t.start) + 1
         col = t.start - (text.rfind("\n", 0, t.start) + 1) + 1
         assert (t.line, t.col) == (line, col) and text[t.start:t.end] == t.text, t
+
+
+@pytest.mark.parametrize("data", [b"\xef\xbb\xbfsphere { <0, 0, 0>, 2 }\r\ncamera { density 40 }\r\n",
+                                  b"sphere { <0, 0, 0>, 2 }\r\ncamera { density 40 }\r\n",
+                                  b"\xef\xbb\xbfsphere { <0, 0, 0>, 2 }\ncamera { density 40 }\n"])
+def test_a_byte_order_mark_and_crlf_line_ends_are_read(tmp_path, data):
+    """What Windows Notepad writes (issue 41.3): its errors keep their line and column too."""
+    path = tmp_path / "notepad.pov"
+    path.write_bytes(data)
+    scene = read_file(path).scene
+    assert scene.spheres[0].radius == 2 and scene.camera.density == 40
+    path.write_bytes(data.replace(b"density 40", b"density 4O"))
+    with pytest.raises(SceneError) as info:
+        read_file(path)
+    assert (info.value.line, info.value.col) == (2, 19)          # the byte-order mark takes no column
+
+
+def test_a_latin_1_file_is_named_with_its_byte_and_place(tmp_path):
+    path = tmp_path / "povray_sample.pov"
+    path.write_bytes(b"// a sample\n// Caf\xe9 scene\nsphere { <0, 0, 0>, 1 }\n")
+    with pytest.raises(SceneError) as info:
+        read_file(path)
+    message = str(info.value)
+    assert message.startswith(f"{path}:2:7: not UTF-8 text: byte 0xe9 (offset 18)") and "\n" not in message
+
+
+@pytest.mark.parametrize("text,where,name", [("#version 3.7;\nsphere { <0, 0, 0>, 1 }", "1:1", "#version"),
+                                             ('camera { }\n  #include "colors.inc"', "2:3", "#include"),
+                                             ("#declare R = 3;", "1:1", "#declare"),
+                                             ("sphere { <0, 0, 0>, 1 }\n# ", "2:1", None)])
+def test_a_povray_directive_is_named_as_one(text, where, name):
+    message = error_of(text)
+    assert message.startswith(f"lesson.pov:{where}: ")
+    assert (f"'{name}' is a POV-Ray directive" if name else "'#' starts a POV-Ray directive") in message
+    assert "docs/scene-language.md" in message and "\n" not in message

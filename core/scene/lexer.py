@@ -56,6 +56,17 @@ class Source:
         return SceneError(message, self.filename, line, col, offset, length)
 
 
+_DIRECTIVE = re.compile(r"#\s*([A-Za-z_][A-Za-z0-9_]*)?")
+
+
+def _directive(source, i):
+    """A POV-Ray file's `#version`, `#include`, `#declare`...: named, and where the language is."""
+    m = _DIRECTIVE.match(source.text, i)
+    name = f"'#{m.group(1)}' is a POV-Ray directive" if m.group(1) else "'#' starts a POV-Ray directive"
+    return source.error(f"{name}, outside Rayscope's scene language (a POV-Ray file? docs/scene-language.md "
+                        "describes what Rayscope reads)", i, m.end() - i)
+
+
 def tokenize(source, start=0, end=None):
     """Return the list of tokens of `source` (of its text from `start` to `end` only, when given),
     ending with an END token."""
@@ -72,6 +83,8 @@ def tokenize(source, start=0, end=None):
                 line_start = text.rfind("\n", i, m.end()) + 1
         elif group == "open":
             raise source.error("unterminated comment '/*' (expected '*/' before the end of the file)", i, 2)
+        elif group == "bad" and text[i] == "#":
+            raise _directive(source, i)
         elif group == "bad":
             raise source.error(f"unexpected character {text[i]!r}", i)
         else:

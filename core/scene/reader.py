@@ -5,6 +5,7 @@ parameter path (core/scene/paths.py: "sphere[0].finish.ambient", "camera.locatio
 (start, end) offsets of its text, so an editor can change one number and leave the rest.
 A block's span ends just after its closing brace.
 """
+import codecs
 import difflib
 import math
 from dataclasses import dataclass, replace
@@ -85,18 +86,34 @@ def reread(parsed, text, key, filename="<text>"):
 
 
 def read_text(path):
-    """A scene file's text; a missing or unreadable file is a SceneError naming it."""
+    """A scene (lesson, presets) file's text; a missing or unreadable file is a SceneError naming it."""
     try:
-        with open(path, encoding="utf-8") as f:
-            return f.read()
+        with open(path, "rb") as f:
+            data = f.read()
     except FileNotFoundError:
         raise SceneError("no such file", str(path), 1, 1) from None
     except IsADirectoryError:
         raise SceneError("is a directory, not a scene file", str(path), 1, 1) from None
-    except UnicodeDecodeError as e:
-        raise SceneError(f"not a text file (invalid UTF-8 at byte {e.start})", str(path), 1, 1) from None
     except OSError as e:
         raise SceneError(f"cannot read: {e.strerror}", str(path), 1, 1) from None
+    return decode(data, str(path))
+
+
+def decode(data, filename):
+    """The text of a file's bytes: UTF-8 with or without a byte-order mark, line ends CRLF, CR or
+    LF (read as LF, as Python's text files read them: what Windows Notepad writes reads too).
+    Another encoding is a SceneError at the first byte that is not UTF-8, naming it."""
+    skip = len(codecs.BOM_UTF8) if data.startswith(codecs.BOM_UTF8) else 0
+    try:
+        text = data[skip:].decode("utf-8")
+    except UnicodeDecodeError as e:
+        at = skip + e.start
+        line_start = data.rfind(b"\n", 0, at) + 1
+        col = len(data[max(line_start, skip):at].decode("utf-8", "replace")) + 1
+        raise SceneError(f"not UTF-8 text: byte 0x{data[at]:02x} (offset {at}) cannot be read as UTF-8 (a Latin-1 or "
+                         "other 8-bit file? save it as UTF-8)", filename, data.count(b"\n", 0, at) + 1, col,
+                         len(data[skip:at].decode("utf-8", "replace"))) from None
+    return text.replace("\r\n", "\n").replace("\r", "\n") if "\r" in text else text
 
 
 def read_file(path):
