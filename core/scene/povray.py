@@ -64,24 +64,54 @@ def to_pov(scene, name="scene.pov"):
              f"background {{ color rgb {vec(scene.background)} }}"]
     for light in scene.lights:
         lines.append(f"light_source {{ {vec(light.P, True)} color rgb {vec(light.Ip)} }}")
-    for sp in scene.spheres:
-        f = sp.finish
-        pigment = (f"rgbt <{', '.join(num(x) for x in sp.O)}, {num(f.kt)}>"
-                   if f.kt > 0 else f"rgb {vec(sp.O)}")
-        finish = f"ambient {num(f.ka)} diffuse {num(f.kd)}"
-        if f.ks > 0:
-            finish += f" phong {num(f.ks)} phong_size {num(f.n)}"
-            if not is_white(sp.O):
-                finish += " metallic"
-        if f.kr > 0:
-            finish += f" reflection {num(f.kr)}"
-        lines.append(f"sphere {{ {vec(sp.center, True)}, {num(sp.radius)}")
-        lines.append(f"  pigment {{ color {pigment} }}")
-        lines.append(f"  finish {{ {finish} }}")
-        if f.kt > 0:
-            lines.append(f"  interior {{ ior {num(f.eta)} }}")
-        lines.append("}")
+    lines += sphere_lines(scene.spheres)
     return "\n".join(lines) + "\n"
+
+
+def sphere_rows(spheres):
+    """Each sphere as a list in the packed layout (kernels/layout.py): the reader's packed array
+    where it kept one (fast_reader.Spheres), else made from the Sphere objects."""
+    packed = getattr(spheres, "packed", None)
+    if packed is not None:
+        return packed.tolist()
+    return [[*sp.center, sp.radius, *sp.O, sp.finish.ka, sp.finish.kd, sp.finish.ks, sp.finish.n,
+             sp.finish.kt, sp.finish.eta, sp.finish.kr] for sp in spheres]
+
+
+def sphere_lines(spheres):
+    """The spheres' POV-Ray lines. 100,000 spheres in about a second: the texts of colors and
+    finishes, which repeat, are made once each; a coordinate's is num()'s, inlined."""
+    known, finishes, lines = {}, {}, []
+
+    def once(x):
+        text = known.get(x)
+        if text is None:
+            text = known[x] = num(x)
+        return text
+
+    def coordinate(x):
+        text = repr(x + 0.0)
+        return text[:-2] if text.endswith(".0") else text
+    for x, y, z, r, R, G, B, ka, kd, ks, n, kt, eta, kr in sphere_rows(spheres):
+        lines.append(f"sphere {{ <{coordinate(x)}, {coordinate(y)}, {coordinate(-z)}>, {coordinate(r)}")
+        O = f"{once(R)}, {once(G)}, {once(B)}"
+        lines.append(f"  pigment {{ color rgbt <{O}, {once(kt)}> }}" if kt > 0 else f"  pigment {{ color rgb <{O}> }}")
+        key = (ka, kd, ks, n, kr, R == G == B == 1.0)
+        finish = finishes.get(key)
+        if finish is None:
+            finish = f"ambient {num(ka)} diffuse {num(kd)}"
+            if ks > 0:
+                finish += f" phong {num(ks)} phong_size {num(n)}"
+                if not key[-1]:
+                    finish += " metallic"
+            if kr > 0:
+                finish += f" reflection {num(kr)}"
+            finish = finishes[key] = f"  finish {{ {finish} }}"
+        lines.append(finish)
+        if kt > 0:
+            lines.append(f"  interior {{ ior {once(eta)} }}")
+        lines.append("}")
+    return lines
 
 
 def export(scene, path):
