@@ -105,6 +105,9 @@ def compile_kernel(name):
         renderer.warm_up()
         from rayscope.core.render.bvh import build, refit      # the BVH's build, compiled beside it
         refit(build(np.zeros((1, 3)), np.ones(1)), np.zeros((1, 3)), np.ones(1))
+        from rayscope.core.scene.fast_reader import read_fast  # and the large scenes' reader
+        from rayscope.core.scene.lexer import Source
+        read_fast(Source("sphere { <0, 0, 0>, 1 }"))
     elif name == TERMS:
         render_terms(packed, m, p, 0, 1, np.zeros((1, 1, A_LIGHTS + 1, 3), np.float32))
     elif name == INSPECT:
