@@ -53,3 +53,19 @@ def test_a_bad_large_scene_gets_reader_pys_error(bad):
     with pytest.raises(SceneError) as expected:
         slow(text, "big.pov")
     assert str(fast.value) == str(expected.value) and fast.value.line > 2000
+
+
+def test_a_slider_edit_of_a_large_scene_rereads_as_the_whole_text_reads():
+    """reread() on a large scene's arrays: the same Scene and spans as reading the edited text whole."""
+    from rayscope.core.scene.edit import set_value
+    text = (SCENES / "cover_500.pov").read_text()
+    text = text + text.split("\n", 6)[-1] * (1 + reader.FAST_FROM // len(text))
+    parsed = reader.read_scene(text, "big.pov")
+    for path, value in (("sphere[7].center", (1.5, -2.25, 3.0)), ("sphere[3].finish.ambient", 0.125),
+                        ("camera.location[2]", 50.0), ("sphere[900].radius", 2.5)):
+        edited = set_value(parsed, path, value)
+        again = reader.reread(parsed, edited, path.split(".")[0], "big.pov")
+        whole = slow(edited, "big.pov")
+        assert again is not None and again.scene == whole.scene and dict(again.spans) == whole.spans
+        assert (pack(again.scene).spheres == pack(whole.scene).spheres).all()
+        parsed = again

@@ -66,6 +66,13 @@ class Spheres(Sequence):
     def __iter__(self):
         return (self[k] for k in range(len(self)))
 
+    def replaced(self, k, sphere):
+        """These spheres with sphere k replaced (a slider's edit): the array copied, one row new."""
+        packed = self.packed.copy()
+        f = sphere.finish
+        packed[k] = (*sphere.center, sphere.radius, *sphere.O, f.ka, f.kd, f.ks, f.n, f.kt, f.eta, f.kr)
+        return Spheres(packed)
+
     def __eq__(self, other):
         if isinstance(other, Spheres):
             return self.packed.shape == other.packed.shape and bool((self.packed == other.packed).all())
@@ -113,6 +120,23 @@ class Spans(Mapping):
 
     def __len__(self):
         return len(self._other) + int(np.count_nonzero(self._spheres[:, :, 0] >= 0))
+
+    def reread(self, key, end, delta, new):
+        """These spans after statement `key`, which ended at `end`, was read again (reader.reread):
+        every offset from `end` on moved by `delta`, the statement's own spans those of `new`."""
+        shift = lambda a: a + delta if a >= end else a
+        other = {path: (shift(a), shift(b)) for path, (a, b) in self._other.items()
+                 if path != key and not path.startswith(key + ".")}
+        spheres = np.where(self._spheres >= end, self._spheres + delta, self._spheres)
+        match = _SPHERE_KEY.match(key)
+        if match:
+            k = int(match.group(1))
+            spheres[k] = -1
+            for path, span in new.items():
+                spheres[k, _PARTS[_SPHERE_KEY.match(path).group(2)]] = span
+        else:
+            other.update(new)
+        return Spans(other, spheres)
 
 
 def scan(text):

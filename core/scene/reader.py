@@ -75,10 +75,15 @@ def reread(parsed, text, key, filename="<text>"):
         return None
     if reader.peek().kind != END:
         return None
-    spans = {path: (a + delta if a >= end else a, b + delta if b >= end else b)
-             for path, (a, b) in parsed.spans.items() if path != key and not path.startswith(key + ".")}
-    spans.update(reader.spans)
-    if indexed:
+    if hasattr(parsed.spans, "reread"):          # a large scene's (fast_reader.Spans): in arrays
+        spans = parsed.spans.reread(key, end, delta, reader.spans)
+    else:
+        spans = {path: (a + delta if a >= end else a, b + delta if b >= end else b)
+                 for path, (a, b) in parsed.spans.items() if path != key and not path.startswith(key + ".")}
+        spans.update(reader.spans)
+    if indexed and hasattr(getattr(parsed.scene, field), "replaced"):    # fast_reader.Spheres
+        value = getattr(parsed.scene, field).replaced(paths.parse(key).index, value)
+    elif indexed:
         items = list(getattr(parsed.scene, field))
         items[paths.parse(key).index] = value
         value = tuple(items)
