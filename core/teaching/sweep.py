@@ -13,7 +13,9 @@ with the numpy renderer instead, within 1/255; the sweep waits for the kernel, s
 its frames are always the kernel's.)
 
     -o OUT.gif     an animated GIF, one frame per value, the value written in a strip under the image
-    -o OUT.png     a filmstrip: the frames side by side (in rows when many), each value under its frame
+                   as the lecture names it, rounded: `η = 1.33`, `n = 60`, `E z = 12.5`
+    -o OUT.png     a filmstrip: the frames side by side (in rows when many), each value under its frame,
+                   the parameter's name and path over them (`η: sphere[0].finish.index`)
                    (in both, a sweep of camera.density shows every frame at the largest one's size,
                    each pixel a block)
     --frames DIR   DIR/frame-000.png, frame-001.png, ...: the plain images
@@ -24,7 +26,6 @@ core (numba prange), so frames side by side would only share the same cores.
 import io
 import math
 import os
-import sys
 import time
 
 from rayscope.core.errors import RayscopeError, SceneError
@@ -87,6 +88,38 @@ def value_text(value, integer=False):
     """A value as the scene's text writes it: '60', '0.25', '1e-05'."""
     from rayscope.core.scene.writer import number
     return str(int(round(value))) if integer else number(float(value))
+
+
+def rounded(value, digits=3):
+    """A value for a frame's label, to `digits` significant digits: '1.33' for 1.3300000000000001,
+    '0.25', '700', '0.000123', '1.5e-07'; a whole number as it is."""
+    value = float(value)
+    if value == int(value) and abs(value) < 1e15:
+        return str(int(value))
+    e = math.floor(math.log10(abs(value)))
+    if -4 <= e < 15:
+        text = f"{value:.{max(0, digits - 1 - e)}f}"
+        return text.rstrip("0").rstrip(".") if "." in text else text
+    mantissa, exponent = f"{value:.{digits - 1}e}".split("e")
+    return f"{mantissa.rstrip('0').rstrip('.') if '.' in mantissa else mantissa}e{int(exponent)}"
+
+
+def frame_labels(param, values):
+    """Each frame's label: the parameter as the lecture names it and its value rounded, 'η = 1.33',
+    'n = 60', 'E z = 12.5'; with as many digits (3 to 6) as tell every two different values apart."""
+    from rayscope.core.scene import paths
+    name = paths.lecture_name(param)
+    for digits in range(3, 7):
+        texts = [rounded(v, digits) for v in values]
+        if len(set(texts)) == len(set(float(v) for v in values)):
+            break
+    return [f"{name} = {text}" for text in texts]
+
+
+def sweep_title(param):
+    """A filmstrip's heading: the lecture's name and the path it sweeps, 'η: sphere[0].finish.index'."""
+    from rayscope.core.scene import paths
+    return f"{paths.lecture_name(param)}: {paths.format(paths.parse(param))}"
 
 
 def sweep_scenes(parsed, param, values, filename="<scene>"):
@@ -223,36 +256,7 @@ def write_filmstrip(path, images, labels, title="", columns=None, gap=8):
     return sheet.size
 
 
-# -- the command ------------------------------------------------------------------------------
-
-def add_parser(sub):
-    """The `sweep` command on core/cli.py's subparsers."""
-    p = sub.add_parser("sweep", help="one image per value of a parameter: an animated GIF, a filmstrip, or frames",
-                       usage="rayscope sweep SCENE PARAM (--values V1,V2,... | --from A --to B --steps N [--log]) "
-                             "[-o OUT.gif | -o OUT.png] [--frames DIR]",
-                       description="Render SCENE once for each value of PARAM, a parameter path such as "
-                                   "sphere[0].finish.phong_size (docs/scene-language.md, section 7).")
-    p.add_argument("scene", help="a scene file, or an example's name")
-    p.add_argument("param", help="the parameter path: sphere[0].finish.phong_size, camera.location[2], ...")
-    p.add_argument("--values", metavar="V1,V2,...", help="the values, separated by commas")
-    p.add_argument("--from", dest="start", metavar="A", help="the first value")
-    p.add_argument("--to", dest="stop", metavar="B", help="the last value")
-    p.add_argument("--steps", type=int, metavar="N", help="how many values from A to B")
-    p.add_argument("--log", action="store_true", help="space the values geometrically (for n, say)")
-    p.add_argument("-o", "--output", action="append", default=[], metavar="OUT",
-                   help="OUT.gif: an animated GIF; OUT.png: a filmstrip (may be given twice)")
-    p.add_argument("--frames", metavar="DIR", help="write DIR/frame-000.png, ...: the plain images")
-    p.add_argument("--columns", type=int, metavar="C", help="frames per row of the filmstrip (default: up to 6)")
-    p.add_argument("--seconds", type=float, default=0.8, metavar="S", help="seconds per frame of the GIF (default 0.8)")
-    p.add_argument("--density", type=int, help="override the camera's density")
-    p.add_argument("--aa", type=int, default=1, help="a x a antialiasing samples per pixel (default 1)")
-    p.add_argument("--method", default="robust", help="ray-sphere intersection: robust (default) or naive")
-    p.add_argument("--precision", default="float64", help="geometry precision: float64 (default) or float32")
-    p.set_defaults(run=run)
-    return p
-
-
-def _check_output(path, what):
+def check_output(path, what):
     """Refuse, before any rendering, an output that cannot be written."""
     full = os.path.abspath(path)
     folder = os.path.dirname(full)
@@ -264,7 +268,7 @@ def _check_output(path, what):
         raise RayscopeError(f"{path}: cannot write {what}: permission denied")
 
 
-def _check_folder(path):
+def check_folder(path):
     if os.path.exists(path) and not os.path.isdir(path):
         raise RayscopeError(f"{path}: cannot write the frames: it is a file, not a folder")
     try:
@@ -273,30 +277,6 @@ def _check_folder(path):
         raise RayscopeError(f"{path}: cannot write the frames: {(e.strerror or str(e)).lower()}") from None
     if not os.access(path, os.W_OK):
         raise RayscopeError(f"{path}: cannot write the frames: permission denied")
-
-
-def run(args):
-    from rayscope.core.scene.examples import scene_path
-    from rayscope.core.scene.reader import read_file
-    outputs = list(args.output)
-    if not outputs and not args.frames:
-        raise RayscopeError("a sweep needs an output: -o OUT.gif, -o OUT.png or --frames DIR")
-    start = None if args.start is None else parse_number(args.start, "--from")
-    stop = None if args.stop is None else parse_number(args.stop, "--to")
-    values = sweep_values(args.values, start, stop, args.steps, args.log)
-    path = scene_path(args.scene)
-    parsed = read_file(path)
-
-    def progress(k, total, seconds, label):
-        print(f"sweep: frame {k} of {total} ({label}) in {seconds:.2f} s", file=sys.stderr, flush=True)
-
-    began = time.perf_counter()
-    written = make_sweep(parsed, args.param, values, outputs, args.frames, filename=os.path.basename(path),
-                         aa=args.aa, method=args.method, precision=args.precision, density=args.density,
-                         columns=args.columns, seconds=args.seconds, rounded=args.values is None, progress=progress)
-    n = len(values)
-    print(f"sweep: {n} frame{'s' if n != 1 else ''} of {args.param} in {time.perf_counter() - began:.1f} s: "
-          f"{', '.join(written)}", file=sys.stderr)
 
 
 def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>", aa=1, method="robust",
@@ -315,7 +295,7 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
     for out in outputs:
         if not out.lower().endswith((".gif", ".png")):
             raise RayscopeError(f"{out}: -o needs OUT.gif (an animated GIF) or OUT.png (a filmstrip)")
-        _check_output(out, "the GIF" if out.lower().endswith(".gif") else "the filmstrip")
+        check_output(out, "the GIF" if out.lower().endswith(".gif") else "the filmstrip")
     R.check_aa(aa)
     R.options(method, precision)
     p = paths.check(parsed.scene, param)
@@ -332,8 +312,8 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
     swept = sweep_scenes(parsed, p, values, filename)
     scenes = [scene if density is None else scene.with_density(density) for _, _, scene in swept]
     if frames:
-        _check_folder(frames)
-    labels = [f"{p} = {value_text(v, integer)}" for v, _, _ in swept]
+        check_folder(frames)
+    labels = frame_labels(p, [v for v, _, _ in swept])
     n = len(scenes)
     images = render_frames(scenes, aa, method, precision,
                            (lambda k, total, t: progress(k, total, t, labels[k - 1])) if progress else None,
@@ -348,6 +328,6 @@ def make_sweep(parsed, param, values, outputs=(), frames=None, filename="<scene>
         if out.lower().endswith(".gif"):
             write_gif(out, images, labels, seconds)
         else:
-            write_filmstrip(out, images, [value_text(v, integer) for v, _, _ in swept], str(p), columns)
+            write_filmstrip(out, images, labels, sweep_title(p), columns)
         written.append(out)
     return written
