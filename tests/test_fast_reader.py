@@ -69,3 +69,9 @@ def test_a_slider_edit_of_a_large_scene_rereads_as_the_whole_text_reads():
         assert again is not None and again.scene == whole.scene and dict(again.spans) == whole.spans
         assert (pack(again.scene).spheres == pack(whole.scene).spheres).all()
         parsed = again
+
+
+def test_the_packed_layout_is_the_kernels():
+    from rayscope.core.render.kernels import layout
+    from rayscope.core.scene import fast_reader
+    assert fast_reader.SPHERE_W == layout.SPHERE_W and (layout.CX, layout.RADIUS, layout.OR, layout.KA, layout.KR) == (0, 3, 4, 7, 13)

@@ -5,7 +5,7 @@ one module per subcommand in this folder, each with add_parser(sub) and run(args
     rayscope render SCENE -o OUT.png          render to PNG  (--default for the lecture scene)
     rayscope inspect SCENE I J                the ray tree behind pixel (I, J)
     rayscope accuracy OUTDIR                  the accuracy charts
-    rayscope bench [--out DIR]                speed against accuracy, every method
+    rayscope bench [--out DIR] [--scale]      speed against accuracy, every method; --scale: against the sphere count
     rayscope export-pov SCENE OUT.pov         the scene in POV-Ray's language
     rayscope examples                         the bundled scenes, and what each teaches
     rayscope prepare                          compile every kernel now (once, before a class)

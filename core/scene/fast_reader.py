@@ -13,12 +13,15 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from rayscope.core.errors import SceneError
-from rayscope.core.render.kernels.layout import SPHERE_W
 from rayscope.core.scene import keywords as kw
 from rayscope.core.scene import fast_scan as fs
 from rayscope.core.scene.lexer import END, NUMBER, PUNCT, WORD, Token
 from rayscope.core.scene.model import Finish, Scene, Sphere
 
+# a packed sphere: C (3), r, O (3), ka, kd, ks, n, kt, eta, kr: core/render/kernels/layout.py's
+# layout, written out here since the scene layer does not import the renderer (tests/test_fast_reader.py
+# holds the two equal)
+SPHERE_W = 14
 WORDS = ("sphere", "color", "rgb", "finish") + tuple(kw.FINISH_FIELDS)
 _TABLE = np.zeros((len(WORDS), max(map(len, WORDS))), np.uint8)
 for _w, _word in enumerate(WORDS):
