@@ -93,9 +93,8 @@ def sphere_lines(spheres):
         text = repr(x + 0.0)
         return text[:-2] if text.endswith(".0") else text
     for x, y, z, r, R, G, B, ka, kd, ks, n, kt, eta, kr in sphere_rows(spheres):
-        lines.append(f"sphere {{ <{coordinate(x)}, {coordinate(y)}, {coordinate(-z)}>, {coordinate(r)}")
         O = f"{once(R)}, {once(G)}, {once(B)}"
-        lines.append(f"  pigment {{ color rgbt <{O}, {once(kt)}> }}" if kt > 0 else f"  pigment {{ color rgb <{O}> }}")
+        pigment = f"rgbt <{O}, {once(kt)}>" if kt > 0 else f"rgb <{O}>"
         key = (ka, kd, ks, n, kr, R == G == B == 1.0)
         finish = finishes.get(key)
         if finish is None:
@@ -107,10 +106,9 @@ def sphere_lines(spheres):
             if kr > 0:
                 finish += f" reflection {num(kr)}"
             finish = finishes[key] = f"  finish {{ {finish} }}"
-        lines.append(finish)
-        if kt > 0:
-            lines.append(f"  interior {{ ior {once(eta)} }}")
-        lines.append("}")
+        interior = f"\n  interior {{ ior {once(eta)} }}" if kt > 0 else ""
+        lines.append(f"sphere {{ <{coordinate(x)}, {coordinate(y)}, {coordinate(-z)}>, {coordinate(r)}\n"
+                     f"  pigment {{ color {pigment} }}\n{finish}{interior}\n}}")
     return lines
 
 
