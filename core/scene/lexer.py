@@ -1,5 +1,4 @@
 """Split scene text into tokens, each knowing where it stands in the text."""
-import bisect
 import re
 from typing import NamedTuple
 
@@ -39,17 +38,11 @@ class Source:
     def __init__(self, text, filename="<text>"):
         self.text = text
         self.filename = filename
-        self._starts = None               # of the lines: counted when a place is first asked for
-
-    @property
-    def _line_starts(self):
-        if self._starts is None:
-            self._starts = [0] + [m.end() for m in re.finditer("\n", self.text)]
-        return self._starts
 
     def position(self, offset):
-        line = bisect.bisect_right(self._line_starts, offset)
-        return line, offset - self._line_starts[line - 1] + 1
+        """(line, col) of an offset, counted in C (a slider's edit asks for two places of a
+        2 MB scene: a table of every line's start took 15 ms to make)."""
+        return self.text.count("\n", 0, offset) + 1, offset - (self.text.rfind("\n", 0, offset) + 1) + 1
 
     def error(self, message, offset, length=1):
         line, col = self.position(offset)
