@@ -81,12 +81,17 @@ class RenderControl(QObject):
             except RayscopeError as e:
                 self.status.emit(str(e), 0)
                 return
+        try:
+            packed = pack(scene)
+        except Exception as e:   # a scene the renderer cannot take: said on the message line, not stderr
+            self.status.emit(f"render failed: {e}", 0)
+            return
         self.scene = scene
         self.generation += 1
         self.done = False
         self.requested_at = time.perf_counter()
         # before the kernels are ready the worker answers with numpy previews
-        self.worker.request(self.generation, pack(scene), self.want_terms, self.want_difference, self.dragging())
+        self.worker.request(self.generation, packed, self.want_terms, self.want_difference, self.dragging())
 
     def record_ahead(self, moved):
         """A slider was pressed; `moved`: the scene after its first step. Where that step changes
