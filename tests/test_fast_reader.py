@@ -26,7 +26,9 @@ def test_every_example_scene_reads_as_reader_py_reads_it(name):
     assert (pack(fast.scene).spheres == pack(expected.scene).spheres).all()
 
 
-NUMBERS = "sphere { <1e-5, 123456789012345678901234, .5>, 5. color rgb <0.1, 2.5e+1, 0> finish { index 1.000000000000000111 ambient 0.30000000000000004 } }"
+NUMBERS = ("sphere { <1e-5, 123456789012345678901234, .5>, 5. color rgb <0.1, 2.5e+1, 0> finish { index 1.000000000000000111 "
+           "ambient 0.30000000000000004 } }\nsphere { <9999999999999999999, -0.9999999999999999999, 23.583727377308563>, "
+           "0.12345678901234567 finish { reflection 2.2250738585072014e-308 transparent 1e-400 } }")
 
 
 def test_numbers_beyond_the_exact_fast_path_read_as_python_reads_them():
@@ -35,6 +37,7 @@ def test_numbers_beyond_the_exact_fast_path_read_as_python_reads_them():
     assert parsed.scene == slow(text).scene
     assert parsed.scene.spheres[0].center == (1e-5, 123456789012345678901234.0, 0.5)
     assert parsed.scene.spheres[0].finish.ka == 0.30000000000000004
+    assert parsed.scene.spheres[1].center == (1e19, -1.0, 23.583727377308563)     # 19 digits: no overflow
 
 
 BAD = ["sphere { <0, 0, 0>, -1 }", "sphere { <0, 0, 0>, 1 finish { ambient 1 ambient 2 } }",

@@ -1,14 +1,17 @@
 """The scene language's tokens and its spheres read in compiled code, for large scenes.
 
 scan() splits the text's bytes into tokens exactly as lexer.py's pattern does (blanks and
-comments, then a number, a word, a punctuation mark) and parses each number: exactly (Clinger's
-fast path: at most 2^53 as an integer and a power of ten up to 1e22, one correctly rounded
-operation), or flagged for Python's float() where it cannot. read_spheres() reads a run of
+comments, then a number, a word, a punctuation mark) and parses each number exactly: Clinger's
+fast path (at most 2^53 as an integer and a power of ten up to 1e22: one correctly rounded
+operation), or for up to 18 digits over 10^1..10^18 (repr's 17 digits) a quotient checked in
+128-bit integers; the rest (more digits, an exponent beyond these) flagged for Python's float(). read_spheres() reads a run of
 `sphere` statements from the tokens into the packed sphere layout (kernels/layout.py) with the
 offsets of every part. Neither raises: anything they do not accept (a bad character, a wrong
 token, a value out of range) stops them, and the caller (fast_reader.py) then reads the text
 with reader.py, which gives the error with its file:line:col as it always has.
 """
+import math
+
 import numpy as np
 from numba import njit
 
@@ -23,6 +26,48 @@ S_SPHERE, S_CENTER, S_C0, S_RADIUS, S_COLOR, S_RGB, S_R0, S_FINISH, S_F0 = 0, 1,
 SLOTS = S_F0 + 7
 
 _POW10 = np.array([10.0 ** k for k in range(23)])
+_POW10_INT = np.array([10 ** k for k in range(19)], np.uint64)
+_M32 = np.uint64(0xFFFFFFFF)
+
+
+@njit(cache=True, inline="always")
+def _mul(a, b):
+    """The 128-bit product of two uint64, as (high, low)."""
+    a0, a1, b0, b1 = a & _M32, a >> np.uint64(32), b & _M32, b >> np.uint64(32)
+    p00, p01, p10, p11 = a0 * b0, a0 * b1, a1 * b0, a1 * b1
+    mid = (p00 >> np.uint64(32)) + (p01 & _M32) + (p10 & _M32)
+    return p11 + (p01 >> np.uint64(32)) + (p10 >> np.uint64(32)) + (mid >> np.uint64(32)), \
+        (p00 & _M32) | (mid << np.uint64(32))
+
+
+@njit(cache=True)
+def _exact(m, k):
+    """(True, m / 10^k correctly rounded) for 2^53 < m < 10^18 and 1 <= k <= 18, or (False, 0) where
+    that cannot be shown: the quotient q = M·2^E is checked against |m/10^k - q| < 2^E / 2 in exact
+    128-bit integers, |m·2^-E - M·10^k| < 10^k / 2 (a tie: q if M is even)."""
+    q = float(m) / _POW10[k]
+    f, e = math.frexp(q)
+    M = np.uint64(f * 9007199254740992.0)             # q = M·2^(e - 53), 2^52 <= M < 2^53
+    s = 53 - e                                        # -E
+    if M == np.uint64(4503599627370496) or s <= 0 or s >= 124:   # a binade's edge: ulps differ
+        return False, 0.0
+    mu = np.uint64(m)
+    if s >= 64:
+        a_hi, a_lo = mu << np.uint64(s - 64), np.uint64(0)
+    else:
+        a_hi, a_lo = mu >> np.uint64(64 - s), mu << np.uint64(s)
+    P = _POW10_INT[k]
+    b_hi, b_lo = _mul(M, P)
+    if a_hi > b_hi or (a_hi == b_hi and a_lo >= b_lo):
+        d_hi, d_lo = a_hi - b_hi - np.uint64(a_lo < b_lo), a_lo - b_lo
+    else:
+        d_hi, d_lo = b_hi - a_hi - np.uint64(b_lo < a_lo), b_lo - a_lo
+    if d_hi != np.uint64(0) or d_lo >= np.uint64(1 << 62):
+        return False, 0.0
+    twice = d_lo << np.uint64(1)
+    if twice < P or (twice == P and M % np.uint64(2) == np.uint64(0)):
+        return True, q
+    return False, 0.0
 
 
 @njit(cache=True, inline="always")
@@ -89,7 +134,7 @@ def scan(buf, words, word_len):
                 d = buf[j] - 48
                 if not (lead and d == 0):
                     lead = False
-                    if digits < 19:
+                    if digits < 18:             # (18 digits: below 2^63, no overflow)
                         mantissa = mantissa * 10 + d
                     else:
                         exp10 += 1
@@ -103,7 +148,7 @@ def scan(buf, words, word_len):
                     d = buf[j] - 48
                     if not (lead and d == 0):
                         lead = False
-                        if digits < 19:
+                        if digits < 18:             # (18 digits: below 2^63, no overflow)
                             mantissa = mantissa * 10 + d
                             exp10 -= 1
                         digits += 1
@@ -133,12 +178,15 @@ def scan(buf, words, word_len):
             value = 0.0
             if mantissa == 0 and digits == 0:
                 value = 0.0
-            elif digits <= 19 and mantissa <= 9007199254740992 and -22 <= exp10 <= 22:
+            elif digits <= 18 and mantissa <= 9007199254740992 and -22 <= exp10 <= 22:
                 value = float(mantissa)
                 if exp10 >= 0:
                     value *= _POW10[exp10]
                 else:
                     value /= _POW10[-exp10]
+            elif digits <= 18 and -18 <= exp10 < 0:        # a coordinate's 17 digits, as repr writes them
+                ok, value = _exact(mantissa, -exp10)
+                flag = 0 if ok else SLOW
             else:
                 flag = SLOW
             kinds[count] = NUMBER
