@@ -54,9 +54,12 @@ def _child(path):
     from rayscope.core.render.kernels.layout import CX, RADIUS
     from rayscope.core.render.pack import pack
     from rayscope.core.render.renderer import render_part, warm_up
+    from rayscope.core.scene.fast_reader import read_fast
+    from rayscope.core.scene.lexer import Source
     from rayscope.core.scene.reader import read_file
-    warm_up()
+    warm_up()                                  # compiled (or loaded) before any clock starts
     build(np.zeros((1, 3)), np.ones(1))
+    read_fast(Source("sphere { <0, 0, 0>, 1 }"))
     start = time.perf_counter()
     scene = read_file(path).scene
     read_s = time.perf_counter() - start
