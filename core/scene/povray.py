@@ -10,6 +10,8 @@ import re
 import shutil
 import subprocess
 
+import numpy as np
+
 from rayscope.core.files import write_whole
 from rayscope.core.scene.writer import number
 
@@ -68,33 +70,39 @@ def to_pov(scene, name="scene.pov"):
     return "\n".join(lines) + "\n"
 
 
-def sphere_rows(spheres):
-    """Each sphere as a list in the packed layout (kernels/layout.py): the reader's packed array
+def sphere_columns(spheres):
+    """The spheres in the packed layout (kernels/layout.py), as an (n, 14) array: the reader's own
     where it kept one (fast_reader.Spheres), else made from the Sphere objects."""
     packed = getattr(spheres, "packed", None)
     if packed is not None:
-        return packed.tolist()
-    return [[*sp.center, sp.radius, *sp.O, sp.finish.ka, sp.finish.kd, sp.finish.ks, sp.finish.n,
-             sp.finish.kt, sp.finish.eta, sp.finish.kr] for sp in spheres]
+        return packed
+    return np.array([[*sp.center, sp.radius, *sp.O, sp.finish.ka, sp.finish.kd, sp.finish.ks, sp.finish.n,
+                      sp.finish.kt, sp.finish.eta, sp.finish.kr] for sp in spheres], dtype=np.float64).reshape(-1, 14)
+
+
+def texts(column):
+    """num() of every value of a column at once: repr's shortest round trip, no "-0", no trailing ".0"."""
+    joined = " ".join(map(repr, (column + 0.0).tolist()))
+    return re.sub(r"\.0(?= |$)", "", joined).split(" ") if len(column) else []
 
 
 def sphere_lines(spheres):
-    """The spheres' POV-Ray lines. 100,000 spheres in about a second: the texts of colors and
-    finishes, which repeat, are made once each; a coordinate's is num()'s, inlined."""
-    known, finishes, lines = {}, {}, []
+    """The spheres' POV-Ray lines. 100,000 spheres in about half a second: a column's numbers are
+    written in one pass, and the texts of colors and finishes, which repeat, once each."""
+    columns = sphere_columns(spheres)
+    known, colors, finishes, lines = {}, {}, {}, []
 
     def once(x):
         text = known.get(x)
         if text is None:
             text = known[x] = num(x)
         return text
-
-    def coordinate(x):
-        text = repr(x + 0.0)
-        return text[:-2] if text.endswith(".0") else text
-    for x, y, z, r, R, G, B, ka, kd, ks, n, kt, eta, kr in sphere_rows(spheres):
-        O = f"{once(R)}, {once(G)}, {once(B)}"
-        pigment = f"rgbt <{O}, {once(kt)}>" if kt > 0 else f"rgb <{O}>"
+    X, Y, Z, RAD = texts(columns[:, 0]), texts(columns[:, 1]), texts(-columns[:, 2]), texts(columns[:, 3])
+    for x, y, z, r, (R, G, B, ka, kd, ks, n, kt, eta, kr) in zip(X, Y, Z, RAD, columns[:, 4:].tolist()):
+        pigment = colors.get((R, G, B, kt))
+        if pigment is None:
+            O = f"{once(R)}, {once(G)}, {once(B)}"
+            pigment = colors[R, G, B, kt] = f"rgbt <{O}, {once(kt)}>" if kt > 0 else f"rgb <{O}>"
         key = (ka, kd, ks, n, kr, R == G == B == 1.0)
         finish = finishes.get(key)
         if finish is None:
@@ -107,8 +115,7 @@ def sphere_lines(spheres):
                 finish += f" reflection {num(kr)}"
             finish = finishes[key] = f"  finish {{ {finish} }}"
         interior = f"\n  interior {{ ior {once(eta)} }}" if kt > 0 else ""
-        lines.append(f"sphere {{ <{coordinate(x)}, {coordinate(y)}, {coordinate(-z)}>, {coordinate(r)}\n"
-                     f"  pigment {{ color {pigment} }}\n{finish}{interior}\n}}")
+        lines.append(f"sphere {{ <{x}, {y}, {z}>, {r}\n  pigment {{ color {pigment} }}\n{finish}{interior}\n}}")
     return lines
 
 
