@@ -5,7 +5,7 @@ import time
 from PySide6.QtCore import QObject, Signal
 
 from rayscope.core.errors import RayscopeError
-from rayscope.core.render.limits import check_image_fits
+from rayscope.core.render.limits import check_image_fits, window_bytes_per_pixel
 from rayscope.core.render.pack import pack
 from rayscope.core.render.relight import shading_only
 from rayscope.core.render.renderer import REFERENCE
@@ -13,9 +13,9 @@ from rayscope.core.render.renderer import REFERENCE
 from rayscope.app.render_worker import RenderWorker
 
 
-def prepare_figure():
-    from rayscope.core.render.prepare import FIRST_COMPILE
-    return f"{FIRST_COMPILE} on a first start; the inspector answers meanwhile"
+def prepare_figure(what):
+    """The worker's "compiling, 12 s so far (estimate)" as the status bar says it."""
+    return f"{what.removeprefix('compiling, ')}; the inspector answers meanwhile"
 
 
 class RenderControl(QObject):
@@ -59,10 +59,10 @@ class RenderControl(QObject):
         the inspector's kernel is compiled, its own code runs uncompiled: core/render/inspect_now.py)."""
         return self.document.scene is not None
 
-    def _preparing(self, k, n, what):
+    def _preparing(self, k, n, what, compiling):
         from rayscope.core.render.prepare import progress_line
-        compiling = what.startswith("compiling") and k < n
-        self.compile_text = f"{progress_line(k, n)} ({prepare_figure()})" if compiling else ""
+        compiling = compiling and k < n
+        self.compile_text = f"{progress_line(k, n)}, {prepare_figure(what)}" if compiling else ""
         self.compileProgress.emit(self.compile_text)        # (the status bar's own label says it)
 
     def start(self):
@@ -71,13 +71,20 @@ class RenderControl(QObject):
     def stop(self):
         self.worker.stop()
 
+    def cancel(self):
+        """Stop a long render where it is: the image keeps its last pass until the next edit."""
+        self.worker.cancel()
+        self.done = True
+        self.status.emit("Render stopped: the image is its last pass; the next edit renders again", 0)
+
     def request(self, scene=None):
         scene = scene if scene is not None else self.document.scene
         if scene is None:
             return
         if self.scene is None or scene.camera.density != self.scene.camera.density:
             try:                 # (it reads the free memory: not at every slider event)
-                check_image_fits(scene.camera.density)
+                check_image_fits(scene.camera.density,        # what the window holds, not a command
+                                 window_bytes_per_pixel(len(scene.lights), self.want_terms, self.want_difference))
             except RayscopeError as e:
                 self.status.emit(str(e), 0)
                 return

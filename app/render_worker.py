@@ -32,7 +32,7 @@ POLL_SECONDS = 0.25          # how often the compiling children are looked at wh
 
 class RenderWorker(QThread):
     ready = Signal(float)                    # warm-up seconds
-    preparing = Signal(int, int, str)        # kernels ready, of kernels, what is being prepared
+    preparing = Signal(int, int, str, bool)  # kernels ready, of kernels, what is being prepared, compiling or not
     passDone = Signal(object, object)        # image (uint8 copy), PassInfo
     termsDone = Signal(int, object)          # generation, terms (float32 density x density x k x 3)
     differenceDone = Signal(int, object, object)   # generation, the method's full image, float64 robust's
@@ -44,6 +44,7 @@ class RenderWorker(QThread):
         self._pending = None                 # (generation, packed, want_terms, want_difference, dragging)
         self._ahead = None                   # a scene to record the rays of while no render waits (record_ahead)
         self._stop = False
+        self._dropped = False                # the render in hand cancelled (until the next request)
         self._stop_pass = np.zeros(1, np.int64)   # set with each request: the kernel drops the rest of its pass
         self._children = []
         self.schedule = Schedule()
@@ -71,12 +72,19 @@ class RenderWorker(QThread):
             self._ahead = packed
             self._cv.notify()
 
+    def cancel(self):
+        """Drop the render in hand (the window's Cancel of a long render); the next request renders."""
+        with self._cv:
+            self._dropped = True
+            self._stop_pass[0] = 1
+
     def stop(self):
         with self._cv:
             self._stop = True
             self._stop_pass[0] = 1
             self._cv.notify()
-        self.wait()          # compiling children go on: they write the cache for the next start
+        self.wait()
+        prepare.end_children()      # no compile left behind when the window closes (nor a zombie, nor a lock)
         self._outbox.put(None)
         self._poster.join(timeout=5)
 
@@ -99,7 +107,7 @@ class RenderWorker(QThread):
             if self._stop:
                 return
             for k, kernel in enumerate(KERNELS, 1):      # loads from the cache, or compiles here
-                self._send(self.preparing, k - 1, len(KERNELS), f"loading {prepare.WHAT[kernel]}")
+                self._send(self.preparing, k - 1, len(KERNELS), f"loading {prepare.WHAT[kernel]}", False)
                 prepare.compile_kernel(kernel)
         except Exception as e:                # a broken install: say so in the window
             self._send(self.failed, f"the renderer could not start: {e}")
@@ -119,13 +127,15 @@ class RenderWorker(QThread):
         command started before is compiling them still; until they are in the cache, answer
         requests with numpy previews. Children that end without the kernels (killed) are started
         again, twice at most; after that the kernels are compiled here."""
-        said, starts = None, 0
+        said, starts, began, told = None, 0, time.perf_counter(), 0.0
+        estimate = prepare.estimate_text()
         while not self._stop:
             left = prepare.missing(KERNELS)
-            if left != said:
-                said = left
+            seconds = time.perf_counter() - began
+            if left != said or (left and seconds - told >= 5):      # what is measured: kernels, seconds
+                said, told = left, seconds
                 self._send(self.preparing, len(KERNELS) - len(left), len(KERNELS),
-                           f"compiling ({prepare.FIRST_COMPILE} on a first start)" if left else "loading them")
+                           f"compiling, {seconds:.0f} s so far ({estimate})" if left else "loading them", bool(left))
             if not left:
                 return
             running = [c for c in self._children if c.poll() is None] or \
@@ -152,10 +162,11 @@ class RenderWorker(QThread):
                 return job
             job, self._pending = self._pending, None
             self._stop_pass[0] = 0
+            self._dropped = False
             return job
 
     def _cancelled(self):
-        return self._pending is not None or self._stop
+        return self._pending is not None or self._stop or self._dropped
 
     def _settle(self, seconds):
         """Wait up to `seconds` for a newer request; whether one is waiting."""

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from rayscope.core.commands import main
+from rayscope.core.commands import COMMANDS, main
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -56,6 +56,8 @@ def test_a_bad_scene_is_one_line_with_its_place(tmp_path, capsys, content, where
     (["render", "--default", "-o", "/nonexistent-dir/x.png"], "rayscope: /nonexistent-dir/x.png: cannot write the image: no such folder /nonexistent-dir"),
     (["render", "--default", "-o", "afile/x.png"], "rayscope: afile/x.png: cannot write the image: "),
     (["render", "--default", "-o", "."], "rayscope: .: cannot write the image: it is a folder"),
+    (["render", "--default", "-o", ""], "rayscope: cannot write the image: the output's name is empty"),
+    (["render", "--default", "-o", "/proc/x.png"], "rayscope: /proc/x.png: cannot write the image: no file can be made in /proc"),
     (["render", "--default", "-o", "x.png", "--density", "0"], "rayscope: --density must be an integer from 1 to 16384, found 0"),
     (["render", "--default", "-o", "x.png", "--aa", "0"], "rayscope: antialiasing must be from 1 to 16"),
     (["render", "--default", "-o", "x.png", "--method", "quick"], "rayscope: unknown method 'quick'"),
@@ -171,3 +173,24 @@ def test_render_show_writes_the_term_views_of_the_window(tmp_path):
         assert main(["render", "--default", "--density", "32", "--show", name, "-o", str(out)]) == 0
         assert np.array_equal(np.asarray(Image.open(out)), view(terms, window_name, scene.max_trace_level)), name
     assert main(["render", "--default", "--show", "speculr", "-o", str(tmp_path / "x.png")]) == 2
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_subcommands_help_begins_with_its_own_usage_and_describes_each_option(command, capsys):
+    import argparse
+
+    from rayscope.core.commands import parser
+    with pytest.raises(SystemExit) as e:
+        main([command, "--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"usage: rayscope {command} "), out.splitlines()[0]
+    sub = next(a for a in parser()._actions if isinstance(a, argparse._SubParsersAction)).choices[command]
+    assert sub.description and " ".join(sub.description.split())[:40] in " ".join(out.split())
+    for action in sub._actions:
+        if isinstance(action, argparse._SubParsersAction):     # its commands, each described
+            assert all(choice.help and choice.dest in out for choice in action._choices_actions), command
+            continue
+        assert action.help, f"{command}: {action.option_strings or action.dest} has no help"
+        shown = action.option_strings[0] if action.option_strings else (action.metavar or action.dest)
+        assert shown in out

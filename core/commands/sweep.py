@@ -38,7 +38,7 @@ def run(args):
     from rayscope.core.scene.examples import scene_path
     from rayscope.core.scene.reader import read_file
     outputs = list(args.output)
-    if not outputs and not args.frames:
+    if not outputs and args.frames is None:
         raise RayscopeError("a sweep needs an output: -o OUT.gif, -o OUT.png or --frames DIR")
     start = None if args.start is None else parse_number(args.start, "--from")
     stop = None if args.stop is None else parse_number(args.stop, "--to")
@@ -52,7 +52,9 @@ def run(args):
     began = time.perf_counter()
     written = make_sweep(parsed, args.param, values, outputs, args.frames, filename=os.path.basename(path),
                          aa=args.aa, method=args.method, precision=args.precision, density=args.density,
-                         columns=args.columns, seconds=args.seconds, rounded=args.values is None, progress=progress)
+                         columns=args.columns, seconds=args.seconds, rounded=args.values is None, progress=progress,
+                         announce=lambda sentence: print(f"sweep: a long sweep: {sentence}; Ctrl+C stops it",
+                                                         file=sys.stderr, flush=True))
     n = len(values)
     print(f"sweep: {n} frame{'s' if n != 1 else ''} of {args.param} in {time.perf_counter() - began:.1f} s: "
           f"{', '.join(written)}", file=sys.stderr)
