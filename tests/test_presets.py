@@ -239,7 +239,7 @@ def test_an_unreadable_user_file_still_gives_the_shipped_presets(tmp_path):
     path.write_bytes(b"preset a { }\xff")
     lib = P.load(path, lenient=True)
     assert lib.names() == P.names() and len(lib.problems) == 1
-    assert str(lib.problems[0]).startswith(f"{path}:1:1: ")
+    assert str(lib.problems[0]).startswith(f"{path}:1:13: not UTF-8 text: byte 0xff (offset 12)")   # at the byte
 
 
 # -- the user's own -----------------------------------------------------------------------------
