@@ -1,5 +1,4 @@
 """Split scene text into tokens, each knowing where it stands in the text."""
-import bisect
 import re
 from typing import NamedTuple
 
@@ -39,15 +38,26 @@ class Source:
     def __init__(self, text, filename="<text>"):
         self.text = text
         self.filename = filename
-        self._line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
 
     def position(self, offset):
-        line = bisect.bisect_right(self._line_starts, offset)
-        return line, offset - self._line_starts[line - 1] + 1
+        """(line, col) of an offset, counted in C (a slider's edit asks for two places of a
+        2 MB scene: a table of every line's start took 15 ms to make)."""
+        return self.text.count("\n", 0, offset) + 1, offset - (self.text.rfind("\n", 0, offset) + 1) + 1
 
     def error(self, message, offset, length=1):
         line, col = self.position(offset)
         return SceneError(message, self.filename, line, col, offset, length)
+
+
+_DIRECTIVE = re.compile(r"#\s*([A-Za-z_][A-Za-z0-9_]*)?")
+
+
+def _directive(source, i):
+    """A POV-Ray file's `#version`, `#include`, `#declare`...: named, and where the language is."""
+    m = _DIRECTIVE.match(source.text, i)
+    name = f"'#{m.group(1)}' is a POV-Ray directive" if m.group(1) else "'#' starts a POV-Ray directive"
+    return source.error(f"{name}, outside Rayscope's scene language (a POV-Ray file? docs/scene-language.md "
+                        "describes what Rayscope reads)", i, m.end() - i)
 
 
 def tokenize(source, start=0, end=None):
@@ -66,6 +76,8 @@ def tokenize(source, start=0, end=None):
                 line_start = text.rfind("\n", i, m.end()) + 1
         elif group == "open":
             raise source.error("unterminated comment '/*' (expected '*/' before the end of the file)", i, 2)
+        elif group == "bad" and text[i] == "#":
+            raise _directive(source, i)
         elif group == "bad":
             raise source.error(f"unexpected character {text[i]!r}", i)
         else:

@@ -10,6 +10,8 @@ import re
 import shutil
 import subprocess
 
+import numpy as np
+
 from rayscope.core.files import write_whole
 from rayscope.core.scene.writer import number
 
@@ -64,24 +66,57 @@ def to_pov(scene, name="scene.pov"):
              f"background {{ color rgb {vec(scene.background)} }}"]
     for light in scene.lights:
         lines.append(f"light_source {{ {vec(light.P, True)} color rgb {vec(light.Ip)} }}")
-    for sp in scene.spheres:
-        f = sp.finish
-        pigment = (f"rgbt <{', '.join(num(x) for x in sp.O)}, {num(f.kt)}>"
-                   if f.kt > 0 else f"rgb {vec(sp.O)}")
-        finish = f"ambient {num(f.ka)} diffuse {num(f.kd)}"
-        if f.ks > 0:
-            finish += f" phong {num(f.ks)} phong_size {num(f.n)}"
-            if not is_white(sp.O):
-                finish += " metallic"
-        if f.kr > 0:
-            finish += f" reflection {num(f.kr)}"
-        lines.append(f"sphere {{ {vec(sp.center, True)}, {num(sp.radius)}")
-        lines.append(f"  pigment {{ color {pigment} }}")
-        lines.append(f"  finish {{ {finish} }}")
-        if f.kt > 0:
-            lines.append(f"  interior {{ ior {num(f.eta)} }}")
-        lines.append("}")
+    lines += sphere_lines(scene.spheres)
     return "\n".join(lines) + "\n"
+
+
+def sphere_columns(spheres):
+    """The spheres in the packed layout (kernels/layout.py), as an (n, 14) array: the reader's own
+    where it kept one (fast_reader.Spheres), else made from the Sphere objects."""
+    packed = getattr(spheres, "packed", None)
+    if packed is not None:
+        return packed
+    return np.array([[*sp.center, sp.radius, *sp.O, sp.finish.ka, sp.finish.kd, sp.finish.ks, sp.finish.n,
+                      sp.finish.kt, sp.finish.eta, sp.finish.kr] for sp in spheres], dtype=np.float64).reshape(-1, 14)
+
+
+def texts(column):
+    """num() of every value of a column at once: repr's shortest round trip, no "-0", no trailing ".0"."""
+    joined = " ".join(map(repr, (column + 0.0).tolist()))
+    return re.sub(r"\.0(?= |$)", "", joined).split(" ") if len(column) else []
+
+
+def sphere_lines(spheres):
+    """The spheres' POV-Ray lines. 100,000 spheres in about half a second: a column's numbers are
+    written in one pass, and the texts of colors and finishes, which repeat, once each."""
+    columns = sphere_columns(spheres)
+    known, colors, finishes, lines = {}, {}, {}, []
+
+    def once(x):
+        text = known.get(x)
+        if text is None:
+            text = known[x] = num(x)
+        return text
+    X, Y, Z, RAD = texts(columns[:, 0]), texts(columns[:, 1]), texts(-columns[:, 2]), texts(columns[:, 3])
+    for x, y, z, r, (R, G, B, ka, kd, ks, n, kt, eta, kr) in zip(X, Y, Z, RAD, columns[:, 4:].tolist()):
+        pigment = colors.get((R, G, B, kt))
+        if pigment is None:
+            O = f"{once(R)}, {once(G)}, {once(B)}"
+            pigment = colors[R, G, B, kt] = f"rgbt <{O}, {once(kt)}>" if kt > 0 else f"rgb <{O}>"
+        key = (ka, kd, ks, n, kr, R == G == B == 1.0)
+        finish = finishes.get(key)
+        if finish is None:
+            finish = f"ambient {num(ka)} diffuse {num(kd)}"
+            if ks > 0:
+                finish += f" phong {num(ks)} phong_size {num(n)}"
+                if not key[-1]:
+                    finish += " metallic"
+            if kr > 0:
+                finish += f" reflection {num(kr)}"
+            finish = finishes[key] = f"  finish {{ {finish} }}"
+        interior = f"\n  interior {{ ior {once(eta)} }}" if kt > 0 else ""
+        lines.append(f"sphere {{ <{x}, {y}, {z}>, {r}\n  pigment {{ color {pigment} }}\n{finish}{interior}\n}}")
+    return lines
 
 
 def export(scene, path):

@@ -5,6 +5,7 @@ parameter path (core/scene/paths.py: "sphere[0].finish.ambient", "camera.locatio
 (start, end) offsets of its text, so an editor can change one number and leave the rest.
 A block's span ends just after its closing brace.
 """
+import codecs
 import difflib
 import math
 from dataclasses import dataclass, replace
@@ -22,8 +23,18 @@ class Parsed:
     text: str
 
 
+# From this many characters on, the text is read by fast_reader.py (compiled; loading it takes a
+# moment that a small scene does not repay), which gives the same Parsed or leaves it to _Reader.
+FAST_FROM = 100_000
+
+
 def read_scene(text, filename="<text>"):
     source = Source(text, filename)
+    if len(text) >= FAST_FROM:
+        from rayscope.core.scene.fast_reader import read_fast
+        parsed = read_fast(source)
+        if parsed is not None:
+            return parsed
     return _Reader(source).scene()
 
 
@@ -64,10 +75,15 @@ def reread(parsed, text, key, filename="<text>"):
         return None
     if reader.peek().kind != END:
         return None
-    spans = {path: (a + delta if a >= end else a, b + delta if b >= end else b)
-             for path, (a, b) in parsed.spans.items() if path != key and not path.startswith(key + ".")}
-    spans.update(reader.spans)
-    if indexed:
+    if hasattr(parsed.spans, "reread"):          # a large scene's (fast_reader.Spans): in arrays
+        spans = parsed.spans.reread(key, end, delta, reader.spans)
+    else:
+        spans = {path: (a + delta if a >= end else a, b + delta if b >= end else b)
+                 for path, (a, b) in parsed.spans.items() if path != key and not path.startswith(key + ".")}
+        spans.update(reader.spans)
+    if indexed and hasattr(getattr(parsed.scene, field), "replaced"):    # fast_reader.Spheres
+        value = getattr(parsed.scene, field).replaced(paths.parse(key).index, value)
+    elif indexed:
         items = list(getattr(parsed.scene, field))
         items[paths.parse(key).index] = value
         value = tuple(items)
@@ -75,18 +91,34 @@ def reread(parsed, text, key, filename="<text>"):
 
 
 def read_text(path):
-    """A scene file's text; a missing or unreadable file is a SceneError naming it."""
+    """A scene (lesson, presets) file's text; a missing or unreadable file is a SceneError naming it."""
     try:
-        with open(path, encoding="utf-8") as f:
-            return f.read()
+        with open(path, "rb") as f:
+            data = f.read()
     except FileNotFoundError:
         raise SceneError("no such file", str(path), 1, 1) from None
     except IsADirectoryError:
         raise SceneError("is a directory, not a scene file", str(path), 1, 1) from None
-    except UnicodeDecodeError as e:
-        raise SceneError(f"not a text file (invalid UTF-8 at byte {e.start})", str(path), 1, 1) from None
     except OSError as e:
         raise SceneError(f"cannot read: {e.strerror}", str(path), 1, 1) from None
+    return decode(data, str(path))
+
+
+def decode(data, filename):
+    """The text of a file's bytes: UTF-8 with or without a byte-order mark, line ends CRLF, CR or
+    LF (read as LF, as Python's text files read them: what Windows Notepad writes reads too).
+    Another encoding is a SceneError at the first byte that is not UTF-8, naming it."""
+    skip = len(codecs.BOM_UTF8) if data.startswith(codecs.BOM_UTF8) else 0
+    try:
+        text = data[skip:].decode("utf-8")
+    except UnicodeDecodeError as e:
+        at = skip + e.start
+        line_start = data.rfind(b"\n", 0, at) + 1
+        col = len(data[max(line_start, skip):at].decode("utf-8", "replace")) + 1
+        raise SceneError(f"not UTF-8 text: byte 0x{data[at]:02x} (offset {at}) cannot be read as UTF-8 (a Latin-1 or "
+                         "other 8-bit file? save it as UTF-8)", filename, data.count(b"\n", 0, at) + 1, col,
+                         len(data[skip:at].decode("utf-8", "replace"))) from None
+    return text.replace("\r\n", "\n").replace("\r", "\n") if "\r" in text else text
 
 
 def read_file(path):
