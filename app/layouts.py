@@ -45,7 +45,7 @@ NORMAL = Layout("normal", (
     Column(Qt.LeftDockWidgetArea, (("objects", 0.26), ("properties", 0.74)), width=0.22),
     Column(Qt.RightDockWidgetArea, (("text", 0.54), ("pixel", 0.46)), width=0.25)))   # the side view 300 px tall at 1280 x 800
 # A lesson step whole, as a presenter view shows a slide: the image square, 0.535 of the width
-# (657 px drawn at 1280 x 800, 824 at 1600 x 1000); beside it one column: the step's notes (title,
+# (659 px at 1280 x 800, 826 at 1600 x 1000, measured by window-sizes); beside it one column: the step's notes (title,
 # do, point, the next step's title), the clicked pixel's board (its primary hit's lines), each as
 # tall as its whole text in the largest type that fits (18 pt down to 11), and under them the
 # sliders, the side view, the algorithm and the derivation as tabs. The menus are in the toolbar's

@@ -229,8 +229,7 @@ class MainWindow(layouts.Layouts, QMainWindow):
         hit = self.pixel.hit()
         if hit is not None:
             self.objects.select_key(f"sphere[{hit.sphere}]")
-        pixel_docks = [self.docks[p.name] for p in PANELS if p.normal == "pixel" and p.name != "speed"]
-        if not any(d.isVisible() and not d.widget().visibleRegion().isEmpty() for d in pixel_docks):
+        if not any(self.panel_drawn_on_screen(p.name) for p in PANELS if p.normal == "pixel" and p.name != "speed"):
             self.raise_panel("inspector")
 
     def _pinnable(self, ok):
