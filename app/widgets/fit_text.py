@@ -1,7 +1,10 @@
 """Rich text set in the largest type that fits a box: presentation mode's notes and pixel board
 show all of their text, smaller where it is long, instead of a scroll bar."""
 from PySide6.QtCore import Qt
+from PySide6.QtGui import QTextDocument
 from PySide6.QtWidgets import QLabel, QSizePolicy
+
+TOO_WIDE = 1e9           # the height of a text wider than its column: no size with it fits
 
 
 def wrapped_label():
@@ -22,8 +25,15 @@ class Measure:
         self.label = wrapped_label()
 
     def height(self, html, font, points, width):
+        """The height, or TOO_WIDE where a line cannot be broken to the width (a vector kept whole)."""
         f = font.__class__(font)
         f.setPointSizeF(points)
+        document = QTextDocument()
+        document.setDefaultFont(f)
+        document.setHtml(html)
+        document.setTextWidth(max(1, int(width)))
+        if document.size().width() > width + 1:
+            return TOO_WIDE
         self.label.setFont(f)
         self.label.setText(html)
         return self.label.heightForWidth(max(1, int(width)))

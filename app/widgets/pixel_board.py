@@ -19,18 +19,20 @@ def _swatch(color):
 
 
 def board_html(tree):
+    """One line a term, wrapped between its name, its formula and its value, never inside a vector."""
     hit = tree.ray.hit
     what = f"sphere {hit.sphere}" if hit else "the background"
-    rows = [f"<p><b>pixel ({tree.pixel[0]}, {tree.pixel[1]})</b> sees {what}: 8-bit "
-            f"{tuple(int(c) for c in tree.rgb8)} {_swatch(tree.clamped)}</p><table cellspacing='0' cellpadding='1'>"]
+    rgb8 = ", ".join(str(int(c)) for c in tree.rgb8)
+    rows = [f"<p style='margin:0 0 4px 0'><b>pixel ({tree.pixel[0]}, {tree.pixel[1]})</b> sees {what}: "
+            f"8&#8209;bit&nbsp;({rgb8.replace(' ', '&nbsp;')})&nbsp;{_swatch(tree.clamped)}</p>"]
     for term in primary_terms(tree):
-        swatch = _swatch(term.color) if term.color is not None else ""
-        rows.append(f"<tr><td><b>{html.escape(term.name)}</b>&nbsp;</td><td>{html.escape(term.formula)}&nbsp;</td>"
-                    f"<td>= {html.escape(term.value)} {swatch}</td></tr>")
-    rows.append("</table>")
+        swatch = f"&nbsp;{_swatch(term.color)}" if term.color is not None else ""
+        value = html.escape(term.value).replace(" ", "&nbsp;")
+        rows.append(f"<p style='margin:0'><b>{html.escape(term.name)}</b> &nbsp;{html.escape(term.formula)} "
+                    f"=&nbsp;{value}{swatch}</p>")
     if tree.aa > 1:
-        rows.append(f"<p style='color:#555'>the first of {tree.aa} x {tree.aa} samples; unclamped mean "
-                    f"{vec(tree.unclamped)}</p>")
+        rows.append(f"<p style='color:#555; margin:4px 0 0 0'>the first of {tree.aa} x {tree.aa} samples; "
+                    f"unclamped mean {vec(tree.unclamped)}</p>")
     return "".join(rows)
 
 
