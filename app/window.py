@@ -191,19 +191,23 @@ class MainWindow(layouts.Layouts, QMainWindow):
             self.raise_panel(front)
 
     def _step(self, step):
-        """A lesson step's look; presentation mode is entered where the step asks, never left."""
-        self.look.set(step.look.but(presentation=step.presentation or self.presentation.isChecked()))
+        """A lesson step's look; presentation mode is entered where the step asks, never left; a
+        step that clicks a pixel and names no panel has the inspector in front (not a panel an
+        earlier step raised: the algorithm's would draw its own step's vectors only)."""
+        look = step.look.but(presentation=step.presentation or self.presentation.isChecked())
+        self.look.set(look.but(panel="inspector") if look.panel is None and look.pixel is not None else look)
 
     def raise_panel(self, name):
-        """Bring a panel forward; in a layout that does not place it, the inspector stands for the
-        pixel board (always shown with a pixel), another panel becomes a tab of the column."""
+        """Bring a panel forward; in a layout that does not place it, another panel becomes a tab of
+        the column, but the inspector: the pixel board stands for it (always shown with a pixel),
+        and the column's first tab (the sliders) comes forward instead."""
         row = self.panel_rows[name]
         if getattr(row, self.layout_now.name) is None:
-            if name == "inspector":                   # the pixel board stands for it, always shown
-                return
-            if not self.docks[name].isVisible():
-                last = self.layout_now.columns[-1].stacks[-1][0]         # the column's tabs
-                head = next(p.name for p in PANELS if getattr(p, self.layout_now.name) == last)
+            last = self.layout_now.columns[-1].stacks[-1][0]             # the column's tabs
+            head = next(p.name for p in PANELS if getattr(p, self.layout_now.name) == last)
+            if name == "inspector":
+                name = head
+            elif not self.docks[name].isVisible():
                 self.tabifyDockWidget(self.docks[head], self.docks[name])
         self.docks[name].show()
         self.docks[name].raise_()

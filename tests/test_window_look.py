@@ -199,3 +199,17 @@ def test_the_message_line_is_its_own_and_wraps(qtbot, tmp_path):
     w.messages.clear()
     assert not label.isVisible()
     close(w)
+
+
+@pytest.mark.parametrize("presentation", [False, True])
+def test_a_pixel_step_after_the_algorithms_step_draws_its_own_vectors(qtbot, tmp_path, presentation):
+    from rayscope.app.widgets.overlay import Overlay
+    w = make(qtbot, tmp_path, LECTURE_TEXT, LECTURE_NAME)
+    assert w.lesson.start(number=8)                          # view = algorithm, step 3
+    w.presentation.setChecked(presentation)
+    qtbot.wait(50)
+    assert w.panel_drawn_on_screen("algorithm")
+    w.lesson.next()                                          # step 9: a pixel, no panel named
+    qtbot.wait(50)
+    assert not w.panel_drawn_on_screen("algorithm") and isinstance(w.view.overlay, Overlay)
+    close(w)
