@@ -29,6 +29,7 @@ class Column:
     fitted: tuple = ()         # stacks as tall as their whole text (their widgets' height_for and
                                # set_points), in the layout's type or smaller; the last stack has the rest
     rest: int = 0              # the least height (px) the last stack keeps
+    least: tuple = ()          # ((stack name, px), ...): stacks never shorter than this, the others giving way
 
 
 @dataclass(frozen=True)
@@ -43,7 +44,8 @@ class Layout:
 
 NORMAL = Layout("normal", (
     Column(Qt.LeftDockWidgetArea, (("objects", 0.26), ("properties", 0.74)), width=0.22),
-    Column(Qt.RightDockWidgetArea, (("text", 0.54), ("pixel", 0.46)), width=0.25)))   # the side view 300 px tall at 1280 x 800
+    Column(Qt.RightDockWidgetArea, (("text", 0.60), ("pixel", 0.40)), width=0.25,
+           least=(("pixel", 352),))))      # the side view and the derivation 300 px tall at 1280 x 800
 # A lesson step whole, as a presenter view shows a slide: the image square, 0.535 of the width
 # (659 px at 1280 x 800, 826 at 1600 x 1000, measured by window-sizes); beside it one column: the step's notes (title,
 # do, point, the next step's title), the clicked pixel's board (its primary hit's lines), each as
@@ -146,12 +148,27 @@ def fit(main, layout, docks, stacks, shares=None, widths=True):
             tabs = QFontMetrics(bar_font(layout)).height() + 16 if len(groups[-1]) > 1 else 0    # their tab bar
             sizes = fitted_heights(column, heads, column_width, image_side - tabs, layout.points, least)
         else:
-            sizes = [int(share * image_side) for _, _, share in heads]
+            sizes = floored([int(share * image_side) for _, _, share in heads], [stack for _, stack, _ in heads],
+                            dict(column.least))
         heights.append(([d for d, _, _ in heads], sizes))
     if widths:                            # the widths first: a column's new width moves its heights
         main.resizeDocks(firsts, column_widths, Qt.Horizontal)
     for column_docks, sizes in heights:
         main.resizeDocks(column_docks, sizes, Qt.Vertical)
+
+
+def floored(sizes, stacks, least):
+    """`sizes` with each stack at least its `least` px, the other stacks shorter in proportion."""
+    sizes = list(sizes)
+    for k, stack in enumerate(stacks):
+        extra = least.get(stack, 0) - sizes[k]
+        others = [i for i in range(len(sizes)) if i != k]
+        total = sum(sizes[i] for i in others)
+        if extra > 0 and total > extra:
+            sizes[k] += extra
+            for i in others:
+                sizes[i] -= int(extra * sizes[i] / total)
+    return sizes
 
 
 def fitted_heights(column, heads, width, height, points, least):

@@ -213,3 +213,22 @@ def test_a_pixel_step_after_the_algorithms_step_draws_its_own_vectors(qtbot, tmp
     qtbot.wait(50)
     assert not w.panel_drawn_on_screen("algorithm") and isinstance(w.view.overlay, Overlay)
     close(w)
+
+
+def test_the_side_view_and_the_derivation_are_300_px_at_1280_x_800(qtbot, tmp_path):
+    w = make(qtbot, tmp_path, LECTURE_TEXT, LECTURE_NAME)
+    w.resize(1280, 800)
+    qtbot.wait(100)
+    w.fit_layout()
+    w.pixel.inspect(118, 96)
+    for name in ("side", "derivation"):
+        w.raise_panel(name)
+        qtbot.wait(50)
+        assert min(w.panels[name].width(), w.panels[name].height()) >= 300, (name, w.panels[name].size())
+    close(w)
+
+
+def test_a_stack_kept_at_its_least_height_takes_it_from_the_others():
+    from rayscope.app.layouts import floored
+    assert floored([420, 280], ["text", "pixel"], {"pixel": 352}) == [348, 352]
+    assert floored([460, 400], ["text", "pixel"], {"pixel": 352}) == [460, 400]      # above it: as shared
