@@ -207,7 +207,7 @@ class Layouts:
         self.refit = QTimer(self)             # a fitted column fitted again once Qt has laid out a change
         self.refit.setSingleShot(True)
         self.refit.setInterval(REFIT_MS)
-        self.refit.timeout.connect(self.fit_twice)
+        self.refit.timeout.connect(self.fit_layout)
 
     def set_layout(self, layout):
         """Build `layout` from the table of panels; leaving the normal one keeps how it was arranged."""
@@ -234,12 +234,6 @@ class Layouts:
         if self.fitting is not None:
             layout, stacks = self.fitting
             fit(self, layout, self.layout_docks, stacks, self.stack_shares)
-
-    def fit_twice(self):
-        """Fitted now, and again once the first fit's new type is laid out (Qt lays a dock's
-        change of font out after the sizes given with it, and gives the sizes back otherwise)."""
-        self.fit_layout()
-        QTimer.singleShot(REFIT_MS, self.fit_layout)
 
     def show_wanted(self):
         """The panels shown only while wanted (a lesson's notes, a clicked pixel's board), shown or
