@@ -1,4 +1,5 @@
 """The BVH: a well-formed tree, and images identical to the plain loop over all spheres."""
+import math
 import random
 
 import numpy as np
@@ -69,7 +70,7 @@ def test_bvh_same_rays_as_plain_loop():
 def test_a_walk_from_inside_a_sphere_with_its_exit_in_hand_finds_the_plain_loops_hit():
     """trace.py starts the walk of a ray inside sphere k with k's far side as the hit in hand: every
     sphere that overlaps or touches k, nearer than that exit, must still win, ties to the lower index."""
-    from rayscope.core.render.kernels.bvh import bvh_walk
+    from rayscope.core.render.kernels.bvh import bvh_walk, nearest_walk
     from rayscope.core.render.kernels.hit import nearest_hit
     from rayscope.core.render.kernels.intersect import sphere_roots
     from rayscope.core.render.kernels.layout import FLOAT64, ROBUST
@@ -92,8 +93,51 @@ def test_a_walk_from_inside_a_sphere_with_its_exit_in_hand_finds_the_plain_loops
         t_exit = t0 if t0 > 0 else t1
         expected = nearest_hit(spheres, no_tree, o, d, ROBUST, FLOAT64)
         assert bvh_walk(spheres, nodes, o, d, t_exit, k, ROBUST, FLOAT64) == expected
+        assert nearest_walk(spheres, nodes, o, d, t_exit, k, ROBUST, FLOAT64) == expected
         inside_hits_elsewhere += expected[0] != k
     assert inside_hits_elsewhere > 100          # the overlapping spheres were put to the test
+
+
+def test_the_nearer_box_first_walk_finds_the_loops_hit():
+    """nearest_walk on random rays through a cluster, ties included (a sphere twice): the loop's
+    (k, t), lowest k on a tie; with every sphere strung on one line, a tree deeper than its
+    waiting list (the threaded walk finishes then)."""
+    from rayscope.core.render.kernels.bvh import WALK_DEPTH, nearest_walk
+    from rayscope.core.render.kernels.hit import nearest_hit
+    from rayscope.core.render.kernels.layout import FLOAT64, ROBUST
+    rng = np.random.default_rng(5)
+    centers = rng.normal(0, 4, (400, 3))
+    radii = rng.uniform(0.1, 1.0, 400)
+    centers[7], radii[7] = centers[3], radii[3]                           # a tie
+    centers[:50] = np.outer(64.0 ** np.arange(50), (1, 0, 0))          # a split for each: deeper than the list
+    spheres = np.zeros((400, 14))
+    spheres[:, :3], spheres[:, 3] = centers, radii
+    nodes = build(centers, radii)
+    no_tree = np.zeros((0, nodes.shape[1]))
+    depth = max(depth_of(nodes))
+    assert depth > WALK_DEPTH
+    hits = 0
+    for trial in range(3000):
+        o = tuple(rng.normal(0, 8, 3))
+        d = rng.normal(size=3)
+        if trial % 3 == 0:                                               # aimed at a sphere
+            d = centers[rng.integers(50, 400)] - o
+        if trial % 7 == 0:                                               # along the string
+            o, d = (-10.0, rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)), np.array([1.0, 0.0, 0.0])
+        d = tuple(d / np.linalg.norm(d))
+        expected = nearest_hit(spheres, no_tree, o, d, ROBUST, FLOAT64)
+        assert nearest_walk(spheres, nodes, o, d, math.inf, -1, ROBUST, FLOAT64) == expected
+        hits += expected[0] >= 0
+    assert hits > 1000
+
+
+def depth_of(nodes):
+    """Each node's depth in the tree (the root 0)."""
+    depth = [0] * len(nodes)
+    for i, row in enumerate(nodes):
+        if row[COUNT] == 0:
+            depth[i + 1] = depth[int(nodes[i + 1, SKIP])] = depth[i] + 1
+    return depth
 
 
 def well_formed(nodes, centers, radii):

@@ -12,8 +12,13 @@ from rayscope.core.render.kernels.layout import (CX, CZ, ETA, FLOAT64, G_BLOCKER
 from rayscope.core.render.bvh import build
 from rayscope.core.render.kernels.local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from rayscope.core.render.kernels.primary import row_pass
-from rayscope.core.render.kernels.records import PackedScene, RowRays, Tape
-from rayscope.core.render.kernels.shadow import PACKET, SHADOW_W
+from rayscope.core.render.kernels.records import RowRays, Tape
+from rayscope.core.render.kernels.layout import SHADOW_W
+from rayscope.core.render.kernels.packets import PACKET
+from rayscope.core.render.light_buffer import light_buffer
+from rayscope.core.render.pack import packed
+
+BUFFER_FIELDS = ("buffer_start", "buffer_spheres", "buffer_near", "buffer_side")
 from rayscope.core.render.kernels.trace import trace_sample
 from rayscope.core.render.kernels.vec import dot, normalize, sub
 
@@ -76,7 +81,9 @@ def both_paths(sc, xs, y, colors, done):
 
 
 
-def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0),), max_level=5, nodes=NO_BVH):
+def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0),), max_level=5, nodes=NO_BVH,
+              buffered=False):
+    """buffered: the shadow rays answered from light buffers (built above LIGHT_BUFFER_SPHERES)."""
     E = np.asarray(E, dtype=float)
     lights = lights_array(light_points)
     xs = row_xs(s, density, aa)
@@ -84,8 +91,12 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
     hits, lits = np.empty((2, HIT_W, n)), np.empty((2, len(lights), LIGHT0_W, n))
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
-    sc = PackedScene(E, s, density, spheres, nodes, lights, np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3]),
-                     max_level, 1 / 255)
+    sc = packed(E, s, density, spheres, nodes, lights, np.array([0.2, 0.2, 0.2]), np.array([0.1, 0.2, 0.3]),
+                max_level, 1 / 255)
+    if buffered:
+        sc = sc._replace(**dict(zip(BUFFER_FIELDS, light_buffer(spheres, lights))))
+        assert sc.buffer_side > 0
+    every_sphere = packed(E, s, density, spheres, NO_BVH, lights, sc.Ia, sc.bg, max_level, 1 / 255)   # occluder()'s loop
     row_pass(sc, xs, y, False, RowRays(org, dirs, hits, lits), child,
              (best_k, best_t, np.empty((SHADOW_W, n)), np.empty(PACKET, np.int64)))
     hit_count, shadows = 0, [0, 0]           # shadow rays unblocked, blocked
@@ -107,12 +118,12 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
             L, dist = normalize((P[0] - Q[0], P[1] - Q[1], P[2] - Q[2]))
             assert tuple(lits[0, i, G_L:G_L + 3, m]) == L
             assert (lits[0, i, G_DIST, m], lits[0, i, G_NDOTL, m]) == (dist, dot(Nn, L))
-            # the shadow pass (with a BVH): blocked exactly where occluder() finds a blocker
+            # the shadow pass (with a BVH): blocked exactly where the loop over all spheres finds a blocker
             if len(nodes) and dist > 0 and dot(Nn, L) > 0 and not (inside and dot(sub(P, C), sub(P, C)) > r * r):
                 origin = offset_origin(Q, Nn, r, 1.0, FLOAT64)
                 Ls, dist_s = normalize(sub(P, origin))
                 if dot(Nn, Ls) > 0:
-                    blocker = occluder(spheres, nodes, origin, Ls, dist_s, ROBUST, FLOAT64)
+                    blocker = occluder(every_sphere, i, origin, Ls, dist_s, ROBUST, FLOAT64)
                     assert (lits[0, i, G_BLOCKER, m] >= 0) == (blocker >= 0), f"sample {m}, light {i}"
                     shadows[blocker >= 0] += 1
     colors, done = np.empty((3, n, 4)), np.zeros(n, np.bool_)
@@ -124,7 +135,7 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
 
 
 @pytest.mark.parametrize("seed", range(8))
-@pytest.mark.parametrize("tree", [False, True])
+@pytest.mark.parametrize("tree", ["none", "bvh", "buffer"])
 def test_random_rows_match_the_one_ray_path(seed, tree):
     rng = np.random.default_rng(seed)
     E = (rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(20, 120))
@@ -141,11 +152,12 @@ def test_random_rows_match_the_one_ray_path(seed, tree):
     spheres = spheres_array(rows, rng)
     lights = [tuple(rng.uniform(-150, 150, 3)) for _ in range(2)] + [rows[0][0], (1e150, 0.0, 0.0)]
     # (one at a centre; one so far that normalize() takes its guarded form)
-    nodes = build(spheres[:, CX:CZ + 1], spheres[:, RADIUS]) if tree else NO_BVH
-    counts = [check_row(E, 60.0, 40, 2, y, spheres, lights, nodes=nodes) for y in np.linspace(-29, 29, 15)]
-    assert sum(h for h, _, _, _ in counts) > 0 and (tree or sum(c for _, c, _, _ in counts) > 0)
+    nodes = build(spheres[:, CX:CZ + 1], spheres[:, RADIUS]) if tree != "none" else NO_BVH
+    counts = [check_row(E, 60.0, 40, 2, y, spheres, lights, nodes=nodes, buffered=tree == "buffer")
+              for y in np.linspace(-29, 29, 15)]
+    assert sum(h for h, _, _, _ in counts) > 0 and (tree != "none" or sum(c for _, c, _, _ in counts) > 0)
     assert sum(d for _, _, _, d in counts) > 0                    # samples shaded by row_local()
-    if tree:                                                      # rays blocked and rays not
+    if tree != "none":                                                      # rays blocked and rays not
         assert min(sum(s[b] for _, _, s, _ in counts) for b in (0, 1)) > 0
 
 

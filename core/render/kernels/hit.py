@@ -4,8 +4,9 @@ import math
 
 from numba import njit
 
-from .bvh import ANY_HIT, bvh_walk
+from .bvh import ANY_HIT, bvh_walk, nearest_walk
 from .intersect import sphere_roots
+from .light_buffer import buffer_blocker
 from .layout import CX, CY, CZ, FLOAT32, RADIUS
 from .vec import add, dot, normalize, scale, sub
 
@@ -27,7 +28,7 @@ def nearest_hit(spheres, nodes, o, d, method, precision):
     """(k, t) of the nearest hit with t > 0, or (-1, inf): through the BVH `nodes` where the
     scene has one, else over all spheres (the lowest k wins a tie either way)."""
     if nodes.shape[0] > 0:
-        return bvh_walk(spheres, nodes, o, d, math.inf, -1, method, precision)
+        return nearest_walk(spheres, nodes, o, d, math.inf, -1, method, precision)
     best_k, best_t = -1, math.inf
     for k in range(spheres.shape[0]):
         t0, t1 = sphere_roots(o, d, center(spheres, k), spheres[k, RADIUS], method, precision)
@@ -38,8 +39,12 @@ def nearest_hit(spheres, nodes, o, d, method, precision):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def occluder(spheres, nodes, o, d, dist, method, precision):
-    """The first sphere found that the shadow ray o + t·d hits at 0 < t < dist, or -1."""
+def occluder(sc, i, o, d, dist, method, precision):
+    """The first sphere found that the shadow ray o + t·d to light i hits at 0 < t < dist, or -1:
+    from the light's buffer where the scene has one, else through the BVH, else over all spheres."""
+    spheres, nodes = sc.spheres, sc.nodes
+    if sc.buffer_side > 0:
+        return buffer_blocker(sc, i, o, d, dist, method, precision)
     if nodes.shape[0] > 0:
         return bvh_walk(spheres, nodes, o, d, dist, ANY_HIT, method, precision)[0]
     for k in range(spheres.shape[0]):

@@ -67,3 +67,12 @@ H_K, H_T, H_Q, H_N0, H_N, H_INSIDE, H_R, H_SHADED, HIT_W = columns(1, 1, 3, 3, 3
 # light0[i, :, m] : light i at that hit: L, |P - Q|, N·L, and a sphere that blocks it or -1 (shadow.py)
 G_L, G_DIST, G_NDOTL, G_BLOCKER, LIGHT0_W = columns(3, 1, 1, 1)
 NOT_SEARCHED = -2   # G_BLOCKER where no shadow pass ran: trace_sample() asks occluder()
+
+# rays[:, c] : the c-th shadow ray of a row cast to one light (shadow.py): origin (3), direction
+# (3), dist (-1: not cast after all), the column j of the hit it leaves, and while the rays are
+# set up, the hit's Q, N and radius. Only the hits that cast a ray get a column, in the row's
+# order, so that a packet (packets.py) is neighbouring rays however many samples see the sky
+# between them. Its loops index the columns with unsigned integers, so that their loads are
+# contiguous vectors (with a signed index numba wraps negative ones around, and LLVM gathered
+# the loads one by one).
+SO, SD, SDIST, SJ, SQ, SN, SR, SHADOW_W = columns(3, 3, 1, 1, 3, 3, 1)

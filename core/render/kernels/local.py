@@ -36,7 +36,7 @@ def ends_here(spheres, k, max_level, bailout):
 @njit(cache=True, error_model="numpy", nogil=True)
 def row_local(sc, dirs, hit, lit, count, local):
     """local[:, m], m < count, for scene sc's primary hits hit[:, m] (lit: their lights) that end there."""
-    spheres, nodes, lights, Ia = sc.spheres, sc.nodes, sc.lights, sc.Ia
+    spheres, lights, Ia = sc.spheres, sc.lights, sc.Ia
     for m in range(count):
         local[LC_DONE, m] = 0.0
         k = int(hit[H_K, m])
@@ -76,7 +76,7 @@ def row_local(sc, dirs, hit, lit, count, local):
                 Ls, dist_s = normalize(sub(P, origin))
                 blocker = -1
                 if dot(Nn, Ls) > 0:
-                    blocker = occluder(spheres, nodes, origin, Ls, dist_s, ROBUST, FLOAT64)
+                    blocker = occluder(sc, i, origin, Ls, dist_s, ROBUST, FLOAT64)
             if blocker >= 0:
                 continue
             L = (lit[i, G_L, m], lit[i, G_L + 1, m], lit[i, G_L + 2, m])

@@ -5,9 +5,9 @@ The loops over a row's rays have no branches, so LLVM turns them into SIMD code:
 square roots and divisions in flight instead of one after another (a lane that has nothing to
 compute computes anyway, and its result is not read). Every primary ray starts at the eye, so
 per sphere f = E - C and c = f·f - r² are the same for the whole row, and a sphere is tested
-only against the rays whose plane and canvas x can meet it. The arithmetic is that of
-normalize(), roots_robust(), interaction(), refract() and offset_origin(), operation for
-operation, so that trace_sample() goes on from exactly what it would have computed itself, and
+only against the rays whose plane and canvas x can meet it, of those that its band lists
+(bands.py). The arithmetic is that of normalize(), roots_robust(), interaction(), refract()
+and offset_origin(), operation for operation, so that trace_sample() goes on from exactly what it would have computed itself, and
 the inspector (which runs the one-ray path) shows the renderer's numbers; tests/test_primary.py
 holds them to it.
 
@@ -23,17 +23,13 @@ import math
 import numpy as np
 from numba import njit
 
+from .bands import PLANE_PAD, band_of, canvas_range
 from .hit import interaction, offset_origin
 from .layout import (CX, CY, CZ, ETA, FLOAT64, G_BLOCKER, G_DIST, G_L, G_NDOTL, H_INSIDE, H_K, H_N, H_N0, H_Q, H_R, H_SHADED,
                      H_T, KD, KR, KS, KT, NOT_SEARCHED, PX, PY, PZ, RADIUS, TRACED)
 from .shadow import row_shadows
 from .children import child_verdict, refract
 from .vec import dot, normalize, scale, sub
-
-# A sphere farther than this share of (r + |C - E|) beyond the plane of a row's rays is hit
-# by none of them: far more than the rounding of the directions, so the cull is exact.
-PLANE_PAD = 1e-6
-
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def row_pass(sc, xs, y, children, row, child, work):
@@ -47,11 +43,11 @@ def row_pass(sc, xs, y, children, row, child, work):
     best_k, best_t, shadow_rays, blocked = work
     n = xs.shape[0]
     row_directions(E, xs, y, org[0], dirs[0])
-    row_hits(E, xs, y, spheres, dirs[0], best_k, best_t)
+    row_hits(sc, xs, y, dirs[0], best_k, best_t)
     row_interactions(spheres, org[0], dirs[0], n, best_k, best_t, hits[0])
     row_lights(lights, hits[0], n, lits[0])
     if nodes.shape[0] > 0:
-        row_shadows(spheres, nodes, lights, hits[0], n, lits[0], shadow_rays, blocked)
+        row_shadows(sc, hits[0], n, lits[0], shadow_rays, blocked)
     if not children:
         for m in range(n):
             child[m] = -1
@@ -100,9 +96,11 @@ def nearer(fx, fy, fz, c, r, dx, dy, dz, best_t):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_hits(E, xs, y, spheres, dirs, best_k, best_t):
+def row_hits(sc, xs, y, dirs, best_k, best_t):
     """best_k, best_t[m]: the nearest hit of the ray E + t·dirs[:, m] (-1, inf on a miss), lowest
-    k on a tie. xs[m], ascending: the canvas x of sample m, at canvas height y."""
+    k on a tie. xs[m], ascending: the canvas x of sample m, at canvas height y. The spheres
+    tried are those of y's band (bands.py), in ascending index."""
+    E, spheres, items = sc.E, sc.spheres, sc.band_spheres
     n = dirs.shape[1]
     for m in range(n):
         best_k[m], best_t[m] = -1, math.inf
@@ -110,7 +108,9 @@ def row_hits(E, xs, y, spheres, dirs, best_k, best_t):
     nrm_y, nrm_z = E[2], y - E[1]
     nrm = math.sqrt(nrm_y * nrm_y + nrm_z * nrm_z)
     spacing = (xs[-1] - xs[0]) / max(n - 1, 1)
-    for k in range(spheres.shape[0]):
+    band = band_of(sc.s, y, sc.bands.shape[0] - 1)
+    for e in range(sc.bands[band], sc.bands[band + 1]):
+        k = int(items[e])
         r = spheres[k, RADIUS]
         C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
         fx, fy, fz = E[0] - C[0], E[1] - C[1], E[2] - C[2]
@@ -118,30 +118,11 @@ def row_hits(E, xs, y, spheres, dirs, best_k, best_t):
         if abs(fy * nrm_y + fz * nrm_z) > (r + PLANE_PAD * (r + math.sqrt(ff))) * nrm:
             continue                                  # the row's plane passes clear of sphere k
         m0, m1 = 0, n
-        x_lo, x_hi = canvas_x_range(E, C, r)
+        x_lo, x_hi = canvas_range(E, C, r, 0)
         if x_lo <= x_hi:                              # only the samples whose x can see sphere k
             pad = 2 * spacing + PLANE_PAD * (abs(x_lo) + abs(x_hi) + abs(xs[0]) + abs(xs[-1]))
             m0, m1 = np.searchsorted(xs, x_lo - pad), np.searchsorted(xs, x_hi + pad)
         hits_from_eye(fx, fy, fz, r, ff - r * r, k, dirs, best_k, best_t, m0, m1)
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def canvas_x_range(E, C, r):
-    """(lo, hi): the canvas x of the rays from E through sphere (C, r), from its box; (1, 0) when
-    the box reaches the plane z = Ez (no central projection onto the canvas then). A box point
-    (X, Z) is seen at canvas x = Ex + (X - Ex)·Ez/(Ez - Z), monotone in X and in Z: the corners bound it."""
-    if E[2] > 0:
-        z_near, z_far, gap = C[2] + r, C[2] - r, E[2] - (C[2] + r)
-    else:
-        z_near, z_far, gap = C[2] - r, C[2] + r, (C[2] - r) - E[2]
-    if not gap > PLANE_PAD * (abs(E[2]) + abs(C[2]) + r):   # also E on the canvas plane: no projection
-        return 1.0, 0.0
-    lo, hi = math.inf, -math.inf
-    for X in (C[0] - r, C[0] + r):
-        for Z in (z_near, z_far):
-            x = E[0] + (X - E[0]) * E[2] / (E[2] - Z)
-            lo, hi = min(lo, x), max(hi, x)
-    return lo, hi
 
 
 # A function of its own, called once per sphere and row: LLVM vectorizes the loop only so.

@@ -15,7 +15,12 @@ from .borrow import borrowed
 class PackedScene(NamedTuple):
     """The scene as the kernels read it (core/render/pack.py packs it): E (3,), s, density,
     spheres (n, SPHERE_W), nodes (BVH nodes, NODE_W columns; none below BVH_MIN_SPHERES),
-    lights (m, LIGHT_W), Ia (3,), bg (3,), max_level, bailout. Columns: layout.py."""
+    lights (m, LIGHT_W), Ia (3,), bg (3,), max_level, bailout, the canvas bands' lists
+    (bands, band_spheres: bands.py) and the light buffer: cell c of light i lists spheres
+    buffer_spheres[buffer_start[i, c]:buffer_start[i, c + 1]], their distances from the light
+    at least buffer_near[...]; buffer_side cells along a cube face's edge (0: no buffer, the
+    shadow rays walk the BVH; light_buffer.py). Columns: layout.py. (Flat: numba's parallel
+    loops take no record inside a record.)"""
     E: np.ndarray
     s: float
     density: int
@@ -26,6 +31,12 @@ class PackedScene(NamedTuple):
     bg: np.ndarray
     max_level: int
     bailout: float
+    bands: np.ndarray
+    band_spheres: np.ndarray
+    buffer_start: np.ndarray
+    buffer_spheres: np.ndarray
+    buffer_near: np.ndarray
+    buffer_side: int
 
 
 class RowRays(NamedTuple):
@@ -54,7 +65,9 @@ class Tape(NamedTuple):
 def borrowed_scene(sc):
     """sc with borrowed views of its arrays (borrow.py): reading them takes no reference counts."""
     return PackedScene(borrowed(sc.E), sc.s, sc.density, borrowed(sc.spheres), borrowed(sc.nodes),
-                       borrowed(sc.lights), borrowed(sc.Ia), borrowed(sc.bg), sc.max_level, sc.bailout)
+                       borrowed(sc.lights), borrowed(sc.Ia), borrowed(sc.bg), sc.max_level, sc.bailout,
+                       borrowed(sc.bands), borrowed(sc.band_spheres),
+                       borrowed(sc.buffer_start), borrowed(sc.buffer_spheres), borrowed(sc.buffer_near), sc.buffer_side)
 
 
 # Rows are written and read by index, never through a row view: a view of a shared

@@ -8,11 +8,11 @@ from numba import njit, prange
 
 from .atomic import fetch_add, load_flag
 from .borrow import borrowed, keep_alive
-from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, STACK_W
+from .layout import A_LIGHTS, FLOAT64, H_K, HIT_W, LIGHT0_W, LREC_W, RAY_W, ROBUST, SHADOW_W, STACK_W
 from .local import LC_B, LC_DONE, LC_G, LC_R, LC_RAYS, LOCAL_W, row_local
 from .primary import row_pass
 from .records import RowRays, Tape, borrowed_scene
-from .shadow import PACKET, SHADOW_W
+from .packets import PACKET
 from .trace import trace_one, trace_sample
 from .vec import normalize
 

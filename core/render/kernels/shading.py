@@ -93,7 +93,7 @@ def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
         blocker = -1
         Ls, dist_s = normalize(sub(P, origin))
         if dot(Nn, Ls) > 0:                  # else the light lies within the offset of Q
-            blocker = occluder(spheres, sc.nodes, origin, Ls, dist_s, method, precision)
+            blocker = occluder(sc, i, origin, Ls, dist_s, method, precision)
     return (BLOCKED if blocker >= 0 else REACHES, blocker, L, dist, NdotL, origin), 1
 
 

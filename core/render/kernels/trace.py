@@ -13,7 +13,7 @@ import math
 
 from numba import njit
 
-from .bvh import bvh_walk
+from .bvh import nearest_walk
 from .children import children
 from .hit import interaction, nearest_hit
 from .intersect import sphere_roots
@@ -99,7 +99,7 @@ def nearest_of(sc, row, g, pre, ray, within, method, precision):
         t0, t1 = sphere_roots(o, d, get3(spheres, within, CX), spheres[within, RADIUS], method, precision)
         t_exit = t0 if t0 > 0 else t1
         if 0 < t_exit < math.inf:
-            k, t = bvh_walk(spheres, nodes, o, d, t_exit, within, method, precision)
+            k, t = nearest_walk(spheres, nodes, o, d, t_exit, within, method, precision)
     if k < 0:
         k, t = nearest_hit(spheres, nodes, o, d, method, precision)
     return k, t
