@@ -1,9 +1,10 @@
-"""The shadow packets' cone (core/render/kernels/shadow.py): a box that any ray of the packet
+"""The shadow packets' cone (core/render/kernels/packets.py): a box that any ray of the packet
 meets is never ruled out, and a box far from every ray is."""
 import numpy as np
 from numba import njit
 
-from rayscope.core.render.kernels.shadow import PACKET, SD, SDIST, SHADOW_W, SO, cone_meets_box, packet_cone
+from rayscope.core.render.kernels.layout import SD, SDIST, SHADOW_W, SO
+from rayscope.core.render.kernels.packets import PACKET, cone_meets_box, packet_cone
 
 
 @njit

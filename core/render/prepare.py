@@ -214,6 +214,8 @@ def compile_kernel(name):
         renderer.warm_up()
         from rayscope.core.render.bvh import build, refit      # the BVH's build, compiled beside it
         refit(build(np.zeros((1, 3)), np.ones(1)), np.zeros((1, 3)), np.ones(1))
+        from rayscope.core.render.light_buffer import light_buffer   # and the large scenes' light buffers
+        light_buffer(packed.spheres, packed.lights)
         from rayscope.core.scene.fast_reader import read_fast  # and the large scenes' reader
         from rayscope.core.scene.lexer import Source
         read_fast(Source("sphere { <0, 0, 0>, 1 }"))

@@ -39,6 +39,40 @@ class PackedScene(NamedTuple):
     buffer_side: int
 
 
+class Ray(NamedTuple):
+    """A ray of a sample's tree (children.py): origin, unit direction, weight (the product of the
+    kt and kr factors on its path), depth, kind (layout.py; -1: no ray), its parent's recorder row,
+    and the teaching views' row it adds to (-1: the primary ray's own terms)."""
+    o: tuple
+    d: tuple
+    w: float
+    depth: int
+    kind: int
+    parent: int
+    branch: int
+
+
+class Hit(NamedTuple):
+    """A ray's interaction record (hit.interaction): the sphere k, the point Q on it, the outward
+    normal N0, the shading normal N (facing the ray) and whether the ray is inside."""
+    k: int
+    Q: tuple
+    N0: tuple
+    N: tuple
+    inside: bool
+
+
+class Verdict(NamedTuple):
+    """Light i at a hit (shading.shadow_test): its status (layout.py: REACHES, BLOCKED, ...), the
+    sphere that blocks it (-1: none), L, |P - Q|, N·L and the shadow ray's origin."""
+    status: int
+    blocker: int
+    L: tuple
+    dist: float
+    NdotL: float
+    origin: tuple
+
+
 class RowRays(NamedTuple):
     """The row pass's records for a chunk of a row (primary.py), generation 0 (the primary rays)
     and 1 (the rays they spawn first): org, dirs (2, 3, w) origins and unit directions, hits

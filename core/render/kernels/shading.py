@@ -3,9 +3,9 @@ light, the shadow test and light_term (phong.py) where the light reaches the hit
 
     local = ka·Ia·O + Σ_i visible [ kd·Ip_i·O·(N·L_i) + ks·Ip_i·O·max(R_i·V, 0)^n ].
 
-A hit is the tuple (k, Q, N0, N, inside) of interaction(); a ray the tuple that trace.py walks
-(children.py). col = (g, pre): the ray's generation and its column in the row pass's records
-(pre = -1: the row pass did not trace it, and everything is computed here).
+A hit is a records.Hit, a ray a records.Ray, a light's verdict a records.Verdict. col = (g, pre):
+the ray's generation and its column in the row pass's records (pre = -1: the row pass did not
+trace it, and everything is computed here).
 """
 from numba import njit
 
@@ -15,7 +15,7 @@ from .layout import (A_AMBIENT, A_DIFFUSE, A_INFO, A_LIGHTS, A_NORMAL, A_SHADE, 
                      L_L, L_LIGHT, L_NDOTL, L_ORIGIN, L_R, L_RAY, L_RDOTV, L_SPECULAR, L_STATUS, LIGHT_AT_Q, N,
                      NOT_NEEDED_LIGHT, NOT_SEARCHED, OR, PX, RADIUS, REACHES, SHADE_AWAY, SHADE_BLOCKED)
 from .phong import light_term
-from .records import get3, put3
+from .records import Verdict, get3, put3
 from .vec import dot, normalize, scale, sub
 
 
@@ -24,8 +24,8 @@ def shade(sc, row, col, ray, hit, tape, me, n_lrec, method, precision):
     """The hit's local color. Returns ((r, g, b), the ambient term, the shadow rays cast, n_lrec):
     each light's verdict and terms go to tape.rec_lights (me >= 0: the ray's recorder row; n_lrec:
     the rows written so far), its share of the teaching views to tape.aux (want_aux)."""
-    _, d, w, _, _, _, branch = ray
-    k, _, _, Nn, _ = hit
+    d, w, branch = ray.d, ray.w, ray.branch
+    k, Nn = hit.k, hit.N
     spheres, lights, Ia = sc.spheres, sc.lights, sc.Ia
     O = get3(spheres, k, OR)
     ka, kd, ks, n = spheres[k, KA], spheres[k, KD], spheres[k, KS], spheres[k, N]
@@ -38,7 +38,7 @@ def shade(sc, row, col, ray, hit, tape, me, n_lrec, method, precision):
     for i in range(lights.shape[0]):
         verdict, cast = shadow_test(sc, row, col, hit, i, tape.record, me >= 0, method, precision)
         rays += cast
-        status, _, L, dist, NdotL, _ = verdict
+        status, L, dist, NdotL = verdict.status, verdict.L, verdict.dist, verdict.NdotL
         R, RdotV = (0.0, 0.0, 0.0), 0.0
         if status == REACHES or (me >= 0 and dist > 0):      # the inspector shows R wherever L is defined
             R = sub(scale(Nn, 2.0 * NdotL), L)                 # R = 2N(N·L) - L
@@ -61,10 +61,10 @@ def shade(sc, row, col, ray, hit, tape, me, n_lrec, method, precision):
 @njit(cache=True, error_model="numpy", inline="always")
 def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
     """Whether light i reaches the hit (N·L > 0 and no sphere on the way, Q's own included).
-    Returns ((status, blocker, L, dist, N·L, the shadow ray's origin), shadow rays cast). L and N·L
+    Returns (a Verdict, shadow rays cast). L and N·L
     are those at Q; the shadow ray starts just off the surface and aims at the light, so that near
     the light it runs where Q→P does. `recording`: the inspector's record of this hit."""
-    k, Q, _, Nn, inside = hit
+    k, Q, Nn, inside = hit.k, hit.Q, hit.N, hit.inside
     spheres = sc.spheres
     r, C, P = spheres[k, RADIUS], get3(spheres, k, CX), get3(sc.lights, i, PX)
     L, dist, NdotL, origin = (0.0, 0.0, 0.0), 0.0, 0.0, Q
@@ -73,14 +73,14 @@ def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
         if recording:                                        # the inspector still shows L, N·L and R
             L, dist = normalize(sub(P, Q))
             NdotL = dot(Nn, L)
-        return (NOT_NEEDED_LIGHT, -1, L, dist, NdotL, origin), 0
+        return Verdict(NOT_NEEDED_LIGHT, -1, L, dist, NdotL, origin), 0
     if hidden and not record:                                # cast, and blocked by Q's own sphere (below)
-        return (BLOCKED, k, L, dist, NdotL, origin), 1
+        return Verdict(BLOCKED, k, L, dist, NdotL, origin), 1
     L, dist, NdotL, blocker = handed_light(sc, row, col, i, Q, Nn)
     if dist == 0:
-        return (LIGHT_AT_Q, -1, L, dist, NdotL, origin), 0
+        return Verdict(LIGHT_AT_Q, -1, L, dist, NdotL, origin), 0
     if NdotL <= 0:
-        return (FACES_AWAY, -1, L, dist, NdotL, origin), 0
+        return Verdict(FACES_AWAY, -1, L, dist, NdotL, origin), 0
     if hidden:
         blocker = k                          # from inside, Q's own sphere hides an outside light
     elif spheres.shape[0] < 2:
@@ -94,7 +94,7 @@ def shadow_test(sc, row, col, hit, i, record, recording, method, precision):
         Ls, dist_s = normalize(sub(P, origin))
         if dot(Nn, Ls) > 0:                  # else the light lies within the offset of Q
             blocker = occluder(sc, i, origin, Ls, dist_s, method, precision)
-    return (BLOCKED if blocker >= 0 else REACHES, blocker, L, dist, NdotL, origin), 1
+    return Verdict(BLOCKED if blocker >= 0 else REACHES, blocker, L, dist, NdotL, origin), 1
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -146,14 +146,13 @@ def aux_light(aux, w, branch, i, status, diffuse, specular):
 @njit(cache=True, error_model="numpy", inline="always")
 def record_light(rec_lights, m, me, i, verdict, terms):
     """Row m of the recorder's lights: light i at the hit of recorder row me."""
-    status, blocker, L, dist, NdotL, origin = verdict
     R, RdotV, diffuse, specular = terms
     rec_lights[m, :] = 0.0
     rec_lights[m, L_RAY], rec_lights[m, L_LIGHT] = me, i
-    rec_lights[m, L_STATUS], rec_lights[m, L_BLOCKER] = status, blocker
-    rec_lights[m, L_NDOTL], rec_lights[m, L_RDOTV], rec_lights[m, L_DIST] = NdotL, RdotV, dist
-    put3(rec_lights, m, L_L, L)
+    rec_lights[m, L_STATUS], rec_lights[m, L_BLOCKER] = verdict.status, verdict.blocker
+    rec_lights[m, L_NDOTL], rec_lights[m, L_RDOTV], rec_lights[m, L_DIST] = verdict.NdotL, RdotV, verdict.dist
+    put3(rec_lights, m, L_L, verdict.L)
     put3(rec_lights, m, L_R, R)
     put3(rec_lights, m, L_DIFFUSE, diffuse)
     put3(rec_lights, m, L_SPECULAR, specular)
-    put3(rec_lights, m, L_ORIGIN, origin)
+    put3(rec_lights, m, L_ORIGIN, verdict.origin)

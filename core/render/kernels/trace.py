@@ -7,7 +7,7 @@ factors on its path) adds w times its local color (shading.py), and its children
 follow. The same walk serves the renderer and the inspector: with tape.record it also writes
 every ray and every light verdict into tape.rec and tape.rec_lights, so the inspector shows the
 renderer's own arithmetic; with tape.want_aux it splits the color into the teaching views' terms.
-A ray is the tuple (o, d, w, depth, kind, parent, branch) of children.py.
+A ray is a records.Ray, a hit a records.Hit.
 """
 import math
 
@@ -20,7 +20,7 @@ from .intersect import sphere_roots
 from .layout import (A_BACKGROUND, A_INFO, CX, H_INSIDE, H_K, H_N, H_N0, H_Q, H_T, NOT_NEEDED, PRIMARY, R_AMBIENT,
                      R_D, R_DEPTH, R_INSIDE, R_KIND, R_LOCAL, R_M_STOP, R_N, R_N0, R_O, R_PARENT, R_Q, R_SPHERE,
                      R_T, R_T_STOP, R_W, RADIUS, S_BRANCH, S_D, S_DEPTH, S_KIND, S_O, S_PARENT, S_W)
-from .records import col3, get3, put3
+from .records import Hit, Ray, col3, get3, put3
 from .shading import shade
 
 
@@ -41,19 +41,18 @@ def trace_sample(origin, direction, sc, method, precision, stack, tape, row, m0,
     if tape.want_aux:
         tape.aux[:, :] = 0.0
     # the ray in hand; a second child waits on the stack while the first is followed
-    o, d = (origin[0], origin[1], origin[2]), (direction[0], direction[1], direction[2])
-    w, depth, kind, parent, branch = 1.0, 1, PRIMARY, -1, -1
+    ray = Ray((origin[0], origin[1], origin[2]), (direction[0], direction[1], direction[2]), 1.0, 1, PRIMARY, -1, -1)
     within = -1                                  # a sphere that the ray in hand starts inside
     top = rays = n_rec = n_lrec = 0
     cr = cg = cb = 0.0
     gen = 0                                      # rays taken in hand so far
     while True:
-        if kind < 0:                             # nothing in hand: take the next waiting ray
+        if ray.kind < 0:                         # nothing in hand: take the next waiting ray
             if top == 0:
                 break
-            top, (o, d, w, depth, kind, parent, branch) = pop(stack, top)
+            top, ray = pop(stack, top)
             within = -1                          # (not kept on the stack)
-        ray = (o, d, w, depth, kind, parent, branch)
+        w = ray.w
         g, gen = gen, gen + 1
         pre = (m0 if g == 0 else j1) if m0 >= 0 and g < 2 else -1     # its column in the row pass's records
         k, t = nearest_of(sc, row, g, pre, ray, within, method, precision)
@@ -62,7 +61,7 @@ def trace_sample(origin, direction, sc, method, precision, stack, tape, row, m0,
         if k < 0:                                # a miss sees the background
             bg = background(sc, tape, me, ray)
             cr, cg, cb = cr + w * bg[0], cg + w * bg[1], cb + w * bg[2]
-            kind = -1
+            ray = Ray(ray.o, ray.d, w, ray.depth, -1, ray.parent, ray.branch)
             continue
         hit = interaction_of(sc, row, g, pre, ray, k, t)
         local, ambient, cast, n_lrec = shade(sc, row, (g, pre), ray, hit, tape, me, n_lrec, method, precision)
@@ -71,8 +70,7 @@ def trace_sample(origin, direction, sc, method, precision, stack, tape, row, m0,
         if me >= 0:
             note_hit(tape.rec, me, hit, ambient, local)
         at = j1 if pre >= 0 and g == 0 else -1   # the row pass spawned this child already (row_children)
-        top, (o, d, w, depth, kind, parent, branch), within = children(sc, ray, hit, row, at, stack, top,
-                                                                        tape.rec, me, precision)
+        top, ray, within = children(sc, ray, hit, row, at, stack, top, tape.rec, me, precision)
     return cr, cg, cb, rays, n_rec, n_lrec
 
 
@@ -80,8 +78,8 @@ def trace_sample(origin, direction, sc, method, precision, stack, tape, row, m0,
 def pop(stack, top):
     """The new top of the stack, and the ray that waited there."""
     top -= 1
-    return top, (get3(stack, top, S_O), get3(stack, top, S_D), stack[top, S_W], int(stack[top, S_DEPTH]),
-                 int(stack[top, S_KIND]), int(stack[top, S_PARENT]), int(stack[top, S_BRANCH]))
+    return top, Ray(get3(stack, top, S_O), get3(stack, top, S_D), stack[top, S_W], int(stack[top, S_DEPTH]),
+                    int(stack[top, S_KIND]), int(stack[top, S_PARENT]), int(stack[top, S_BRANCH]))
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -90,7 +88,7 @@ def nearest_of(sc, row, g, pre, ray, within, method, precision):
     (pre >= 0: its column in generation g), else searched here."""
     if pre >= 0:
         return int(row.hits[g, H_K, pre]), row.hits[g, H_T, pre]
-    o, d = ray[0], ray[1]
+    o, d = ray.o, ray.d
     spheres, nodes = sc.spheres, sc.nodes
     k, t = -1, math.inf
     if within >= 0 and nodes.shape[0] > 0:
@@ -107,56 +105,54 @@ def nearest_of(sc, row, g, pre, ray, within, method, precision):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def interaction_of(sc, row, g, pre, ray, k, t):
-    """The hit (k, Q, N0, N, inside): the row pass's interaction record where it traced the ray."""
+    """The hit (a Hit): the row pass's interaction record where it traced the ray."""
     if pre >= 0:
         hits = row.hits
-        return k, col3(hits, g, H_Q, pre), col3(hits, g, H_N0, pre), col3(hits, g, H_N, pre), hits[g, H_INSIDE, pre] > 0
-    Q, N0, Nn, inside = interaction(sc.spheres, k, ray[0], ray[1], t)
-    return k, Q, N0, Nn, inside
+        return Hit(k, col3(hits, g, H_Q, pre), col3(hits, g, H_N0, pre), col3(hits, g, H_N, pre),
+                   hits[g, H_INSIDE, pre] > 0)
+    Q, N0, Nn, inside = interaction(sc.spheres, k, ray.o, ray.d, t)
+    return Hit(k, Q, N0, Nn, inside)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def note_ray(tape, n_rec, ray, k, t):
     """The ray into the recorder (tape.record, while it has room): (its row or -1, n_rec); its
     depth into the teaching views' deepest (want_aux)."""
-    o, d, w, depth, kind, parent, _ = ray
     me = -1
     if tape.record and n_rec < tape.rec.shape[0]:
         me, n_rec, rec = n_rec, n_rec + 1, tape.rec
         rec[me, :] = 0.0
-        rec[me, R_KIND], rec[me, R_DEPTH], rec[me, R_PARENT], rec[me, R_W] = kind, depth, parent, w
+        rec[me, R_KIND], rec[me, R_DEPTH], rec[me, R_PARENT], rec[me, R_W] = ray.kind, ray.depth, ray.parent, ray.w
         rec[me, R_SPHERE], rec[me, R_T] = k, t
-        put3(rec, me, R_O, o)
-        put3(rec, me, R_D, d)
-    if tape.want_aux and depth > tape.aux[A_INFO, 1]:
-        tape.aux[A_INFO, 1] = depth
+        put3(rec, me, R_O, ray.o)
+        put3(rec, me, R_D, ray.d)
+    if tape.want_aux and ray.depth > tape.aux[A_INFO, 1]:
+        tape.aux[A_INFO, 1] = ray.depth
     return me, n_rec
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def background(sc, tape, me, ray):
     """The color a miss sees: the background's, into the recorder and the teaching views too."""
-    _, _, w, _, _, _, branch = ray
     bg = sc.bg
     if me >= 0:
         put3(tape.rec, me, R_LOCAL, (bg[0], bg[1], bg[2]))
     if tape.want_aux:
-        row_a = A_BACKGROUND if branch < 0 else branch
+        row_a = A_BACKGROUND if ray.branch < 0 else ray.branch
         for c in range(3):
-            tape.aux[row_a, c] += w * bg[c]
+            tape.aux[row_a, c] += ray.w * bg[c]
     return (bg[0], bg[1], bg[2])
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def note_hit(rec, me, hit, ambient, local):
     """The hit into recorder row me; no child yet (children() writes their verdicts)."""
-    _, Q, N0, Nn, inside = hit
-    put3(rec, me, R_Q, Q)
-    put3(rec, me, R_N0, N0)
-    put3(rec, me, R_N, Nn)
+    put3(rec, me, R_Q, hit.Q)
+    put3(rec, me, R_N0, hit.N0)
+    put3(rec, me, R_N, hit.N)
     put3(rec, me, R_AMBIENT, ambient)
     put3(rec, me, R_LOCAL, local)
-    rec[me, R_INSIDE], rec[me, R_T_STOP], rec[me, R_M_STOP] = inside, NOT_NEEDED, NOT_NEEDED
+    rec[me, R_INSIDE], rec[me, R_T_STOP], rec[me, R_M_STOP] = hit.inside, NOT_NEEDED, NOT_NEEDED
 
 
 # trace_sample compiled as a function of its own, for the inspector's recorder (inspect_sample_in:
