@@ -39,7 +39,7 @@ def gap(lo, hi):
     return 0.0 if lo <= 0.0 <= hi else min(abs(lo), abs(hi))
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@njit(cache=True, error_model="numpy", inline="always")
 def face_cells(lo, hi, face, side):
     """(u0, u1, v0, v1): the cells of `face` where the box lo..hi (relative to the light, not
     holding it) may be seen; u0 > u1 where it is not seen on that face. A point x of the face's
@@ -57,7 +57,7 @@ def face_cells(lo, hi, face, side):
             cell_index(min(lo[va] / m, lo[va] / a1), side), cell_index(max(hi[va] / m, hi[va] / a1), side))
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@njit(cache=True, error_model="numpy", inline="always")
 def sphere_box(spheres, k, P):
     """Sphere k's box relative to P, grown as the BVH's boxes are, and its least distance from P
     (less the same pad and a share of |P|: a lower bound whatever the rounding)."""
@@ -69,26 +69,27 @@ def sphere_box(spheres, k, P):
     return lo, hi, dist - e - PAD_REL * (abs(P[0]) + abs(P[1]) + abs(P[2]))
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
-def cover(lo, hi, side, big):
-    """How many cells the box lo..hi covers, or -1 where it goes in every ray's list (it holds
-    the light, or covers more than `big` cells)."""
+@njit(cache=True, error_model="numpy", inline="always")
+def cover(lo, hi, side, big, rects):
+    """rects[face] = face_cells() for each face; returns how many cells the box lo..hi covers, or
+    -1 where it goes in every ray's list (it holds the light, or covers more than `big` cells)."""
     if lo[0] <= 0.0 <= hi[0] and lo[1] <= 0.0 <= hi[1] and lo[2] <= 0.0 <= hi[2]:
         return -1
     cells = 0
     for face in range(FACES):
         u0, u1, v0, v1 = face_cells(lo, hi, face, side)
+        rects[face, 0], rects[face, 1], rects[face, 2], rects[face, 3] = u0, u1, v0, v1
         if u0 <= u1 and v0 <= v1:
             cells += (u1 - u0 + 1) * (v1 - v0 + 1)
     return -1 if cells > big else cells
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
-def add_cells(lo, hi, side, fill, items, near, k, least, put):
-    """Each cell c that the box lo..hi covers: fill[c] += 1, and with `put` sphere k (its least
+@njit(cache=True, error_model="numpy", inline="always")
+def add_cells(rects, side, fill, items, near, k, least, put):
+    """Each cell c of the faces' rectangles rects: fill[c] += 1, and with `put` sphere k (its least
     distance `least`) written at the old fill[c]."""
     for face in range(FACES):
-        u0, u1, v0, v1 = face_cells(lo, hi, face, side)
+        u0, u1, v0, v1 = rects[face, 0], rects[face, 1], rects[face, 2], rects[face, 3]
         for v in range(v0, v1 + 1):
             for u in range(u0, u1 + 1):
                 c = (face * side + v) * side + u
@@ -100,43 +101,43 @@ def add_cells(lo, hi, side, fill, items, near, k, least, put):
 @njit(cache=True, error_model="numpy", nogil=True)
 def build(spheres, lights, side, always_max, entries_max):
     """(start, items, near) of kernels/light_buffer.py, or empty items where some light has more
-    than always_max spheres for every ray, or the lists would hold more than entries_max."""
+    than always_max spheres for every ray, or the lists would hold more than entries_max. For each
+    light: each sphere's cells (rects) and least distance, the lists' lengths and bounds; then the
+    lists, filled in the order of that distance."""
     n, cells = spheres.shape[0], FACES * side * side
     big = int(BIG_SHARE * side * side)
     start = np.zeros((lights.shape[0], cells + 2), np.int32)
+    rects = np.empty((lights.shape[0], n, FACES, 4), np.int32)     # u0 > u1: not on that face
+    always = np.zeros((lights.shape[0], n), np.bool_)               # in every ray's list
+    least = np.empty((lights.shape[0], n))
     count = np.zeros(cells + 1, np.int64)
     no_items, no_near = np.zeros(0, np.int32), np.zeros(0)
     total = 0
-    for i in range(lights.shape[0]):                  # the lists' lengths, then their bounds
+    for i in range(lights.shape[0]):
         P = (lights[i, PX], lights[i, PY], lights[i, PZ])
         count[:] = 0
         for k in range(n):
-            lo, hi, _ = sphere_box(spheres, k, P)
-            c = cover(lo, hi, side, big)
-            if c < 0:
+            lo, hi, least[i, k] = sphere_box(spheres, k, P)
+            always[i, k] = cover(lo, hi, side, big, rects[i, k]) < 0
+            if always[i, k]:
                 count[cells] += 1
             else:
-                add_cells(lo, hi, side, count, no_items, no_near, k, 0.0, False)
+                add_cells(rects[i, k], side, count, no_items, no_near, k, 0.0, False)
         if count[cells] > always_max:
-            return start, np.zeros(0, np.int32), np.zeros(0)
+            return start, no_items, no_near
         start[i, 0] = total
         for c in range(cells + 1):
             total += count[c]
-            if total > entries_max:
-                return start, np.zeros(0, np.int32), np.zeros(0)
             start[i, c + 1] = total
+        if total > entries_max:
+            return start, no_items, no_near
     items, near = np.empty(total, np.int32), np.empty(total)
-    for i in range(lights.shape[0]):                  # the lists, nearest first
-        P = (lights[i, PX], lights[i, PY], lights[i, PZ])
-        least = np.empty(n)
-        for k in range(n):
-            least[k] = sphere_box(spheres, k, P)[2]
+    for i in range(lights.shape[0]):
         fill = start[i, :cells + 1].astype(np.int64)
-        for k in np.argsort(least):
-            lo, hi, _ = sphere_box(spheres, k, P)
-            if cover(lo, hi, side, big) < 0:
-                items[fill[cells]], near[fill[cells]] = k, least[k]
+        for k in np.argsort(least[i]):
+            if always[i, k]:
+                items[fill[cells]], near[fill[cells]] = k, least[i, k]
                 fill[cells] += 1
             else:
-                add_cells(lo, hi, side, fill, items, near, k, least[k], True)
+                add_cells(rects[i, k], side, fill, items, near, k, least[i, k], True)
     return start, items, near
