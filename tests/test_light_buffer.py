@@ -96,3 +96,21 @@ def test_each_direction_has_one_cell_of_its_face():
                     ((0.2, 0.3, 0.9), 4), ((0.0, 0.0, -5.0), 5)):
         assert cell_of(a, side) // (side * side) == face
     assert cell_of((0.0, 0.0, 0.0), side) == FACES * side * side       # every ray's list
+
+
+def test_a_moved_light_or_sphere_gets_buffers_of_its_own():
+    """The buffers are kept by geometry and lights: a color keeps them, a move does not."""
+    rng = np.random.default_rng(9)
+    spheres, lights = spheres_array(clustered(rng, 100)), lights_array(LIGHTS[2:])
+    first = light_buffer(spheres, lights)
+    recolored = spheres.copy()
+    recolored[:, CX + 4] = 0.25                                  # O (red) of every sphere
+    assert light_buffer(recolored, lights) is first
+    moved_light, moved_sphere = lights.copy(), spheres.copy()
+    moved_light[0, 0] += 50.0
+    moved_sphere[5, CX] += 3.0
+    for s, l in ((spheres, moved_light), (moved_sphere, lights)):
+        buffers = light_buffer(s, l)
+        assert buffers is not first
+        buffered, plain = scene(s, l)
+        verdicts_agree(buffered, plain, rng, rays=300)

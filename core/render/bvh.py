@@ -4,7 +4,9 @@ their skip links.
 
 Below BVH_MIN_SPHERES the kernels loop over all spheres instead (an empty node array):
 docs/performance.md gives the measured crossover. Primary rays never walk it: the row pass
-(core/kernels/primary.py) culls by the row's plane instead; the tree serves the rest.
+(core/kernels/primary.py) takes its canvas band's spheres instead (core/render/bands.py), and in
+large scenes the shadow rays ask the light buffers (core/render/light_buffer.py); the tree
+serves the rest.
 """
 from collections import OrderedDict
 

@@ -2,6 +2,7 @@
 read them): for each light, each cell of the cube of directions around it lists the spheres
 that may be seen in its directions, nearest to the light first."""
 import math
+from collections import OrderedDict
 
 import numpy as np
 from numba import njit
@@ -16,6 +17,9 @@ START_BYTES = 64e6       # and so few that the lists' bounds of all lights take 
 BIG_SHARE = 1 / 8        # a sphere that covers more than this share of a face goes in every ray's list
 ALWAYS_MAX = 32          # with more such spheres for a light, or more than
 ENTRIES_PER_SPHERE = 48  # this many cells a sphere on average, the shadow rays walk the BVH instead
+CACHED = 2
+
+_buffers = OrderedDict()   # (geometry bytes, lights bytes) -> buffers, the newest last
 
 
 def no_buffer():
@@ -24,7 +28,20 @@ def no_buffer():
 
 def light_buffer(spheres, lights):
     """The scene's light buffers (PackedScene's buffer_start, buffer_spheres, buffer_near,
-    buffer_side), or no_buffer() where they would be no faster than the BVH."""
+    buffer_side), or no_buffer() where they would be no faster than the BVH; kept for the last
+    CACHED geometries and lights (a slider on a color or a finish packs the scene again)."""
+    key = (np.ascontiguousarray(spheres[:, :4]).tobytes(), np.ascontiguousarray(lights[:, :3]).tobytes())
+    if key in _buffers:
+        _buffers.move_to_end(key)
+        return _buffers[key]
+    _buffers[key] = buffers = built(spheres, lights)
+    while len(_buffers) > CACHED:
+        _buffers.popitem(last=False)
+    return buffers
+
+
+def built(spheres, lights):
+    """The buffers at about 2·sqrt(spheres) cells along a face's edge (at most SIDE_MAX)."""
     n = spheres.shape[0]
     side = min(SIDE_MAX, max(8, 2 * math.ceil(math.sqrt(n))))
     while side > 8 and len(lights) * (FACES * side * side + 2) * 4 > START_BYTES:
