@@ -7,9 +7,9 @@ compute computes anyway, and its result is not read). Every primary ray starts a
 per sphere f = E - C and c = f·f - r² are the same for the whole row, and a sphere is tested
 only against the rays whose plane and canvas x can meet it, of those that its band lists
 (bands.py). The arithmetic is that of normalize(), roots_robust(), interaction(), refract()
-and offset_origin(), operation for operation, so that trace_sample() goes on from exactly what it would have computed itself, and
-the inspector (which runs the one-ray path) shows the renderer's numbers; tests/test_primary.py
-holds them to it.
+and offset_origin(), operation for operation, so that trace_sample() goes on from exactly what
+it would have computed itself, and the inspector (which runs the one-ray path) shows the
+renderer's numbers; tests/test_primary.py holds them to it.
 
 Arrays: a ray set is org, dirs (3, n): origins and unit directions, one row per coordinate
 (structure of arrays, so that loads and stores are SIMD). hit (HIT_W, n) and lit (lights,
