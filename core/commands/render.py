@@ -65,16 +65,18 @@ def render_image(scene, args):
     if numpy_first_run(scene, args):
         return numpy_render(scene, args)
     from rayscope.core.render import long_work as W
+    from rayscope.core.render.pack import pack
     wait_for_kernels(["render_rows"])
     R.warm_up(args.method, args.precision)          # compile (or load) before the clock starts
-    estimate = W.estimate(scene, args.aa, args.method, args.precision)
+    packed = pack(scene)                            # once, for the estimate and the render
+    estimate = W.estimate(scene, args.aa, args.method, args.precision, packed)
     if not estimate.long:
-        result = R.render(scene, args.aa, args.method, args.precision)
+        result = R.render_packed(packed, args.aa, args.method, args.precision)
     else:                                           # said before it starts, then followed
         print(f"rayscope: a long render: {estimate.sentence()}; Ctrl+C stops it", file=sys.stderr, flush=True)
         line = W.ProgressLine(sys.stderr)
         try:
-            result = W.render(scene, args.aa, args.method, args.precision, progress=line)
+            result = W.render(scene, args.aa, args.method, args.precision, progress=line, packed=packed)
         finally:
             line.done()
     return result.image, result.seconds, result.rays

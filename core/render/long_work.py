@@ -10,10 +10,14 @@ command line prints it (commands/render.py, commands/sweep.py), and the window c
     # on_progress(fraction, seconds, seconds_left) after each band of rows (on the render's
     # thread); result is None when cancelled (the rows not begun were skipped)
 
-The estimate is measured, not guessed: the same scene rendered small (from PROBE_DENSITY, one
-sample a pixel) by the same kernel, scaled by the samples the real one casts; where that says
-"long", the small render is made larger until it takes PROBE_SECONDS, so that the kernel's fixed
-cost of a launch does not swell the estimate.
+The estimate is measured, not guessed: a few full-width rows of the image itself, spread evenly
+over it, rendered by the same kernel at one sample a pixel, each on one thread, and their time
+scaled to every row, the samples the real render casts and the threads it shares them among.
+Rows of the image, not a smaller image: a row's cost is not only its pixels (the row pass sets
+up each row against every sphere), so a small image scaled by its pixels would overstate a large
+scene's time many fold (100,000 spheres: 63 s said for a 10 s render). One thread: a parallel
+launch wakes the other threads, which on a busy machine takes a time slice of the scheduler's
+(20 ms here), more than the rows themselves; on one thread a launch costs 0.1 ms.
 """
 import time
 from dataclasses import dataclass
@@ -23,8 +27,7 @@ import numpy as np
 from rayscope.core.render import limits
 
 LONG_SECONDS = 10.0          # a render estimated to take longer is announced before it starts
-PROBE_DENSITY = 64           # the first small render the estimate is measured on
-PROBE_SECONDS = 0.25         # a long one's small render is made this long at least
+PROBE_ROWS = 8               # the rows of the image the estimate renders (under 1 % of a 1000-row image)
 BANDS = 100                  # a long render runs as this many bands of rows: progress and cancel
 
 
@@ -70,25 +73,38 @@ def duration(seconds):
     return f"{seconds / 3600:.1f} h"
 
 
-def estimate(scene, aa=1, method="robust", precision="float64"):
-    """The Estimate of rendering `scene` at its density with aa x aa samples: the kernel's time on
-    the scene at PROBE_DENSITY (the compiled kernel: call after it is ready), times the samples."""
+def estimate(scene, aa=1, method="robust", precision="float64", packed=None):
+    """The Estimate of rendering `scene` at its density with aa x aa samples (the compiled kernel:
+    call after it is ready). packed: the scene already packed (pack.pack), where the caller
+    renders it next."""
+    from rayscope.core.render.pack import pack
     density = scene.camera.density
-    probe = min(density, PROBE_DENSITY)
-    taken = _kernel_seconds(scene, probe, method, precision)
-    seconds = taken * (density / probe) ** 2 * aa * aa
-    while seconds > LONG_SECONDS / 4 and taken < PROBE_SECONDS and probe < density:
-        probe = min(density, probe * 2)
-        taken = _kernel_seconds(scene, probe, method, precision)
-        seconds = taken * (density / probe) ** 2 * aa * aa
+    seconds = _image_seconds(pack(scene) if packed is None else packed, method, precision) * aa * aa
     return Estimate(seconds, density * density * limits.BYTES_PER_PIXEL, density, aa)
 
 
-def _kernel_seconds(scene, density, method, precision):
-    """The render kernel's time on `scene` at `density`, one sample a pixel: the shorter of two."""
+def _image_seconds(packed, method, precision, rows=PROBE_ROWS):
+    """The kernel's time on the whole image at one sample a pixel: PROBE_ROWS of its rows, each
+    in the middle of its share of the image, rendered one by one on one thread, their time
+    scaled to all rows and divided among the render's threads."""
+    import numba
+
     from rayscope.core.render import renderer as R
-    small = scene.with_density(density)
-    return min(R.render(small, 1, method, precision).seconds for _ in range(2))
+    density = packed.density
+    rows = min(rows, density)
+    image = np.zeros((density, density, 3), np.uint8)   # pages of zeros: only the rows drawn take memory
+    threads = numba.get_num_threads()
+    taken = 0.0
+    numba.set_num_threads(1)
+    try:
+        for k in range(rows):
+            j = (2 * k + 1) * density // (2 * rows)
+            start = time.perf_counter()
+            R.render_part(packed, image, j, j + 1, 1, 1, method, precision)
+            taken += time.perf_counter() - start
+    finally:
+        numba.set_num_threads(threads)
+    return taken * density / rows / threads
 
 
 def total(estimates):
@@ -99,14 +115,17 @@ def total(estimates):
                     len(estimates))
 
 
-def render(scene, aa=1, method="robust", precision="float64", progress=None, cancel=None, bands=BANDS):
+def render(scene, aa=1, method="robust", precision="float64", progress=None, cancel=None, bands=BANDS,
+           packed=None):
     """renderer.render's Render of `scene`, in `bands` bands of rows: progress(fraction, seconds,
-    seconds_left) after each; None when `cancel` (a Cancel) is set (between rows, then bands)."""
+    seconds_left) after each; None when `cancel` (a Cancel) is set (between rows, then bands).
+    packed: the scene already packed (as estimate() takes it)."""
     from rayscope.core.render import renderer as R
     from rayscope.core.render.pack import pack
     density = scene.camera.density
     limits.check_image_fits(density)
-    packed = pack(scene)
+    if packed is None:
+        packed = pack(scene)
     image = np.zeros((density, density, 3), dtype=np.uint8)
     rows = max(1, -(-density // bands))
     start, rays = time.perf_counter(), 0

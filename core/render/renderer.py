@@ -78,9 +78,14 @@ def render(scene, aa=1, method="robust", precision="float64", bvh=None):
     """The whole image of `scene` at its camera's density. aa as its callers checked it (check_aa:
     the command line and the sweep do); method and precision are checked by render_part. bvh: see
     pack()."""
-    density = scene.camera.density
-    check_image_fits(density)
-    packed = pack(scene, bvh)
+    check_image_fits(scene.camera.density)
+    return render_packed(pack(scene, bvh), aa, method, precision)
+
+
+def render_packed(packed, aa=1, method="robust", precision="float64"):
+    """render() of a scene already packed, its image's memory checked (`rayscope render` packs
+    once for the estimate and the render)."""
+    density = packed.density
     image = np.zeros((density, density, 3), dtype=np.uint8)
     start = time.perf_counter()
     rays = render_part(packed, image, 0, density, 1, aa, method, precision)
