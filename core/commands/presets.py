@@ -12,10 +12,11 @@ The presets are the shipped ones and the user's own, in presets.user_path() (the
 import argparse
 import sys
 
-import numpy as np
-
 from rayscope.core.errors import RayscopeError
-from rayscope.core.scene import paths, presets as P
+
+# numpy, the presets' library and the parameter paths are imported where they are used: every
+# command's parser is built from this module, and `rayscope render` without --preset needs none
+# of them.
 
 SPLIT = 0.5                 # the compare's default: the line in the middle
 LINE_RUN = 4                # the line alternates white and black every LINE_RUN rows: seen on any image
@@ -46,6 +47,7 @@ def library():
     """The shipped presets and the user's own (presets.user_path(), when it exists). A broken
     user file blocks nothing: each mistake is a warning line on stderr (a command reads the
     library once, so says it once), and its good presets are read."""
+    from rayscope.core.scene import presets as P
     lib = P.load(P.user_path(), lenient=True)
     for line in lib.warnings():
         print(f"rayscope: {line}", file=sys.stderr, flush=True)
@@ -70,6 +72,7 @@ def cmd_presets(args):
 def parse_spec(spec, scene=None):
     """(sphere index, preset name) of a --preset 'sphere[K]=NAME', K checked against `scene`
     when given; a bad one is one line naming the nearest valid path."""
+    from rayscope.core.scene import paths
     target, eq, name = str(spec).partition("=")
     target, name = target.strip(), name.strip()
     if not eq or not target or not name:
@@ -88,6 +91,7 @@ def parse_spec(spec, scene=None):
 def apply_presets(scene_text, specs, filename="<text>", lib=None):
     """The scene text with each --preset 'sphere[K]=NAME' of `specs` applied in turn (only those
     spheres' color and finish change). A scene error is file:line:col; a bad sphere or name one line."""
+    from rayscope.core.scene import presets as P
     from rayscope.core.scene.reader import read_scene
     lib = library() if lib is None and specs else lib
     text, seen = scene_text, {}
@@ -178,6 +182,7 @@ def split_columns(width, split=SPLIT):
 def compare_image(a_image, b_image, split=SPLIT):
     """A's pixels left of the split line, B's right of it, each where it stands in its own image,
     and the line between (white and black by turns, so it shows on any image)."""
+    import numpy as np
     a, b = np.asarray(a_image), np.asarray(b_image)
     if a.shape != b.shape:
         raise RayscopeError(f"--compare: the images differ in size ({a.shape[1]} x {a.shape[0]} and "

@@ -5,7 +5,6 @@ import sys
 import time
 
 from rayscope.core.errors import RayscopeError
-from rayscope.core.teaching.sweep import make_sweep, parse_number, sweep_values
 
 
 def add_parser(sub):
@@ -36,6 +35,7 @@ def add_parser(sub):
 
 def run(args):
     from rayscope.core.scene.examples import scene_path
+    from rayscope.core.teaching.sweep import make_sweep, parse_number, sweep_values
     from rayscope.core.scene.reader import read_file
     outputs = list(args.output)
     if not outputs and args.frames is None:

@@ -10,7 +10,7 @@ import difflib
 import math
 from dataclasses import dataclass, replace
 
-from rayscope.core.scene import keywords as kw, paths
+from rayscope.core.scene import keywords as kw
 from rayscope.core.errors import SceneError
 from rayscope.core.scene.lexer import END, NUMBER, PUNCT, WORD, Source, tokenize
 from rayscope.core.scene.model import Camera, Finish, Light, Scene, Sphere
@@ -52,6 +52,7 @@ def reread(parsed, text, key, filename="<text>"):
     edits a second; this reads that statement's tokens instead of the whole scene. None where the edit
     is not of that kind or the statement no longer reads on its own (a typo, a brace): the
     caller then reads the whole text, which also gives the error as it would be given."""
+    from rayscope.core.scene import paths           # here: reading a file needs no parameter paths
     try:
         kind = paths.parse(key).kind
     except paths.PathError:
