@@ -1,10 +1,13 @@
 """Large scenes are read by fast_reader.py: the same Scene and spans as reader.py's, and for a bad
 input the same error (the fast path declines it and reader.py reads the text)."""
+import random
+
+import numpy as np
 import pytest
 
 from rayscope.core.errors import SceneError
 from rayscope.core.render.pack import pack
-from rayscope.core.scene import reader
+from rayscope.core.scene import fast_reader, fast_scan, reader
 from rayscope.core.scene.examples import SCENES
 from rayscope.core.scene.fast_reader import read_fast
 from rayscope.core.scene.lexer import Source
@@ -38,6 +41,16 @@ def test_numbers_beyond_the_exact_fast_path_read_as_python_reads_them():
     assert parsed.scene.spheres[0].center == (1e-5, 123456789012345678901234.0, 0.5)
     assert parsed.scene.spheres[0].finish.ka == 0.30000000000000004
     assert parsed.scene.spheres[1].center == (1e19, -1.0, 23.583727377308563)     # 19 digits: no overflow
+
+
+def test_reprs_17_digits_are_parsed_in_compiled_code_as_python_parses_them():
+    rng = random.Random(5)
+    numbers = [repr(rng.uniform(-200, 200) * 10.0 ** rng.randint(-2, 2)) for _ in range(20000)]   # as a scene's
+    buf = np.frombuffer(" ".join(numbers).encode(), np.uint8)
+    count, _, _, _, _, values, flags, bad = fast_scan.scan(buf, fast_reader._TABLE, fast_reader._LENGTHS)
+    assert bad == -1 and count == len(numbers)
+    assert not flags[:count].any()                   # none left to float(): the neighbours of the quotient are checked
+    assert values[:count].tolist() == [float(n) for n in numbers]
 
 
 BAD = ["sphere { <0, 0, 0>, -1 }", "sphere { <0, 0, 0>, 1 finish { ambient 1 ambient 2 } }",

@@ -3,7 +3,7 @@
 scan() splits the text's bytes into tokens exactly as lexer.py's pattern does (blanks and
 comments, then a number, a word, a punctuation mark) and parses each number exactly: Clinger's
 fast path (at most 2^53 as an integer and a power of ten up to 1e22: one correctly rounded
-operation), or for up to 18 digits over 10^1..10^18 (repr's 17 digits) a quotient checked in
+operation), or for up to 18 digits over 10^1..10^19 (repr's 17 digits) a quotient checked in
 128-bit integers; the rest (more digits, an exponent beyond these) flagged for Python's float(). read_spheres() reads a run of
 `sphere` statements from the tokens into the packed sphere layout (kernels/layout.py) with the
 offsets of every part. Neither raises: anything they do not accept (a bad character, a wrong
@@ -26,7 +26,7 @@ S_SPHERE, S_CENTER, S_C0, S_RADIUS, S_COLOR, S_RGB, S_R0, S_FINISH, S_F0 = 0, 1,
 SLOTS = S_F0 + 7
 
 _POW10 = np.array([10.0 ** k for k in range(23)])
-_POW10_INT = np.array([10 ** k for k in range(19)], np.uint64)
+_POW10_INT = np.array([10 ** k for k in range(20)], np.uint64)      # 10^19 < 2^64
 _M32 = np.uint64(0xFFFFFFFF)
 
 
@@ -40,33 +40,44 @@ def _mul(a, b):
         (p00 & _M32) | (mid << np.uint64(32))
 
 
-@njit(cache=True)
-def _exact(m, k):
-    """(True, m / 10^k correctly rounded) for 2^53 < m < 10^18 and 1 <= k <= 18, or (False, 0) where
-    that cannot be shown: the quotient q = M·2^E is checked against |m/10^k - q| < 2^E / 2 in exact
-    128-bit integers, |m·2^-E - M·10^k| < 10^k / 2 (a tie: q if M is even)."""
-    q = float(m) / _POW10[k]
-    f, e = math.frexp(q)
-    M = np.uint64(f * 9007199254740992.0)             # q = M·2^(e - 53), 2^52 <= M < 2^53
-    s = 53 - e                                        # -E
-    if M == np.uint64(4503599627370496) or s <= 0 or s >= 124:   # a binade's edge: ulps differ
-        return False, 0.0
-    mu = np.uint64(m)
-    if s >= 64:
-        a_hi, a_lo = mu << np.uint64(s - 64), np.uint64(0)
-    else:
-        a_hi, a_lo = mu >> np.uint64(64 - s), mu << np.uint64(s)
-    P = _POW10_INT[k]
+@njit(cache=True, inline="always")
+def _nearest(a_hi, a_lo, M, P):
+    """Whether M·2^E is m / 10^k correctly rounded, a = m·2^-E and P = 10^k: |a - M·P| < P / 2 in
+    exact 128-bit integers (a tie: M even)."""
     b_hi, b_lo = _mul(M, P)
     if a_hi > b_hi or (a_hi == b_hi and a_lo >= b_lo):
         d_hi, d_lo = a_hi - b_hi - np.uint64(a_lo < b_lo), a_lo - b_lo
     else:
         d_hi, d_lo = b_hi - a_hi - np.uint64(b_lo < a_lo), b_lo - a_lo
     if d_hi != np.uint64(0) or d_lo >= np.uint64(1 << 62):
-        return False, 0.0
+        return False
     twice = d_lo << np.uint64(1)
-    if twice < P or (twice == P and M % np.uint64(2) == np.uint64(0)):
-        return True, q
+    return twice < P or (twice == P and M % np.uint64(2) == np.uint64(0))
+
+
+@njit(cache=True)
+def _exact(m, k):
+    """(True, m / 10^k correctly rounded) for 2^53 < m < 10^18 and 1 <= k <= 19, or (False, 0) where
+    that cannot be shown. The quotient in floats, q = M·2^E, rounds twice (float(m), then the
+    division), so it may be an ulp or two off the correctly rounded one: M and its neighbours up to
+    two ulps away are each checked exactly (_nearest), and the one that passes is the value (one in
+    nine of repr's 17-digit coordinates is such a neighbour; without this they went to float())."""
+    q = float(m) / _POW10[k]
+    f, e = math.frexp(q)
+    M = np.uint64(f * 9007199254740992.0)             # q = M·2^(e - 53), 2^52 <= M < 2^53
+    s = 53 - e                                        # -E
+    if M < np.uint64(4503599627370498) or M > np.uint64(9007199254740989) or s <= 0 or s >= 124:
+        return False, 0.0                             # near a binade's edge: the ulps differ
+    mu = np.uint64(m)
+    if s >= 64:
+        a_hi, a_lo = mu << np.uint64(s - 64), np.uint64(0)
+    else:
+        a_hi, a_lo = mu >> np.uint64(64 - s), mu << np.uint64(s)
+    P = _POW10_INT[k]
+    one, two = np.uint64(1), np.uint64(2)
+    for candidate in (M, M - one, M + one, M - two, M + two):
+        if _nearest(a_hi, a_lo, candidate, P):
+            return True, math.ldexp(float(candidate), -s)
     return False, 0.0
 
 
@@ -184,7 +195,7 @@ def scan(buf, words, word_len):
                     value *= _POW10[exp10]
                 else:
                     value /= _POW10[-exp10]
-            elif digits <= 18 and -18 <= exp10 < 0:        # a coordinate's 17 digits, as repr writes them
+            elif digits <= 18 and -19 <= exp10 < 0:        # a coordinate's 17 digits, as repr writes them
                 ok, value = _exact(mantissa, -exp10)
                 flag = 0 if ok else SLOW
             else:
