@@ -8,10 +8,13 @@ import numba
 import numpy as np
 
 from rayscope.core.errors import RayscopeError
+from rayscope.core.numba_loads import quick_loads
 from rayscope.core.render.kernels import layout
 from rayscope.core.render.kernels.render import render_rows
 from rayscope.core.render.limits import check_image_fits
 from rayscope.core.render.pack import pack
+
+quick_loads()              # the kernels loaded from numba's cache without its registries' refresh
 
 METHODS = {"robust": layout.ROBUST, "naive": layout.NAIVE}
 PRECISIONS = {"float64": layout.FLOAT64, "float32": layout.FLOAT32}

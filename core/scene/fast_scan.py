@@ -15,6 +15,10 @@ import math
 import numpy as np
 from numba import njit
 
+from rayscope.core.numba_loads import quick_loads
+
+quick_loads()              # the scanners loaded from numba's cache without its registries' refresh
+
 NUMBER, WORD, PUNCT = 0, 1, 2
 SLOW = 1                 # flags[t]: the number needs Python's float()
 
