@@ -5,7 +5,6 @@ read_fast(source) gives what reader._Reader(source).scene() gives, or None where
 sure of that (any error; a character beyond ASCII outside a comment): the caller then reads the text with reader.py,
 which gives the error as it always has. So every error keeps its message and its place.
 """
-import bisect
 import re
 import weakref
 from collections.abc import Mapping, Sequence
@@ -178,8 +177,7 @@ def read_fast(source):
     f = Finish()
     packed[:, 4:] = (1.0, 1.0, 1.0, f.ka, f.kd, f.ks, f.n, f.kt, f.eta, f.kr)
     sphere_spans = np.full((n, fs.SLOTS, 2), -1, np.int64 if len(text) >= 2 ** 31 else np.int32)
-    closings = np.flatnonzero((kinds == fs.PUNCT) & (buf[starts] == ord("}")))
-    newlines = chars(np.flatnonzero(buf == ord("\n")))
+    lines = _Lines(buf, chars)
     parts, spans, first = {"lights": []}, {}, set()
     t = k = 0
     while t < count:
@@ -196,12 +194,11 @@ def read_fast(source):
             return None
         if word != "light_source":
             first.add(word)
-        c = bisect.bisect_left(closings, t)     # the statement's '}': these hold no other block
-        if c == len(closings):
+        j = _closing(buf, kinds, starts, t)     # the statement's '}': these hold no other block
+        if j is None:
             return None
-        j = int(closings[c])
         try:
-            value, reader = _statement(source, word, len(parts["lights"]), _tokens(text, t, j + 1, kinds, chars(starts[t:j + 1]), chars(ends[t:j + 1]), newlines))
+            value, reader = _statement(source, word, len(parts["lights"]), _tokens(text, t, j + 1, kinds, chars(starts[t:j + 1]), chars(ends[t:j + 1]), lines.before(int(ends[j]))))
         except SceneError:
             return None
         if reader.peek().kind != END:
@@ -222,6 +219,36 @@ def read_fast(source):
         sphere_spans = np.where(sphere_spans >= 0, chars(sphere_spans), -1).astype(sphere_spans.dtype)
     from rayscope.core.scene.reader import Parsed
     return Parsed(Scene(**parts), Spans(spans, sphere_spans), text)
+
+
+def _closing(buf, kinds, starts, t):
+    """The first '}' from token t on, or None: looked for in windows that grow fourfold, so that
+    a statement's few tokens cost a few, not a pass over a large scene's millions."""
+    window = 64
+    while t < len(kinds):
+        part = slice(t, t + window)
+        found = np.flatnonzero((kinds[part] == fs.PUNCT) & (buf[starts[part]] == ord("}")))
+        if len(found):
+            return t + int(found[0])
+        t, window = t + window, window * 4
+    return None
+
+
+class _Lines:
+    """The newlines' offsets in the text, found only as far as a statement other than a sphere
+    needs them for its tokens' lines and columns: a large scene's camera and lights come before
+    its spheres, and its 23 MB are not searched for them."""
+
+    def __init__(self, buf, chars):
+        self.buf, self.chars, self.searched, self.found = buf, chars, 0, np.zeros(0, np.int64)
+
+    def before(self, end):
+        """The newlines before byte `end`, as offsets in the text (at least those)."""
+        if end > self.searched:
+            more = self.searched + np.flatnonzero(self.buf[self.searched:end] == ord("\n"))
+            self.found = np.concatenate([self.found, self.chars(more)])
+            self.searched = end
+        return self.found
 
 
 def _statement(source, word, lights, tokens):
