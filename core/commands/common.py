@@ -47,6 +47,9 @@ def check_writable(path, what="the image"):
 def wait_for_kernels(kernels):
     """Make `kernels` ready (compiled in the background children, or loaded), saying how far the
     compile is while it lasts."""
+    from rayscope.core.render.kernel_cache import is_cached
+    if all(is_cached(k) for k in kernels):      # the usual case: no need of prepare's children and locks
+        return
     from rayscope.core.render import prepare
     if prepare.missing(kernels):
         prepare.wait_for(kernels)
