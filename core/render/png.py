@@ -1,17 +1,21 @@
 """Write the 8-bit image as PNG, whole or not at all."""
 import io
+import zlib
 
 from rayscope.core.files import write_whole
 
-# zlib's fastest level: a 1000 x 1000 render is written in half the time of Pillow's default (6),
-# 60 against 120 ms here, for a file 5 to 9 % larger; the pixels are the same (PNG is lossless)
+# zlib's fastest level, and its run-length strategy: a 1000 x 1000 render is encoded in half the
+# time of Pillow's default (level 6), 60-80 against 130-210 ms here, for a file 4 % larger; the
+# pixels are the same (PNG is lossless). What is left is mostly Pillow choosing each row's filter.
 COMPRESS_LEVEL = 1
+COMPRESS_TYPE = zlib.Z_RLE
 
 
 def png_bytes(image):
     from PIL import Image
     encoded = io.BytesIO()
-    Image.fromarray(image, "RGB").save(encoded, format="PNG", compress_level=COMPRESS_LEVEL)
+    Image.fromarray(image, "RGB").save(encoded, format="PNG", compress_level=COMPRESS_LEVEL,
+                                       compress_type=COMPRESS_TYPE)
     return encoded.getvalue()
 
 
