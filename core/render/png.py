@@ -11,11 +11,16 @@ COMPRESS_LEVEL = 1
 COMPRESS_TYPE = zlib.Z_RLE
 
 
+class _PngBuffer(io.BytesIO):
+    """Bytes in memory named as a PNG file: Pillow takes the format from the name and loads only its
+    PNG plugin, where a format given by name first loads five (BMP, GIF, JPEG, PPM, PNG: 20-40 ms)."""
+    name = "image.png"
+
+
 def png_bytes(image):
     from PIL import Image
-    encoded = io.BytesIO()
-    Image.fromarray(image, "RGB").save(encoded, format="PNG", compress_level=COMPRESS_LEVEL,
-                                       compress_type=COMPRESS_TYPE)
+    encoded = _PngBuffer()
+    Image.fromarray(image, "RGB").save(encoded, compress_level=COMPRESS_LEVEL, compress_type=COMPRESS_TYPE)
     return encoded.getvalue()
 
 
