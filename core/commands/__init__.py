@@ -17,6 +17,8 @@ one module per subcommand in this folder, each with add_parser(sub) and run(args
 Every failure is one line on stderr and a non-zero exit; never a traceback.
 """
 import argparse
+import atexit
+import gc
 import sys
 
 from rayscope.core.commands import (accuracy, bench, examples, exercise, export_pov, inspect, lesson, prepare,
@@ -66,8 +68,22 @@ def parser():
     return p
 
 
+_FREEZE_AT_EXIT = []
+
+
+def freeze_at_exit():
+    """Move every object out of the collector's reach when the process ends: the interpreter's
+    teardown collects again and again as it clears the modules, and numba's and the kernels'
+    hundreds of thousands of objects made that 0.25-0.45 s of every command here (after the
+    freeze, 0.04-0.1 s). Nothing is left uncollected that mattered: the process is ending, and
+    the other exit handlers (registered earlier) run after this one, as before."""
+    if not _FREEZE_AT_EXIT:
+        _FREEZE_AT_EXIT.append(atexit.register(gc.freeze))
+
+
 def main(argv=None):
     argv = list(sys.argv[1:] if argv is None else argv)
+    freeze_at_exit()
     try:
         args = parser().parse_args(argv)
         if args.command is None:
