@@ -1,17 +1,21 @@
-"""Time the real window on the lecture scene: `python3 -m rayscope.app.lab.bench_gui` (under a display or xvfb-run).
+"""Time the real window: `python3 -m rayscope.app.lab.bench_gui [--scene FILE] [--drag PATH]
+[--density D]` (under a display or xvfb-run).
 
 Measures (1) slider move -> first coarse image painted, (2) slider move -> full-resolution
 image painted, (3) full-resolution images painted per second while a slider is dragged at
-60 events per second, three times: on n (shading only: the window shades recorded rays again,
+60 events per second, (4) the longest the event loop was blocked meanwhile. Without options, on
+the lecture scene, three drags: on n (shading only: the window shades recorded rays again,
 core/render/relight.py, from rays recorded at the slider's press), on kt (the rays' weights
-change: shaded again too) and on eta (the rays change: every image is traced), (4) the longest
-the event loop was blocked meanwhile; and where the time goes: the window's traced
-full-resolution pass against `rayscope render --default --stats` run in
-the same run (a process of its own, one kernel call, as the issue's check takes it) and against
-the same kernel call repeated back to back in this process (the machine's best pace),
-conversion to QImage, painting, and the CPU time of each thread during the drag (and of the X
-server's process, where it is found). Prints the
-machine and a Markdown table.
+change: shaded again too) and on eta (the rays change: every image is traced). With --scene the
+window opens that file as `rayscope FILE` does, and its opening is timed (window construction
+and the process's start -> the first image painted, and -> the first full image); with --drag
+the single moves and one drag are made on that parameter path's slider (sphere[3].center[0]:
+one sphere moved, its tree refitted). And where the time goes: the window's traced
+full-resolution pass against `rayscope render --stats` on the same scene run in the same run
+(a process of its own, one kernel call, as the issue's check takes it) and against the same
+kernel call repeated back to back in this process (the machine's best pace), conversion to
+QImage, painting, and the CPU time of each thread during the drag (and of the X server's
+process, where it is found). Prints the machine and a Markdown table.
 """
 import os
 import statistics
@@ -19,22 +23,118 @@ import sys
 import time
 
 
-def main(argv=None):
-    from PySide6.QtCore import QSettings
-    from rayscope.core.scene.lecture import LECTURE_NAME, LECTURE_TEXT
+LECTURE_DRAGS = (("n", "sphere[0].finish.phong_size"), ("kt", "sphere[0].finish.transparent"),
+                 ("eta", "sphere[0].finish.index"))
+AXES = {"x": 0, "y": 1, "z": 2}
+
+
+def parse_args(argv):
+    import argparse
+    p = argparse.ArgumentParser(prog="python -m rayscope.app.lab.bench_gui", description=(
+        "Time the real window (under a display or xvfb-run): slider move -> first coarse image and -> full "
+        "image, full images a second while a slider is dragged at 60 events a second, the longest event-loop "
+        "block. Without options: the lecture scene at 300, drags on n, kt and eta of sphere[0]."))
+    p.add_argument("--scene", metavar="FILE", help="a scene file (or an example's name) to open instead of the "
+                   "lecture's; its opening is timed too (process start and window construction -> first image "
+                   "painted, first full image painted)")
+    p.add_argument("--drag", metavar="PATH", help="the parameter path whose slider is moved and dragged, as the "
+                   "Properties rows name them: sphere[3].center[0], sphere[0].finish.index, light_source[0].position[1], "
+                   "camera.location[2] (a component also as .x, .y, .z: sphere[3].center.x); default: n, kt and eta "
+                   "of sphere[0], one drag each")
+    p.add_argument("--density", type=int, metavar="D", help="the scene's density set to D (in the window's text, "
+                   "as its field would) before it is timed")
+    return p.parse_args(argv)
+
+
+def slider_path(text):
+    """`text` as paths.py writes it: a component named by its axis (center.x) by its index (center[0])."""
+    head, dot, axis = text.rpartition(".")
+    return f"{head}[{AXES[axis]}]" if dot and axis in AXES else text
+
+
+def check_drag(scene, path):
+    """The path's slider row exists for `scene` (a number with a slider), or a RayscopeError saying why."""
+    from rayscope.app.widgets.params import TABLE
+    from rayscope.core.errors import RayscopeError
+    from rayscope.core.scene import paths
+    p = paths.check(scene, path)
+    fields = {param.field: param for param in TABLE.get(p.kind, ())}
+    below = str(p)[len(p.key) + 1:]
+    if below not in fields or fields[below].kind == "color":
+        sliders = ", ".join(f for f, param in fields.items() if param.kind != "color")
+        raise RayscopeError(f"{p} has no slider in the Properties panel (the {p.kind}'s sliders: {sliders})")
+    return str(p)
+
+
+def since_process_start():
+    """Seconds since this process started (Linux, to 10 ms), or None elsewhere."""
+    try:
+        with open("/proc/self/stat") as f:
+            started = int(f.read().rsplit(")", 1)[1].split()[19]) / os.sysconf("SC_CLK_TCK")
+        with open("/proc/uptime") as f:
+            return float(f.read().split()[0]) - started
+    except (OSError, ValueError, AttributeError):
+        return None
+
+
+def open_document(args):
+    """(document, the drags {what: path}) for the options; a missing file, a scene that does not
+    read or a path it has no slider for is a RayscopeError or SceneError (one line)."""
     from rayscope.app.document import Document
+    from rayscope.app.main import load_document_text
+    from rayscope.core.errors import RayscopeError
+    text, name, path = load_document_text(args.scene)
+    document = Document(text, name, path)
+    if document.error is not None:
+        raise document.error
+    if args.density is not None:
+        if not 1 <= args.density <= 16384:
+            raise RayscopeError(f"--density must be from 1 to 16384, found {args.density}")
+        document.set_value("camera.density", args.density)
+        document.undo_stack.setClean()            # (closing asks nothing)
+    drags = dict(LECTURE_DRAGS) if args.drag is None else \
+        {slider_path(args.drag): check_drag(document.scene, slider_path(args.drag))}
+    if args.drag is None:
+        for what, p in drags.items():
+            check_drag(document.scene, p)
+    return document, drags
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    started = since_process_start()
+    from PySide6.QtCore import QSettings
     from rayscope.app.main import make_app
     from rayscope.app.window import MainWindow
+    from rayscope.core.errors import RayscopeError, SceneError
     from rayscope.core.lab import machine
     import tempfile
-    print(f"Machine: {machine.describe()}")
     app = make_app()
+    opened = time.perf_counter()
+    try:
+        document, drags = open_document(args)
+    except (RayscopeError, SceneError) as e:
+        print(f"bench_gui: {e}", file=sys.stderr)
+        return 2
     settings = QSettings(os.path.join(tempfile.mkdtemp(), "s.ini"), QSettings.IniFormat)
-    w = MainWindow(Document(LECTURE_TEXT, LECTURE_NAME), settings)
+    built = time.perf_counter()
+    w = MainWindow(document, settings)
     w.show()
     probe = Probe(app, w)
+    probe.wait(lambda: probe.paints, timeout=600)
+    first_image = time.perf_counter()
+    probe.wait(lambda: any(step == 1 for _, step, _ in probe.paints), timeout=600)
+    first_full = time.perf_counter()
+    print(f"Machine: {machine.describe()}")
+    scene = document.scene
+    print(f"Scene: {document.name}, {len(scene.spheres)} spheres, {len(scene.lights)} lights, density "
+          f"{scene.camera.density}, {len(document.text) / 1e6:.1f} MB of text")
+    opening = {"read": built - opened, "first": first_image - built, "full": first_full - built,
+               "since start": started, "ready": w.render.is_ready,
+               "kernels": first_image - built if w.render.is_ready else None}
     probe.wait(lambda: w.render.done and w.render.is_ready, timeout=600)   # the kernels, not numpy previews
-    row = w.properties.rows["sphere[0].finish.phong_size"]
+    first_path = next(iter(drags.values()))
+    row = slider_row(w, first_path)
     coarse, full, handled, arrived = [], [], [], []
     for k in range(30):                               # single slider moves, settled in between
         t0 = time.perf_counter()
@@ -51,13 +151,13 @@ def main(argv=None):
     # the kernel alone just before the drag and just after: the machine's speed drifts by
     # up to 2x between minutes here, and the drag lies between the two
     alone_before = kernel_alone(w.render.worker, w.document.scene)
-    stats = render_stats_ms()
-    # three drags, each one slider event per display frame for 3 s, while a 1 ms timer watches
-    # the loop: on n and kt, where the window shades recorded rays again (relight.py), and on
-    # eta, where every image is traced
-    drags = {what: drag(w, probe, w.properties.rows[key]) for what, key in
-             (("n", "sphere[0].finish.phong_size"), ("kt", "sphere[0].finish.transparent"),
-              ("eta", "sphere[0].finish.index"))}
+    stats = render_stats_ms(args)
+    # one drag a path, each one slider event per display frame for 3 s, while a 1 ms timer watches
+    # the loop: on the lecture's n and kt the window shades recorded rays again (relight.py), on
+    # eta (and a position) every image is traced
+    results = {}
+    for what, p in drags.items():
+        results[what] = drag(w, probe, slider_row(w, p))
     passes = {}
     for info in settled_infos:
         passes.setdefault((info.step, info.aa), []).append(info.seconds * 1000)
@@ -67,9 +167,10 @@ def main(argv=None):
           f"first pass arrives in the GUI thread: {statistics.median(arrived) * 1000:.1f} ms (medians)")
     probe.wait(lambda: w.render.done, timeout=60)      # the window idle: its passes after the drag done
     alone = (alone_before, kernel_alone(w.render.worker, w.document.scene))
-    stats += render_stats_ms()
-    report(coarse, full, drags, probe.convert, probe.paint_ms, alone, stats)
-    for what, d in drags.items():
+    stats += render_stats_ms(args)
+    report(coarse, full, results, probe.convert, probe.paint_ms, alone, stats, first_path, scene,
+           opening if args.scene else None)
+    for what, d in results.items():
         print(f"CPU seconds of the threads during the {d['seconds']:.1f} s drag on {what}:",
               ", ".join(f"{name} ({n}) {s:.2f}" for name, (s, n) in sorted(d["cpu"].items(), key=lambda x: -x[1][0])
                         if s > 0.005))
@@ -77,6 +178,13 @@ def main(argv=None):
     w.document.undo_stack.setClean()
     w.close()
     return 0
+
+
+def slider_row(w, path):
+    """The Properties row of `path`, its object selected in the list first."""
+    from rayscope.core.scene import paths
+    w.objects.select_key(paths.parse(path).key)
+    return w.properties.rows[path]
 
 
 def drag(w, probe, row, seconds=3.0):
@@ -121,17 +229,20 @@ def drag(w, probe, row, seconds=3.0):
             "shaded": [info.seconds for info in full_passes if info.shaded], "cpu": cpu, "seconds": took}
 
 
-def render_stats_ms(runs=3):
-    """The kernel times `rayscope render --default --stats` prints (seconds), one process per run,
-    the window idle meanwhile: what the issue compares the window with."""
+def render_stats_ms(args, runs=3):
+    """The kernel times `rayscope render --stats` prints (seconds) for the window's scene (the
+    lecture's: --default), one process per run, the window idle meanwhile: what the issue
+    compares the window with."""
     import re
     import subprocess
     import tempfile
+    scene = ["--default"] if args.scene is None else [args.scene]
+    density = [] if args.density is None else ["--density", str(args.density)]
     times = []
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(runs):
-            done = subprocess.run([sys.executable, "-m", "rayscope", "render", "--default", "--stats",
-                                   "-o", os.path.join(folder, "lecture.png")], capture_output=True, text=True)
+            done = subprocess.run([sys.executable, "-m", "rayscope", "render", *scene, *density, "--stats",
+                                   "-o", os.path.join(folder, "scene.png")], capture_output=True, text=True)
             found = re.search(r"samples/pixel, ([0-9.]+) ms,", done.stdout)
             if found:                   # (not when the kernels are not compiled: a numpy image)
                 times.append(float(found.group(1)) / 1000)
@@ -268,20 +379,31 @@ class Probe:
             self._last_tick = now
 
 
-def report(coarse, full, drags, convert, paint, alone, stats):
+def report(coarse, full, drags, convert, paint, alone, stats, moved, scene, opening=None):
     ms = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median), {max(xs) * 1000:.1f} ms (max)"
     passes = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median of {len(xs)})" if xs else "none"
-    traced = drags["eta"]
+    traced = next((d for d in reversed(list(drags.values())) if d["traced"]), None)
     blank = " |" * (len(drags) - 1)
+    names = {"n": "drag on n (shading only)", "kt": "drag on kt (weights)", "eta": "drag on eta (rays change)"}
+    d = scene.camera.density
 
     def row(measure, show, target=""):
         print(f"| {measure} | {' | '.join(show(d) for d in drags.values())} | {target} |")
-    print("| measure | drag on n (shading only) | drag on kt (weights) | drag on eta (rays change) | target |")
-    print("|---|---|---|---|---|")
-    print(f"| slider move -> first coarse image painted (single moves of n) | {ms(coarse)} |{blank} 16 ms |")
-    print(f"| slider move -> full 300 x 300 image painted (single moves of n) | {ms(full)} |{blank} 50 ms |")
+    print(f"| measure | {' | '.join(names.get(what, f'drag on {what}') for what in drags)} | target |")
+    print("|---" * (len(drags) + 2) + "|")
+    first = lambda measure, value: print(f"| {measure} | {value} |{blank} |")         # under the first drag
+    last = lambda measure, value, target="": print(f"| {measure} |{blank} {value} | {target} |")   # under the last
+    if opening is not None:
+        start = "" if opening["since start"] is None else \
+            f"; from the process's start {opening['since start'] + opening['read'] + opening['first']:.2f} s"
+        first("opening: reading the file into the document", f"{opening['read']:.2f} s")
+        first("opening: window construction -> first image painted (any pass)", f"{opening['first']:.2f} s{start}"
+              + ("" if opening["ready"] else " (a numpy preview: the kernels were not ready)"))
+        first("opening: window construction -> first full-resolution image painted", f"{opening['full']:.2f} s")
+    print(f"| slider move -> first coarse image painted (single moves of {moved}) | {ms(coarse)} |{blank} 16 ms |")
+    print(f"| slider move -> full {d} x {d} image painted (single moves of {moved}) | {ms(full)} |{blank} 50 ms |")
     row("full-resolution images painted per second while dragging",
-        lambda d: f"{d['fps']:.1f} (slider events {d['events']:.1f}/s)", "58")
+        lambda d: f"{d['fps']:.1f} (slider events {d['events']:.1f}/s)", "58" if opening is None else "30")
     row("slider events shown at full resolution", lambda d: f"{100 * d['shown']:.0f} %", "95 %")
     row("longest event-loop block while rendering", lambda d: f"{d['gap'] * 1000:.1f} ms", "12 ms")
     row("full passes shaded again from recorded rays (relight.py)", lambda d: passes(d["shaded"]))
@@ -289,14 +411,13 @@ def report(coarse, full, drags, convert, paint, alone, stats):
         lambda d: f"{d['record'] * 1000:.1f} ms" if d["record"] else "none")
     row("full passes traced, their rays recorded", lambda d: passes(d["recorded"]))
     row("full passes traced", lambda d: passes(d["traced"]))
-    first = lambda measure, value: print(f"| {measure} | {value} |{blank} |")         # under the first drag
-    last = lambda measure, value, target="": print(f"| {measure} |{blank} {value} | {target} |")   # under eta's
+    command = "--default" if opening is None else "SCENE"
     if stats:
-        first(f"`rayscope render --default --stats`, {len(stats)} runs before and after the drags",
+        first(f"`rayscope render {command} --stats` (the kernel alone), {len(stats)} runs before and after the drags",
               f"{statistics.median(stats) * 1000:.1f} ms (median), {min(stats) * 1000:.1f} to {max(stats) * 1000:.1f}")
     first("the same kernel call back to back in this process, before / after the drags",
           f"{alone[0] * 1000:.1f} / {alone[1] * 1000:.1f} ms (medians)")
-    if traced["traced"]:
+    if traced is not None:
         window = statistics.median(traced["traced"])
         if stats:
             last("the window's traced pass against `render --stats`", f"{window / statistics.median(stats):.2f} x", "1.3 x")
