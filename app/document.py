@@ -42,7 +42,9 @@ class TextCommand(QUndoCommand):
 
 
 class Document(QObject):
-    textChanged = Signal(str, str)        # text, source ("editor", "control", "undo", "redo", "load")
+    # text (a str, passed as it is: a Qt string would copy it for each listener, 23 MB for 100,000
+    # spheres), source ("editor", "control", "undo", "redo", "load")
+    textChanged = Signal(object, str)
     sceneChanged = Signal(object)         # core.model.Scene: the last good parse
     errorChanged = Signal(object)         # SceneError or None
     fileChanged = Signal(str)             # path ("" for the built-in scene)

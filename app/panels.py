@@ -13,7 +13,7 @@ from PySide6.QtCore import QTimer
 
 from rayscope.app.widgets.algorithm import Algorithm
 from rayscope.app.widgets.derivation import Derivation
-from rayscope.app.widgets.editor import Editor
+from rayscope.app.widgets.editor import LOAD_AT_ONCE, Editor
 from rayscope.app.widgets.inspector import Inspector
 from rayscope.app.widgets.lesson_panel import LessonPanel
 from rayscope.app.widgets.notes import Notes
@@ -26,6 +26,7 @@ from rayscope.app.widgets.tradeoff import Tradeoff
 
 EDITOR_DRAG_DELAY_MS = 150     # a control's edit reaches the editor this much later while dragging,
 EDITOR_DELAY_MS = 30           # or after a single move: the first image is painted before the editor
+LONG_TEXT_WAIT_MS = 3000       # a long text goes into the editor after the first image, or after this
 
 
 @dataclass
@@ -57,7 +58,17 @@ class Panel:
 # -- the panels' wiring: each listens to the models -----------------------------------------
 def scene_text(m):
     editor = Editor()
-    editor.set_text(m.document.text)
+    if len(m.document.text) <= LOAD_AT_ONCE:
+        editor.set_text(m.document.text)
+    else:                      # the first image first: it is what the class waits for
+        def first_image(*_):
+            m.render.imageReady.disconnect(first_image)
+            editor.set_text(m.document.text)
+        m.render.imageReady.connect(first_image)
+        wait = QTimer(editor)
+        wait.setSingleShot(True)
+        wait.timeout.connect(lambda: editor.set_text(m.document.text))
+        wait.start(LONG_TEXT_WAIT_MS)
     delay = QTimer(editor)
     delay.setSingleShot(True)
     delay.timeout.connect(lambda: editor.set_text(m.document.text))
