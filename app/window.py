@@ -102,8 +102,8 @@ class MainWindow(layouts.Layouts, QMainWindow):
         self.look.restore(self.settings)
         self.render.request()
         self.render.start()
-        spheres = [k for k in self.objects.keys() if k.startswith("sphere")]
-        self.objects.select_key(spheres[0] if spheres else "camera")
+        scene = document.scene
+        self.objects.select_key("sphere[0]" if scene is not None and len(scene.spheres) else "camera")
 
     # -- building -------------------------------------------------------------------
     def _fit_screen(self, size):

@@ -234,5 +234,5 @@ def test_the_selected_object_stays_in_view_in_a_short_list(qtbot):
     objects.show()
     objects.select_key("sphere[1]")             # the last row
     objects.resize(200, 60)                     # the layout settles: room for about three rows
-    rect = objects.visualItemRect(objects.currentItem())
+    rect = objects.visualRect(objects.currentIndex())
     assert objects.viewport().rect().contains(rect)

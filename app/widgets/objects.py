@@ -1,64 +1,111 @@
 """The list of the scene's objects: camera, ambient light, background, settings, each light and
 sphere; with buttons (and a right-click menu) to add, duplicate and delete spheres and lights.
 The edits are written into the scene text by core.scene.edit, as the sliders write, and undo."""
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QItemSelectionModel, QStringListModel, Qt, Signal
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QMenu, QToolButton, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QListView, QMenu, QToolButton, QVBoxLayout, QWidget
 
-from rayscope.app.widgets.params import kind_of, object_keys, title
+from rayscope.app.widgets.params import kind_of, title
 from rayscope.core.scene import paths
 from rayscope.core.scene.edit import add_object, delete_object, duplicate_object
 
 
-class ObjectList(QListWidget):
+class ObjectRows:
+    """Where each object is in the list, from the scene's counts, in paths.objects' order (the
+    single statements, each light, each sphere): the list's rows are their titles in a
+    QStringListModel, which Qt lays out without calling back into Python for each row (100,000
+    QListWidgetItems took 8 s to make; a Python model was asked its row count 100,000 times)."""
+
+    def __init__(self, counts=None):
+        self.counts = counts             # (lights, spheres) of the scene listed; None: no scene yet
+
+    def __len__(self):
+        return 0 if self.counts is None else len(paths.SINGLE) + sum(self.counts)
+
+    def key(self, row):
+        lights = self.counts[0]
+        if row < len(paths.SINGLE):
+            return paths.SINGLE[row]
+        if row < len(paths.SINGLE) + lights:
+            return f"light_source[{row - len(paths.SINGLE)}]"
+        return f"sphere[{row - len(paths.SINGLE) - lights}]"
+
+    def row(self, key):
+        """The row of object `key`, or None where the scene has no such object."""
+        if self.counts is None or key is None:
+            return None
+        try:
+            p = paths.parse(key)
+        except paths.PathError:
+            return None
+        if p.field is not None:
+            return None
+        if p.index is None:
+            return paths.SINGLE.index(p.kind)
+        lights, spheres = self.counts
+        if p.kind == "light_source":
+            return len(paths.SINGLE) + p.index if p.index < lights else None
+        return len(paths.SINGLE) + lights + p.index if p.index < spheres else None
+
+    def titles(self):
+        lights, spheres = self.counts
+        return [title(key) for key in paths.SINGLE] + [f"Light {k}" for k in range(lights)] \
+            + [f"Sphere {k}" for k in range(spheres)]
+
+
+class ObjectList(QListView):
     selected = Signal(object)          # object key or None
 
     def __init__(self, document, parent=None):
         super().__init__(parent)
         self.document = document
-        self._keys = []
+        self.rows = ObjectRows()
+        self.titles = QStringListModel(self)
+        self.setModel(self.titles)
+        self.setUniformItemSizes(True)             # rows are not measured one by one
+        self.setEditTriggers(QListView.NoEditTriggers)
         document.sceneChanged.connect(self.refresh)
-        self.currentItemChanged.connect(self._changed)
+        self.selectionModel().currentChanged.connect(self._changed)
         self.refresh(document.scene)
 
     def refresh(self, scene):
         if scene is None:
             return
-        keys = object_keys(scene)
-        if keys == self._keys:
+        counts = (len(scene.lights), len(scene.spheres))
+        if counts == self.rows.counts:
             return
         current = self.current_key()
-        self.blockSignals(True)
-        self.clear()
-        for key in keys:
-            item = QListWidgetItem(title(key))
-            item.setData(Qt.UserRole, key)
-            self.addItem(item)
-        self._keys = keys
-        self.blockSignals(False)
-        if current in keys:
+        self.selectionModel().blockSignals(True)
+        self.rows = ObjectRows(counts)
+        self.titles.setStringList(self.rows.titles())
+        self.selectionModel().blockSignals(False)
+        if self.rows.row(current) is not None:
             self.select_key(current)
         elif current is not None:
             self.selected.emit(None)
 
+    def count(self):
+        return len(self.rows)
+
     def keys(self):
-        return list(self._keys)
+        return [self.rows.key(row) for row in range(self.count())]
 
     def current_key(self):
-        item = self.currentItem()
-        return item.data(Qt.UserRole) if item else None
+        index = self.currentIndex()
+        return self.rows.key(index.row()) if index.isValid() and index.row() < len(self.rows) else None
 
     def select_key(self, key):
-        if key in self._keys:
-            self.setCurrentRow(self._keys.index(key))
+        row = self.rows.row(key)
+        if row is not None:
+            self.selectionModel().setCurrentIndex(self.titles.index(row), QItemSelectionModel.ClearAndSelect)
 
     def resizeEvent(self, event):
         super().resizeEvent(event)
-        if self.currentItem() is not None:       # the selected object stays in view as the layout settles
-            self.scrollToItem(self.currentItem())
+        if self.currentIndex().isValid():       # the selected object stays in view as the layout settles
+            self.scrollTo(self.currentIndex())
 
-    def _changed(self, item, _previous):
-        self.selected.emit(item.data(Qt.UserRole) if item else None)
+    def _changed(self, index, _previous):
+        self.selected.emit(self.rows.key(index.row()) if index.isValid() else None)
 
 
 class ObjectPanel(QWidget):
