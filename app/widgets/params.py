@@ -80,7 +80,12 @@ def scene_size(scene):
     """How far a position slider moves an object from end to end: about the scene's size (the
     canvas window, or the spheres' extent where larger)."""
     size = scene.camera.screen_size
-    if scene.spheres:
+    packed = getattr(scene.spheres, "packed", None)      # a large scene's spheres, one array (C, r first)
+    if packed is not None and len(packed):
+        reach = packed[:, 3:4]
+        lo, hi = (packed[:, 0:3] - reach).min(axis=0).tolist(), (packed[:, 0:3] + reach).max(axis=0).tolist()
+        size = max(size, max(h - l for h, l in zip(hi, lo)))
+    elif scene.spheres:
         lo = [min(s.center[k] - s.radius for s in scene.spheres) for k in range(3)]
         hi = [max(s.center[k] + s.radius for s in scene.spheres) for k in range(3)]
         size = max(size, max(h - l for h, l in zip(hi, lo)))
