@@ -102,7 +102,7 @@ def open_document(args):
 
 def main(argv=None):
     args = parse_args(argv)
-    started = since_process_start()
+    started, at_start = since_process_start(), time.perf_counter()      # (the window's imports come after)
     from PySide6.QtCore import QSettings
     from rayscope.app.main import make_app
     from rayscope.app.window import MainWindow
@@ -130,8 +130,8 @@ def main(argv=None):
     print(f"Scene: {document.name}, {len(scene.spheres)} spheres, {len(scene.lights)} lights, density "
           f"{scene.camera.density}, {len(document.text) / 1e6:.1f} MB of text")
     opening = {"read": built - opened, "first": first_image - built, "full": first_full - built,
-               "since start": started, "ready": w.render.is_ready,
-               "kernels": first_image - built if w.render.is_ready else None}
+               "since start": None if started is None else started + first_image - at_start,
+               "ready": w.render.is_ready}
     probe.wait(lambda: w.render.done and w.render.is_ready, timeout=600)   # the kernels, not numpy previews
     first_path = next(iter(drags.values()))
     row = slider_row(w, first_path)
@@ -395,7 +395,7 @@ def report(coarse, full, drags, convert, paint, alone, stats, moved, scene, open
     last = lambda measure, value, target="": print(f"| {measure} |{blank} {value} | {target} |")   # under the last
     if opening is not None:
         start = "" if opening["since start"] is None else \
-            f"; from the process's start {opening['since start'] + opening['read'] + opening['first']:.2f} s"
+            f"; from the process's start (Python's and the window's imports too) {opening['since start']:.2f} s"
         first("opening: reading the file into the document", f"{opening['read']:.2f} s")
         first("opening: window construction -> first image painted (any pass)", f"{opening['first']:.2f} s{start}"
               + ("" if opening["ready"] else " (a numpy preview: the kernels were not ready)"))
