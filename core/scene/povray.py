@@ -87,36 +87,33 @@ def texts(column):
 
 
 def sphere_lines(spheres):
-    """The spheres' POV-Ray lines. 100,000 spheres in about half a second: a column's numbers are
-    written in one pass, and the texts of colors and finishes, which repeat, once each."""
+    """The spheres' POV-Ray lines. A column's numbers are written in one pass, and what follows a
+    sphere's centre and radius (pigment, finish, interior: a function of its color and finish,
+    which repeat) once for each look: 100,000 spheres in about 1.2 s here, most of it repr."""
     columns = sphere_columns(spheres)
-    known, colors, finishes, lines = {}, {}, {}, []
-
-    def once(x):
-        text = known.get(x)
-        if text is None:
-            text = known[x] = num(x)
-        return text
     X, Y, Z, RAD = texts(columns[:, 0]), texts(columns[:, 1]), texts(-columns[:, 2]), texts(columns[:, 3])
-    for x, y, z, r, (R, G, B, ka, kd, ks, n, kt, eta, kr) in zip(X, Y, Z, RAD, columns[:, 4:].tolist()):
-        pigment = colors.get((R, G, B, kt))
-        if pigment is None:
-            O = f"{once(R)}, {once(G)}, {once(B)}"
-            pigment = colors[R, G, B, kt] = f"rgbt <{O}, {once(kt)}>" if kt > 0 else f"rgb <{O}>"
-        key = (ka, kd, ks, n, kr, R == G == B == 1.0)
-        finish = finishes.get(key)
-        if finish is None:
-            finish = f"ambient {num(ka)} diffuse {num(kd)}"
-            if ks > 0:
-                finish += f" phong {num(ks)} phong_size {num(n)}"
-                if not key[-1]:
-                    finish += " metallic"
-            if kr > 0:
-                finish += f" reflection {num(kr)}"
-            finish = finishes[key] = f"  finish {{ {finish} }}"
-        interior = f"\n  interior {{ ior {once(eta)} }}" if kt > 0 else ""
-        lines.append(f"sphere {{ <{x}, {y}, {z}>, {r}\n  pigment {{ color {pigment} }}\n{finish}{interior}\n}}")
+    tails, lines = {}, []
+    for x, y, z, r, look in zip(X, Y, Z, RAD, map(tuple, columns[:, 4:].tolist())):
+        tail = tails.get(look)
+        if tail is None:
+            tail = tails[look] = look_text(*look)
+        lines.append(f"sphere {{ <{x}, {y}, {z}>, {r}\n{tail}")
     return lines
+
+
+def look_text(R, G, B, ka, kd, ks, n, kt, eta, kr):
+    """A sphere's lines after its centre and radius: its pigment, finish and interior, and the brace."""
+    O = f"{num(R)}, {num(G)}, {num(B)}"
+    pigment = f"rgbt <{O}, {num(kt)}>" if kt > 0 else f"rgb <{O}>"
+    finish = f"ambient {num(ka)} diffuse {num(kd)}"
+    if ks > 0:
+        finish += f" phong {num(ks)} phong_size {num(n)}"
+        if not R == G == B == 1.0:
+            finish += " metallic"
+    if kr > 0:
+        finish += f" reflection {num(kr)}"
+    interior = f"\n  interior {{ ior {num(eta)} }}" if kt > 0 else ""
+    return f"  pigment {{ color {pigment} }}\n  finish {{ {finish} }}{interior}\n}}"
 
 
 def export(scene, path):
