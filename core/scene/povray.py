@@ -86,34 +86,51 @@ def texts(column):
     return re.sub(r"\.0(?= |$)", "", joined).split(" ") if len(column) else []
 
 
+def column_texts(column):
+    """texts() of a column whose values repeat (a color's): each distinct value written once."""
+    values, which = np.unique(column + 0.0, return_inverse=True)
+    written = texts(values)
+    return [written[k] for k in which.tolist()]
+
+
+def look_texts(columns):
+    """For each sphere, what its line has before and after "R, G, B": the pigment's keyword, and
+    its transmit, finish and interior to the closing brace; each distinct look written once."""
+    R, G, B, ka, kd, ks, n, kt, eta, kr = (columns[:, k] for k in range(4, 14))
+    white = (R == 1.0) & (G == 1.0) & (B == 1.0)
+    # each row's bytes as one value (+ 0.0: -0 is 0, as num() writes it): numpy's unique over rows
+    # took 1.2 s for 100,000 spheres, a dict of tuples 0.37 s, this 0.03 s
+    rows = np.ascontiguousarray(np.column_stack([kt, ka, kd, ks, n, kr, eta, white]) + 0.0)
+    _, first, which = np.unique(rows.view(np.dtype((np.void, rows.shape[1] * 8))).reshape(-1),
+                                return_index=True, return_inverse=True)
+    heads, tails = [], []
+    for kt, ka, kd, ks, n, kr, eta, white in rows[first].tolist():
+        finish = f"ambient {num(ka)} diffuse {num(kd)}"
+        if ks > 0:
+            finish += f" phong {num(ks)} phong_size {num(n)}"
+            if not white:
+                finish += " metallic"
+        if kr > 0:
+            finish += f" reflection {num(kr)}"
+        interior = f"\n  interior {{ ior {num(eta)} }}" if kt > 0 else ""
+        heads.append("rgbt <" if kt > 0 else "rgb <")
+        tails.append(f"{f', {num(kt)}' if kt > 0 else ''}> }}\n  finish {{ {finish} }}{interior}\n}}")
+    which = which.reshape(-1).tolist()
+    return [heads[k] for k in which], [tails[k] for k in which]
+
+
 def sphere_lines(spheres):
-    """The spheres' POV-Ray lines. A column's numbers are written in one pass, and what follows a
-    sphere's centre and radius (pigment, finish, interior: a function of its color and finish,
-    which repeat) once for each look: 100,000 spheres in about 1.2 s here, most of it repr."""
+    """The spheres' POV-Ray lines. 100,000 spheres in about a second here, most of it repr: a
+    column's numbers are written in one pass (a color's distinct values once each), and the rest
+    of a line, a function of the finish and kt (few distinct), once for each."""
     columns = sphere_columns(spheres)
+    if not len(columns):
+        return []
     X, Y, Z, RAD = texts(columns[:, 0]), texts(columns[:, 1]), texts(-columns[:, 2]), texts(columns[:, 3])
-    tails, lines = {}, []
-    for x, y, z, r, look in zip(X, Y, Z, RAD, map(tuple, columns[:, 4:].tolist())):
-        tail = tails.get(look)
-        if tail is None:
-            tail = tails[look] = look_text(*look)
-        lines.append(f"sphere {{ <{x}, {y}, {z}>, {r}\n{tail}")
-    return lines
-
-
-def look_text(R, G, B, ka, kd, ks, n, kt, eta, kr):
-    """A sphere's lines after its centre and radius: its pigment, finish and interior, and the brace."""
-    O = f"{num(R)}, {num(G)}, {num(B)}"
-    pigment = f"rgbt <{O}, {num(kt)}>" if kt > 0 else f"rgb <{O}>"
-    finish = f"ambient {num(ka)} diffuse {num(kd)}"
-    if ks > 0:
-        finish += f" phong {num(ks)} phong_size {num(n)}"
-        if not R == G == B == 1.0:
-            finish += " metallic"
-    if kr > 0:
-        finish += f" reflection {num(kr)}"
-    interior = f"\n  interior {{ ior {num(eta)} }}" if kt > 0 else ""
-    return f"  pigment {{ color {pigment} }}\n  finish {{ {finish} }}{interior}\n}}"
+    R, G, B = (column_texts(columns[:, k]) for k in (4, 5, 6))
+    heads, tails = look_texts(columns)
+    return [f"sphere {{ <{x}, {y}, {z}>, {r}\n  pigment {{ color {head}{red}, {green}, {blue}{tail}"
+            for x, y, z, r, red, green, blue, head, tail in zip(X, Y, Z, RAD, R, G, B, heads, tails)]
 
 
 def export(scene, path):
