@@ -11,10 +11,9 @@ clicked pixel's α, the angle between R and V, marked for each light.
 import math
 
 import numpy as np
-from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
-from matplotlib.figure import Figure
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
+from rayscope.app.widgets.lazy_canvas import LazyCanvas
 from rayscope.core.explain.constructions import STACKED, lobe, profile
 
 COLORS = {"ambient": "tab:gray", "diffuse": "tab:green", "specular": "gold", "transmitted": "tab:cyan",
@@ -29,13 +28,19 @@ def on_screen(widget):
 class _Plot(QWidget):
     def __init__(self, hint, parent=None):
         super().__init__(parent)
-        self.figure = Figure(figsize=(4, 3), layout="constrained")
-        self.canvas = FigureCanvasQTAgg(self.figure)
         self.note = QLabel(hint)
         self.note.setWordWrap(True)
         layout = QVBoxLayout(self)
         layout.addWidget(self.note)
-        layout.addWidget(self.canvas, 1)
+        self.lazy = LazyCanvas(layout, (4, 3))          # matplotlib imported when first drawn
+
+    @property
+    def figure(self):
+        return self.lazy.made()[0]
+
+    @property
+    def canvas(self):
+        return self.lazy.made()[1]
 
     def shown(self):
         return on_screen(self)

@@ -12,13 +12,11 @@ another or over a point, inside the axes, a thin leader where a name had to move
 import threading
 import time
 
-from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
-from matplotlib.figure import Figure
-from matplotlib.ticker import NullFormatter
 from PySide6.QtCore import QThread, QTimer, Signal
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
 from rayscope.app.widgets import labels as placer
+from rayscope.app.widgets.lazy_canvas import LazyCanvas
 from rayscope.app.widgets.plots import on_screen
 from rayscope.core.lab.bench import scene_sweep
 from rayscope.core.lab.bench_report import ERROR_FLOOR
@@ -47,13 +45,11 @@ class Tradeoff(QWidget):
     def __init__(self, document, render, dragging, parent=None):
         super().__init__(parent)
         self.document, self.render, self.dragging = document, render, dragging
-        self.figure = Figure(figsize=(4, 5), layout="constrained")
-        self.canvas = FigureCanvasQTAgg(self.figure)
         self.note = QLabel("Measured when the scene has been still for a moment")
         self.note.setWordWrap(True)
         layout = QVBoxLayout(self)
         layout.addWidget(self.note)
-        layout.addWidget(self.canvas, 1)
+        self.lazy = LazyCanvas(layout, (4, 5))          # matplotlib imported when first drawn
         self.rows, self.generation, self.measured_generation = None, 0, -1
         self.job = None
         self.timer = QTimer(self)
@@ -62,6 +58,14 @@ class Tradeoff(QWidget):
         self.timer.timeout.connect(self.measure)
         document.sceneChanged.connect(self._scene_changed)
         render.readyChanged.connect(lambda ready: self._stale() and self.timer.start())
+
+    @property
+    def figure(self):
+        return self.lazy.made()[0]
+
+    @property
+    def canvas(self):
+        return self.lazy.made()[1]
 
     def _scene_changed(self, scene):
         self.generation += 1
@@ -132,6 +136,7 @@ class Tradeoff(QWidget):
                        facecolors="none", edgecolors="black", linewidths=1.5, zorder=4)
             ax.set_xscale("log")
             ax.set_yscale("log")
+            from matplotlib.ticker import NullFormatter
             ax.xaxis.set_minor_formatter(NullFormatter())   # a span under a decade would label its minor ticks
             ax.set_title(title, fontsize=8)
             ax.set_xlabel("kernel time, ms", fontsize=8)
