@@ -41,6 +41,8 @@ def parse_args(argv):
                    "Properties rows name them: sphere[3].center[0], sphere[0].finish.index, light_source[0].position[1], "
                    "camera.location[2] (a component also as .x, .y, .z: sphere[3].center.x); default: n, kt and eta "
                    "of sphere[0], one drag each")
+    p.add_argument("--open-only", action="store_true", help="with --scene: time the opening only (the first "
+                   "image and the first full image), no moves or drags")
     p.add_argument("--density", type=int, metavar="D", help="the scene's density set to D (in the window's text, "
                    "as its field would) before it is timed")
     return p.parse_args(argv)
@@ -132,6 +134,11 @@ def main(argv=None):
     opening = {"read": built - opened, "first": first_image - built, "full": first_full - built,
                "since start": None if started is None else started + first_image - at_start,
                "ready": w.render.is_ready}
+    if args.open_only:
+        report_opening(opening)
+        w.document.undo_stack.setClean()
+        w.close()
+        return 0
     probe.wait(lambda: w.render.done and w.render.is_ready, timeout=600)   # the kernels, not numpy previews
     first_path = next(iter(drags.values()))
     row = slider_row(w, first_path)
@@ -379,6 +386,22 @@ class Probe:
             self._last_tick = now
 
 
+def opening_rows(opening):
+    """(measure, value) of the opening's table rows."""
+    start = "" if opening["since start"] is None else \
+        f"; from the process's start (Python's and the window's imports too) {opening['since start']:.2f} s"
+    return [("opening: reading the file into the document", f"{opening['read']:.2f} s"),
+            ("opening: window construction -> first image painted (any pass)", f"{opening['first']:.2f} s{start}"
+             + ("" if opening["ready"] else " (a numpy preview: the kernels were not ready)")),
+            ("opening: window construction -> first full-resolution image painted", f"{opening['full']:.2f} s")]
+
+
+def report_opening(opening):
+    print("| measure | opening | target |\n|---|---|---|")
+    for measure, value in opening_rows(opening):
+        print(f"| {measure} | {value} | {'3 s (with the reading)' if 'any pass' in measure else ''} |")
+
+
 def report(coarse, full, drags, convert, paint, alone, stats, moved, scene, opening=None):
     ms = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median), {max(xs) * 1000:.1f} ms (max)"
     passes = lambda xs: f"{statistics.median(xs) * 1000:.1f} ms (median of {len(xs)})" if xs else "none"
@@ -394,12 +417,8 @@ def report(coarse, full, drags, convert, paint, alone, stats, moved, scene, open
     first = lambda measure, value: print(f"| {measure} | {value} |{blank} |")         # under the first drag
     last = lambda measure, value, target="": print(f"| {measure} |{blank} {value} | {target} |")   # under the last
     if opening is not None:
-        start = "" if opening["since start"] is None else \
-            f"; from the process's start (Python's and the window's imports too) {opening['since start']:.2f} s"
-        first("opening: reading the file into the document", f"{opening['read']:.2f} s")
-        first("opening: window construction -> first image painted (any pass)", f"{opening['first']:.2f} s{start}"
-              + ("" if opening["ready"] else " (a numpy preview: the kernels were not ready)"))
-        first("opening: window construction -> first full-resolution image painted", f"{opening['full']:.2f} s")
+        for measure, value in opening_rows(opening):
+            first(measure, value)
     print(f"| slider move -> first coarse image painted (single moves of {moved}) | {ms(coarse)} |{blank} 16 ms |")
     print(f"| slider move -> full {d} x {d} image painted (single moves of {moved}) | {ms(full)} |{blank} 50 ms |")
     row("full-resolution images painted per second while dragging",
