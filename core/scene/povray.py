@@ -86,37 +86,51 @@ def texts(column):
     return re.sub(r"\.0(?= |$)", "", joined).split(" ") if len(column) else []
 
 
-def sphere_lines(spheres):
-    """The spheres' POV-Ray lines. 100,000 spheres in about half a second: a column's numbers are
-    written in one pass, and the texts of colors and finishes, which repeat, once each."""
-    columns = sphere_columns(spheres)
-    known, colors, finishes, lines = {}, {}, {}, []
+def column_texts(column):
+    """texts() of a column whose values repeat (a color's): each distinct value written once."""
+    values, which = np.unique(column + 0.0, return_inverse=True)
+    written = texts(values)
+    return [written[k] for k in which.tolist()]
 
-    def once(x):
-        text = known.get(x)
-        if text is None:
-            text = known[x] = num(x)
-        return text
+
+def look_texts(columns):
+    """For each sphere, what its line has before and after "R, G, B": the pigment's keyword, and
+    its transmit, finish and interior to the closing brace; each distinct look written once."""
+    R, G, B, ka, kd, ks, n, kt, eta, kr = (columns[:, k] for k in range(4, 14))
+    white = (R == 1.0) & (G == 1.0) & (B == 1.0)
+    # each row's bytes as one value (+ 0.0: -0 is 0, as num() writes it): numpy's unique over rows
+    # took 1.2 s for 100,000 spheres, a dict of tuples 0.37 s, this 0.03 s
+    rows = np.ascontiguousarray(np.column_stack([kt, ka, kd, ks, n, kr, eta, white]) + 0.0)
+    _, first, which = np.unique(rows.view(np.dtype((np.void, rows.shape[1] * 8))).reshape(-1),
+                                return_index=True, return_inverse=True)
+    heads, tails = [], []
+    for kt, ka, kd, ks, n, kr, eta, white in rows[first].tolist():
+        finish = f"ambient {num(ka)} diffuse {num(kd)}"
+        if ks > 0:
+            finish += f" phong {num(ks)} phong_size {num(n)}"
+            if not white:
+                finish += " metallic"
+        if kr > 0:
+            finish += f" reflection {num(kr)}"
+        interior = f"\n  interior {{ ior {num(eta)} }}" if kt > 0 else ""
+        heads.append("rgbt <" if kt > 0 else "rgb <")
+        tails.append(f"{f', {num(kt)}' if kt > 0 else ''}> }}\n  finish {{ {finish} }}{interior}\n}}")
+    which = which.reshape(-1).tolist()
+    return [heads[k] for k in which], [tails[k] for k in which]
+
+
+def sphere_lines(spheres):
+    """The spheres' POV-Ray lines. 100,000 spheres in about a second here, most of it repr: a
+    column's numbers are written in one pass (a color's distinct values once each), and the rest
+    of a line, a function of the finish and kt (few distinct), once for each."""
+    columns = sphere_columns(spheres)
+    if not len(columns):
+        return []
     X, Y, Z, RAD = texts(columns[:, 0]), texts(columns[:, 1]), texts(-columns[:, 2]), texts(columns[:, 3])
-    for x, y, z, r, (R, G, B, ka, kd, ks, n, kt, eta, kr) in zip(X, Y, Z, RAD, columns[:, 4:].tolist()):
-        pigment = colors.get((R, G, B, kt))
-        if pigment is None:
-            O = f"{once(R)}, {once(G)}, {once(B)}"
-            pigment = colors[R, G, B, kt] = f"rgbt <{O}, {once(kt)}>" if kt > 0 else f"rgb <{O}>"
-        key = (ka, kd, ks, n, kr, R == G == B == 1.0)
-        finish = finishes.get(key)
-        if finish is None:
-            finish = f"ambient {num(ka)} diffuse {num(kd)}"
-            if ks > 0:
-                finish += f" phong {num(ks)} phong_size {num(n)}"
-                if not key[-1]:
-                    finish += " metallic"
-            if kr > 0:
-                finish += f" reflection {num(kr)}"
-            finish = finishes[key] = f"  finish {{ {finish} }}"
-        interior = f"\n  interior {{ ior {once(eta)} }}" if kt > 0 else ""
-        lines.append(f"sphere {{ <{x}, {y}, {z}>, {r}\n  pigment {{ color {pigment} }}\n{finish}{interior}\n}}")
-    return lines
+    R, G, B = (column_texts(columns[:, k]) for k in (4, 5, 6))
+    heads, tails = look_texts(columns)
+    return [f"sphere {{ <{x}, {y}, {z}>, {r}\n  pigment {{ color {head}{red}, {green}, {blue}{tail}"
+            for x, y, z, r, red, green, blue, head, tail in zip(X, Y, Z, RAD, R, G, B, heads, tails)]
 
 
 def export(scene, path):
