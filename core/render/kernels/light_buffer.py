@@ -48,7 +48,9 @@ def cell_of(a, side):
     return (face * side + cell_index(a[va] / m, side)) * side + cell_index(a[ua] / m, side)
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+# Inlined: called, it took 3 times as long a ray (265 against 144 ns, most rays try 3 spheres): the
+# call's arguments, and the method's and precision's branches, which the callers' constants prune.
+@njit(cache=True, error_model="numpy", inline="always")
 def buffer_blocker(sc, i, o, d, dist, method, precision):
     """A sphere that the shadow ray o + t·d hits at 0 < t < dist (d: unit, towards light i, at
     dist), from light i's buffer, or -1."""
