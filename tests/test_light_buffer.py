@@ -114,3 +114,27 @@ def test_a_moved_light_or_sphere_gets_buffers_of_its_own():
         assert buffers is not first
         buffered, plain = scene(s, l)
         verdicts_agree(buffered, plain, rng, rays=300)
+
+
+def test_a_drag_keeps_the_buffers_with_the_moved_spheres_tried_by_every_ray():
+    """A few spheres moved from the geometry the newest buffers were built for: those buffers
+    serve, the moved spheres in buffer_moved, and every verdict is still the loop's (a sphere
+    moved into a ray's way, one moved out of it, one moved across the cube's faces); more moved
+    spheres than MOVED_MAX build the buffers again."""
+    from rayscope.core.render.light_buffer import MOVED_MAX
+    rng = np.random.default_rng(13)
+    spheres, lights = spheres_array(clustered(rng, 200)), lights_array(LIGHTS[:3])
+    first = light_buffer(spheres, lights)
+    dragged = spheres.copy()
+    dragged[10, CX:CX + 3] = lights[2, :3] * 0.5                 # into the way of light 2's rays
+    dragged[11, CX:CX + 3] += 40.0                               # out of the clusters
+    dragged[12, CX:CX + 3] = -dragged[12, CX:CX + 3]             # across the faces
+    again = light_buffer(dragged, lights)
+    assert again[0] is first[0] and list(again[4]) == [10, 11, 12]
+    buffered, plain = scene(dragged, lights)
+    assert list(buffered.buffer_moved) == [10, 11, 12]
+    verdicts_agree(buffered, plain, rng, rays=3000)
+    many = spheres.copy()
+    many[:MOVED_MAX + 1, CX] += 1.0
+    rebuilt = light_buffer(many, lights)
+    assert rebuilt[0] is not first[0] and len(rebuilt[4]) == 0

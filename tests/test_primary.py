@@ -18,7 +18,7 @@ from rayscope.core.render.kernels.packets import PACKET
 from rayscope.core.render.light_buffer import light_buffer
 from rayscope.core.render.pack import packed
 
-BUFFER_FIELDS = ("buffer_start", "buffer_spheres", "buffer_near", "buffer_side")
+BUFFER_FIELDS = ("buffer_start", "buffer_spheres", "buffer_near", "buffer_side", "buffer_moved")
 from rayscope.core.render.kernels.trace import trace_sample
 from rayscope.core.render.kernels.vec import dot, normalize, sub
 

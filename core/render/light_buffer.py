@@ -18,23 +18,39 @@ BIG_SHARE = 1 / 8        # a sphere that covers more than this share of a face g
 ALWAYS_MAX = 32          # with more such spheres for a light, or more than
 ENTRIES_PER_SPHERE = 48  # this many cells a sphere on average, the shadow rays walk the BVH instead
 CACHED = 2
+MOVED_MAX = 8            # spheres moved (a drag) that the newest buffers take in buffer_moved
 
-_buffers = OrderedDict()   # (geometry bytes, lights bytes) -> buffers, the newest last
+_buffers = OrderedDict()   # (geometry bytes, lights bytes) -> (the geometry built for, buffers), the newest last
+
+
+NOTHING_MOVED = np.zeros(0, np.int32)
 
 
 def no_buffer():
-    return np.zeros((0, 2), np.int32), np.zeros(0, np.int32), np.zeros(0), 0
+    return np.zeros((0, 2), np.int32), np.zeros(0, np.int32), np.zeros(0), 0, NOTHING_MOVED
 
 
 def light_buffer(spheres, lights):
     """The scene's light buffers (PackedScene's buffer_start, buffer_spheres, buffer_near,
-    buffer_side), or no_buffer() where they would be no faster than the BVH; kept for the last
-    CACHED geometries and lights (a slider on a color or a finish packs the scene again)."""
-    key = (np.ascontiguousarray(spheres[:, :4]).tobytes(), np.ascontiguousarray(lights[:, :3]).tobytes())
+    buffer_side, buffer_moved), or no_buffer() where they would be no faster than the BVH; kept
+    for the last CACHED geometries and lights (a slider on a color or a finish packs the scene
+    again). Where at most MOVED_MAX spheres moved from the geometry the newest buffers were built
+    for (a drag), those buffers serve, with the moved spheres in buffer_moved."""
+    geometry = np.ascontiguousarray(spheres[:, :4])
+    key = (geometry.tobytes(), np.ascontiguousarray(lights[:, :3]).tobytes())
     if key in _buffers:
         _buffers.move_to_end(key)
-        return _buffers[key]
-    _buffers[key] = buffers = built(spheres, lights)
+        return _buffers[key][1]
+    buffers = None
+    if _buffers:
+        base, last = next(reversed(_buffers.values()))
+        if last[3] > 0 and key[1] == next(reversed(_buffers))[1] and base.shape == geometry.shape:
+            moved = np.flatnonzero((base != geometry).any(axis=1))
+            if len(moved) <= MOVED_MAX:
+                buffers = (*last[:4], moved.astype(np.int32))
+    if buffers is None:
+        base, buffers = geometry, built(spheres, lights)
+    _buffers[key] = (base, buffers)
     while len(_buffers) > CACHED:
         _buffers.popitem(last=False)
     return buffers
@@ -47,7 +63,7 @@ def built(spheres, lights):
     while side > 8 and len(lights) * (FACES * side * side + 2) * 4 > START_BYTES:
         side //= 2
     start, items, near = build(spheres, lights, side, ALWAYS_MAX, ENTRIES_PER_SPHERE * n)
-    return (start, items, near, side) if len(items) else no_buffer()
+    return (start, items, near, side, NOTHING_MOVED) if len(items) else no_buffer()
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -8,9 +8,11 @@ point of the segment is seen from P in the direction of o - P, no farther from P
 So only the spheres of o's cell can block it, and of those only the ones that begin nearer to
 P than o does: the list is read until a sphere begins beyond o. One more list, after the last
 cell, holds the spheres that every ray tries: one around the light, or one so near or so large
-that it would fill many cells. Every sphere that may block a ray is tried with the same
-sphere_roots() as the loop over all spheres, so the verdict is the loop's (which blocker is
-named can differ: the first found).
+that it would fill many cells, and the spheres moved since the buffer was built (a drag: their
+old entries stay, tried for nothing, or cutting a list short only where every sphere after them
+begins beyond o too). Every sphere that may block a ray is tried with the same sphere_roots() as
+the loop over all spheres, so the verdict is the loop's (which blocker is named can differ: the
+first found).
 """
 import math
 
@@ -61,8 +63,18 @@ def buffer_blocker(sc, i, o, d, dist, method, precision):
             if sc.buffer_near[e] >= dist:             # this sphere and the rest begin beyond o
                 break
             k = int(sc.buffer_spheres[e])
-            C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
-            t0, t1 = sphere_roots(o, d, C, spheres[k, RADIUS], method, precision)
-            if (0 < t0 < dist) or (0 < t1 < dist):
+            if blocks(spheres, k, o, d, dist, method, precision):
                 return k
+    for e in range(sc.buffer_moved.shape[0]):
+        k = int(sc.buffer_moved[e])
+        if blocks(spheres, k, o, d, dist, method, precision):
+            return k
     return -1
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def blocks(spheres, k, o, d, dist, method, precision):
+    """Whether sphere k has a root 0 < t < dist on the ray o + t·d."""
+    C = (spheres[k, CX], spheres[k, CY], spheres[k, CZ])
+    t0, t1 = sphere_roots(o, d, C, spheres[k, RADIUS], method, precision)
+    return (0 < t0 < dist) or (0 < t1 < dist)

@@ -19,7 +19,8 @@ class PackedScene(NamedTuple):
     (bands, band_spheres: bands.py) and the light buffer: cell c of light i lists spheres
     buffer_spheres[buffer_start[i, c]:buffer_start[i, c + 1]], their distances from the light
     at least buffer_near[...]; buffer_side cells along a cube face's edge (0: no buffer, the
-    shadow rays walk the BVH; light_buffer.py). Columns: layout.py. (Flat: numba's parallel
+    shadow rays walk the BVH; light_buffer.py); buffer_moved: spheres moved since the buffer was
+    built (a drag), which every shadow ray tries. Columns: layout.py. (Flat: numba's parallel
     loops take no record inside a record.)"""
     E: np.ndarray
     s: float
@@ -37,6 +38,7 @@ class PackedScene(NamedTuple):
     buffer_spheres: np.ndarray
     buffer_near: np.ndarray
     buffer_side: int
+    buffer_moved: np.ndarray
 
 
 class Ray(NamedTuple):
@@ -101,7 +103,8 @@ def borrowed_scene(sc):
     return PackedScene(borrowed(sc.E), sc.s, sc.density, borrowed(sc.spheres), borrowed(sc.nodes),
                        borrowed(sc.lights), borrowed(sc.Ia), borrowed(sc.bg), sc.max_level, sc.bailout,
                        borrowed(sc.bands), borrowed(sc.band_spheres),
-                       borrowed(sc.buffer_start), borrowed(sc.buffer_spheres), borrowed(sc.buffer_near), sc.buffer_side)
+                       borrowed(sc.buffer_start), borrowed(sc.buffer_spheres), borrowed(sc.buffer_near), sc.buffer_side,
+                       borrowed(sc.buffer_moved))
 
 
 # Rows are written and read by index, never through a row view: a view of a shared
