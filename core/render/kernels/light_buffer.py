@@ -8,9 +8,9 @@ point of the segment is seen from P in the direction of o - P, no farther from P
 So only the spheres of o's cell can block it, and of those only the ones that begin nearer to
 P than o does: the list is read until a sphere begins beyond o. One more list, after the last
 cell, holds the spheres that every ray tries: one around the light, or one so near or so large
-that it would fill many cells, and the spheres moved since the buffer was built (a drag: their
-old entries stay, tried for nothing, or cutting a list short only where every sphere after them
-begins beyond o too). Every sphere that may block a ray is tried with the same sphere_roots() as
+that it would fill many cells. Every ray also tries the spheres moved since the buffer was built
+(buffer_moved, a drag): their old entries stay, tried for nothing, or cutting a list short only
+where every sphere after them begins beyond o too. Every sphere that may block a ray is tried with the same sphere_roots() as
 the loop over all spheres, so the verdict is the loop's (which blocker is named can differ: the
 first found).
 """
