@@ -21,3 +21,15 @@ class LazyCanvas:
             self.layout.replaceWidget(self.place, self.canvas)
             self.place.deleteLater()
         return self.figure, self.canvas
+
+
+class LazyChart:
+    """A chart widget's figure and canvas, from its LazyCanvas `lazy`, made when first asked for."""
+
+    @property
+    def figure(self):
+        return self.lazy.made()[0]
+
+    @property
+    def canvas(self):
+        return self.lazy.made()[1]

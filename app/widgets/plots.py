@@ -13,7 +13,7 @@ import math
 import numpy as np
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from rayscope.app.widgets.lazy_canvas import LazyCanvas
+from rayscope.app.widgets.lazy_canvas import LazyCanvas, LazyChart
 from rayscope.core.explain.constructions import STACKED, lobe, profile
 
 COLORS = {"ambient": "tab:gray", "diffuse": "tab:green", "specular": "gold", "transmitted": "tab:cyan",
@@ -25,7 +25,7 @@ def on_screen(widget):
     return widget.isVisible() and not widget.visibleRegion().isEmpty()
 
 
-class _Plot(QWidget):
+class _Plot(LazyChart, QWidget):
     def __init__(self, hint, parent=None):
         super().__init__(parent)
         self.note = QLabel(hint)
@@ -33,14 +33,6 @@ class _Plot(QWidget):
         layout = QVBoxLayout(self)
         layout.addWidget(self.note)
         self.lazy = LazyCanvas(layout, (4, 3))          # matplotlib imported when first drawn
-
-    @property
-    def figure(self):
-        return self.lazy.made()[0]
-
-    @property
-    def canvas(self):
-        return self.lazy.made()[1]
 
     def shown(self):
         return on_screen(self)

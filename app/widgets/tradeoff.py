@@ -16,7 +16,7 @@ from PySide6.QtCore import QThread, QTimer, Signal
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
 from rayscope.app.widgets import labels as placer
-from rayscope.app.widgets.lazy_canvas import LazyCanvas
+from rayscope.app.widgets.lazy_canvas import LazyCanvas, LazyChart
 from rayscope.app.widgets.plots import on_screen
 from rayscope.core.lab.bench import scene_sweep
 from rayscope.core.lab.bench_report import ERROR_FLOOR
@@ -41,7 +41,7 @@ class Measure(QThread):
             self.measured.emit(self.generation, rows)
 
 
-class Tradeoff(QWidget):
+class Tradeoff(LazyChart, QWidget):
     def __init__(self, document, render, dragging, parent=None):
         super().__init__(parent)
         self.document, self.render, self.dragging = document, render, dragging
@@ -58,14 +58,6 @@ class Tradeoff(QWidget):
         self.timer.timeout.connect(self.measure)
         document.sceneChanged.connect(self._scene_changed)
         render.readyChanged.connect(lambda ready: self._stale() and self.timer.start())
-
-    @property
-    def figure(self):
-        return self.lazy.made()[0]
-
-    @property
-    def canvas(self):
-        return self.lazy.made()[1]
 
     def _scene_changed(self, scene):
         self.generation += 1
