@@ -20,7 +20,7 @@ class PassStatus(QObject):
         self.progress = QProgressBar()
         self.progress.setMaximumWidth(260)
         self.progress.setRange(0, 0)          # busy until the renderer is ready
-        self.compiling = QLabel()             # "compiling: k of 5 kernels ready": no message erases it
+        self.compiling = QLabel()             # "compiling: k of 7 kernels ready": no message erases it
         self.compiling.hide()
         self.cancel = QToolButton()
         self.cancel.setText("Cancel")

@@ -8,6 +8,7 @@ from rayscope.core.errors import RayscopeError
 from rayscope.core.render.limits import check_image_fits, window_bytes_per_pixel
 from rayscope.core.render.pack import pack
 from rayscope.core.render.relight import shading_only
+from rayscope.core.render.retrace import moved_spheres
 from rayscope.core.render.renderer import REFERENCE
 
 from rayscope.app.render_worker import RenderWorker
@@ -102,11 +103,16 @@ class RenderControl(QObject):
 
     def record_ahead(self, moved):
         """A slider was pressed; `moved`: the scene after its first step. Where that step changes
-        shading only, the worker records the rays now (once the render in hand is done), so that
-        the drag's first move is shaded at once instead of waiting for the record."""
-        if self.is_ready and self.scene is not None and moved is not None \
-                and shading_only(packed := pack(self.scene), pack(moved)):
+        shading only, or a few spheres, the worker records the rays now (once the render in hand
+        is done), so that the drag's first move is shaded, or traced where the sphere moved, at
+        once instead of waiting for the record."""
+        if not (self.is_ready and self.scene is not None and moved is not None):
+            return
+        packed, step = pack(self.scene), pack(moved)
+        if shading_only(packed, step):
             self.worker.record_ahead(packed)
+        elif moved_spheres(packed, step) is not None:
+            self.worker.record_ahead(packed, shading=False)
 
     def set_want_terms(self, on):
         if on != self.want_terms:

@@ -15,6 +15,7 @@ of a drag's passes, and the next pass need not wait with it.
 import queue
 import threading
 import time
+from collections import namedtuple
 
 import numpy as np
 from PySide6.QtCore import QThread, Signal
@@ -22,11 +23,12 @@ from PySide6.QtCore import QThread, Signal
 from rayscope.core.render import numpy_renderer, prepare
 from rayscope.core.render import renderer as R
 from rayscope.core.render.relight import Relight
+from rayscope.core.render.retrace import Retrace
 from rayscope.core.explain.term_views import packed_terms
-from rayscope.core.render.pack import PackedScene
-from rayscope.core.render.passes import RECORD_FULL_SECONDS, Schedule, progressive
+from rayscope.core.render.passes import RECORD_FULL_SECONDS, RETRACE_FULL_SECONDS, Schedule, from_records, progressive
 
-KERNELS = (prepare.RENDER, prepare.TERMS, prepare.INSPECT, prepare.RECORD, prepare.SHADE)
+KERNELS = prepare.KERNELS
+Ahead = namedtuple("Ahead", "packed shading")   # a record_ahead: the scene, and which record
 POLL_SECONDS = 0.25          # how often the compiling children are looked at while idle
 
 
@@ -53,6 +55,7 @@ class RenderWorker(QThread):
         self.method = R.REFERENCE            # (intersection, precision), set from the GUI thread
         self._reference = None               # (packed, image): float64 robust's image of that scene
         self.relight = Relight()             # a slider on shading alone: the image without tracing
+        self.retrace = Retrace()             # a slider on a sphere: only the pixels it changes traced
         self._outbox = queue.SimpleQueue()   # (signal, args) for the poster thread; None: stop
         self._poster = threading.Thread(target=self._post, name="RenderPoster", daemon=True)
         self._poster.start()
@@ -65,11 +68,12 @@ class RenderWorker(QThread):
             self._stop_pass[0] = 1
             self._cv.notify()
 
-    def record_ahead(self, packed):
-        """A slider on shading was pressed: record packed's rays (relight.py) as soon as no render
-        waits, so that the drag's first move is shaded from them."""
+    def record_ahead(self, packed, shading=True):
+        """A slider was pressed: record packed's rays as soon as no render waits, so that the
+        drag's first move is shaded from them (shading: relight.py) or traced only where a sphere
+        moved (else: retrace.py)."""
         with self._cv:
-            self._ahead = packed
+            self._ahead = Ahead(packed, shading)
             self._cv.notify()
 
     def cancel(self):
@@ -117,10 +121,14 @@ class RenderWorker(QThread):
         _lower_priority((_threads() - before) | {threading.get_native_id()})
         self._send(self.ready, time.perf_counter() - start)
         while (job := self._next_job(ahead=True)) is not None:
-            if not isinstance(job, PackedScene):
+            if not isinstance(job, Ahead):
                 self._render(*job)
-            elif self.schedule.full_seconds(job.density) < RECORD_FULL_SECONDS:
-                self.relight.record_ahead(job, self.method)
+                continue
+            full = self.schedule.full_seconds(job.packed.density)
+            if job.shading and full < RECORD_FULL_SECONDS:
+                self.relight.record_ahead(job.packed, self.method)
+            elif not job.shading and full < RETRACE_FULL_SECONDS:
+                self.retrace.record_ahead(job.packed, self.method)
 
     def _prepare(self):
         """Compile the missing kernels in two children (prepare.GROUPS), unless a window or a
@@ -180,13 +188,11 @@ class RenderWorker(QThread):
 
         def kernel_band(packed, out, j0, j1, step, aa, rays_per_row, stop):
             return R.render_part(packed, out, j0, j1, step, aa, *method, rays_per_row=rays_per_row, stop=stop)
-        def full_image(packed, out, short):
-            return self.relight.full_image(packed, out, dragging and short, method)
         schedule, band = (self.preview_schedule, numpy_renderer.render_part) if preview else \
             (self.schedule, kernel_band)
         try:
             passes = progressive(packed, schedule, band, generation, self._cancelled, self.interrupted, self._stop_pass,
-                                 self._settle, None if preview else full_image)
+                                 self._settle, None if preview else from_records(self.relight, self.retrace, dragging, method))
             while True:
                 try:
                     image, info = next(passes)

@@ -37,7 +37,7 @@ def test_a_cold_start_shows_numpy_previews_while_the_kernels_compile(qtbot, tmp_
     assert not window.render.is_ready                       # the kernels are still compiling
     assert any(c.poll() is None for c in window.render.worker._children)
     assert "numpy preview" in window.pass_status.label.text()
-    assert window.render.compile_text.startswith("compiling: ") and " of 5 kernels ready" in window.render.compile_text
+    assert window.render.compile_text.startswith("compiling: ") and " of 7 kernels ready" in window.render.compile_text
     assert " s so far (its time on this machine not measured yet); the inspector answers" in window.render.compile_text
     # a click is answered while the kernels compile (the inspector's own code, uncompiled)
     assert window.render.can_inspect()

@@ -84,7 +84,7 @@ def test_a_cold_render_comes_from_numpy_and_prepares_the_kernels_in_the_backgrou
                              "--density", "64"], env=env, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert "numpy renderer" in result.stderr and "with the numpy renderer" in result.stdout
-    assert "compiling: 0 of 5 kernels ready" in result.stderr
+    assert "compiling: 0 of 7 kernels ready" in result.stderr
     pids = [int(prepare.lock_file(g).read_text()) for g in prepare.GROUPS]
     try:
         for pid in pids:

@@ -119,7 +119,10 @@ def test_a_single_edit_does_not_wait_before_antialiasing():
 
 def test_a_drag_on_shading_is_recorded_once_then_shaded_without_mosaics():
     import dataclasses
+    from rayscope.core.render.passes import from_records
     from rayscope.core.render.relight import Relight
+    from rayscope.core.render.renderer import REFERENCE
+    from rayscope.core.render.retrace import Retrace
     scene = read_scene(LECTURE_TEXT).scene.with_density(24)
     finish = scene.spheres[0].finish
     relight = Relight()
@@ -129,7 +132,7 @@ def test_a_drag_on_shading_is_recorded_once_then_shaded_without_mosaics():
                                                                           finish=dataclasses.replace(finish, n=n)),))
         packed = pack(edited)
         shown = list(progressive(packed, fast_schedule(), kernel_band, generation, lambda: False, interrupted=True,
-                                 settle=lambda seconds: True, full_image=relight.full_image))
+                                 settle=lambda seconds: True, full_image=from_records(relight, Retrace(), True, REFERENCE)))
         return shown, render(edited).image
     for generation, n, shaded in ((1, 30.0, False), (2, 40.0, False), (3, 50.0, True), (4, 60.0, True)):
         shown, expected = drag(generation, n)
@@ -138,3 +141,27 @@ def test_a_drag_on_shading_is_recorded_once_then_shaded_without_mosaics():
         assert (info.rays == 0) == shaded                      # the first edit traces, the second records
         assert np.array_equal(image, expected)
 
+
+
+def test_a_drag_of_a_sphere_is_recorded_once_then_traced_where_it_moved():
+    import dataclasses
+    from rayscope.core.render.passes import from_records
+    from rayscope.core.render.relight import Relight
+    from rayscope.core.render.renderer import REFERENCE
+    from rayscope.core.render.retrace import Retrace
+    scene = read_scene(LECTURE_TEXT).scene.with_density(24)
+    sphere, retrace = scene.spheres[0], Retrace()
+    full_image = from_records(Relight(), retrace, True, REFERENCE)
+
+    def drag(generation, x):
+        edited = dataclasses.replace(scene, spheres=(dataclasses.replace(sphere, center=(x, *sphere.center[1:])),))
+        shown = list(progressive(pack(edited), fast_schedule(), kernel_band, generation, lambda: False,
+                                 interrupted=True, settle=lambda seconds: True, full_image=full_image))
+        return shown, render(edited).image
+    for generation, x, how in ((1, 0.0, None), (2, 1.0, "recorded"), (3, 2.0, "retraced"), (4, 3.0, "retraced")):
+        shown, expected = drag(generation, x)
+        image, info = shown[0]
+        assert (info.step, info.aa) == (1, 1) and info.relight == (how or "")
+        assert np.array_equal(image, expected)
+        if how == "retraced":
+            assert 0 < retrace.traced < 24 * 24           # the pixels the ball left or reached, not all

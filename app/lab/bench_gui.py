@@ -10,7 +10,7 @@ change: shaded again too) and on eta (the rays change: every image is traced). W
 window opens that file as `rayscope FILE` does, and its opening is timed (window construction
 and the process's start -> the first image painted, and -> the first full image); with --drag
 the single moves and one drag are made on that parameter path's slider (sphere[3].center[0]:
-one sphere moved, its tree refitted). And where the time goes: the window's traced
+one sphere moved: its tree refitted, and only the pixels it changes traced, core/render/retrace.py). And where the time goes: the window's traced
 full-resolution pass against `rayscope render --stats` on the same scene run in the same run
 (a process of its own, one kernel call, as the issue's check takes it) and against the same
 kernel call repeated back to back in this process (the machine's best pace), conversion to
@@ -203,8 +203,8 @@ def drag(w, probe, row, seconds=3.0):
     events, start = [], time.perf_counter()
     timer = QTimer()
     timer.setInterval(16)
-    relight = w.render.worker.relight
-    relight.record_seconds = None
+    relight, retrace = w.render.worker.relight, w.render.worker.retrace
+    relight.record_seconds = retrace.record_seconds = None
     row.slider.setSliderDown(True)              # (a slider on shading: its rays are recorded now)
 
     def move():
@@ -232,8 +232,9 @@ def drag(w, probe, row, seconds=3.0):
             "shown": len(full_frames & set(events)) / max(1, len(events)), "gap": probe.max_gap,
             "traced": [info.seconds for info in full_passes if not info.relight],
             "recorded": [info.seconds for info in full_passes if info.relight == "recorded"],
-            "record": relight.record_seconds,
-            "shaded": [info.seconds for info in full_passes if info.shaded], "cpu": cpu, "seconds": took}
+            "record": relight.record_seconds or retrace.record_seconds,
+            "shaded": [info.seconds for info in full_passes if info.shaded],
+            "retraced": [info.seconds for info in full_passes if info.relight == "retraced"], "cpu": cpu, "seconds": took}
 
 
 def render_stats_ms(args, runs=3):
@@ -426,7 +427,8 @@ def report(coarse, full, drags, convert, paint, alone, stats, moved, scene, open
     row("slider events shown at full resolution", lambda d: f"{100 * d['shown']:.0f} %", "95 %")
     row("longest event-loop block while rendering", lambda d: f"{d['gap'] * 1000:.1f} ms", "12 ms")
     row("full passes shaded again from recorded rays (relight.py)", lambda d: passes(d["shaded"]))
-    row("the rays recorded (relight.py: at the slider's press; none: the record held served)",
+    row("full passes traced only where the spheres moved (retrace.py)", lambda d: passes(d["retraced"]))
+    row("the rays recorded (relight.py, retrace.py: at the slider's press; none: the record held served)",
         lambda d: f"{d['record'] * 1000:.1f} ms" if d["record"] else "none")
     row("full passes traced, their rays recorded", lambda d: passes(d["recorded"]))
     row("full passes traced", lambda d: passes(d["traced"]))

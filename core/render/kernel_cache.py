@@ -20,7 +20,7 @@ KERNELS = Path(__file__).parent / "kernels"
 PACKAGE = "rayscope.core.render.kernels"
 # the module of each kernel that is compiled on its own (prepare.py's names)
 MODULES = {"render_rows": "render", "render_terms": "render", "inspect_sample": "render",
-           "record_rows": "relight", "shade_rows": "relight"}
+           "record_rows": "relight", "shade_rows": "relight", "record_paths": "retrace", "retrace_rows": "retrace"}
 PY_TAG = f"py{sys.version_info[0]}{sys.version_info[1]}"       # numba's tag in its cache files' names
 
 

@@ -25,6 +25,8 @@ PREVIEW_PASS_SECONDS = 4.0  # the numpy preview's mosaics finer than 8 x 8 while
 RECORD_FULL_SECONDS = 0.05  # while a slider is dragged, the rays of a scene whose full pass takes less
                             # may be recorded (4-7 times the pass, once, not stopped) and shaded
                             # again for each edit of shading alone (relight.py)
+RETRACE_FULL_SECONDS = 0.15  # and for a drag of a few spheres, recorded and only the pixels they
+                            # change traced again (retrace.py; the record takes 4-8 times the pass)
 SETTLE_SECONDS = 0.06       # while a slider is dragged, antialiasing waits this long for the next
                             # edit: started at once, it would only be stopped, and take the cores
                             # from the window's own work meanwhile
@@ -43,7 +45,8 @@ class PassInfo:
     fraction: float = 1.0   # rows done, for a partial update
     preview: bool = False   # from the numpy renderer, while the kernels are prepared
     relight: str = ""       # "recorded": traced, its rays kept; "shaded": shaded again from them,
-                            # none cast (relight.py)
+                            # none cast (relight.py); "retraced": the record's image with the pixels
+                            # that moved spheres change traced again (retrace.py)
 
     @property
     def shaded(self):
@@ -53,7 +56,8 @@ class PassInfo:
     def label(self):
         what = f"mosaic {self.step}×{self.step}" if self.step > 1 else \
             ("full resolution" if self.aa == 1 else f"antialiasing {self.aa}×{self.aa}")
-        where = " (numpy preview)" if self.preview else (" (shaded again)" if self.shaded else "")
+        where = " (numpy preview)" if self.preview else \
+            {"shaded": " (shaded again)", "retraced": " (moved spheres traced)"}.get(self.relight, "")
         return f"pass {self.index}/{self.count}: {what}{where}"
 
 
@@ -131,10 +135,11 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
     the rays cast; it skips the rows left once stop[0] is set (by whoever sets `cancelled`; stop
     None: a pass that is finished whatever comes).
     settle(seconds): waits up to `seconds` for a newer request, and says whether one came.
-    full_image(packed, out, short): the full-resolution image at once, or None where it cannot
-    be had so (relight.py: an edit of shading alone; `short`: the full pass is short enough to
-    trace and record its rays); when it can, the mosaics before it are left out, and its time
-    is not taken as the render's.
+    full_image(packed, out, full_seconds): the full-resolution image at once as (rays, how: the
+    PassInfo's relight), or None where it cannot be had so (relight.py: an edit of shading
+    alone; retrace.py: of a few spheres; full_seconds: the full pass's predicted time, which
+    decides whether its rays may be recorded); when it can, the mosaics before it are left
+    out, and its time is not taken as the render's.
     Returns True when every planned pass was rendered, False when `cancelled()` said a newer
     request is waiting."""
     d = packed.density
@@ -145,14 +150,14 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
     at_once = None
     if full_image is not None and (1, 1) in passes:
         t0 = time.perf_counter()
-        at_once = full_image(packed, image, schedule.full_seconds(d) < RECORD_FULL_SECONDS)
+        at_once = full_image(packed, image, schedule.full_seconds(d))
         if at_once is not None:
             passes = passes[passes.index((1, 1)):]
     while index < len(passes):
         step, aa = passes[index]
         index += 1
         if at_once is not None and index == 1:
-            rays, seconds = at_once, time.perf_counter() - t0
+            (rays, how), seconds = at_once, time.perf_counter() - t0
         else:
             t0 = time.perf_counter()
             last_emit, rays, j = t0, 0, 0
@@ -175,9 +180,25 @@ def progressive(packed, schedule, render_band, generation, cancelled, interrupte
             passes += schedule.aa_passes(d)      # the first measurement decides the antialiasing
         yield image.copy(), PassInfo(generation, index, len(passes), step, aa, seconds, rays,
                                      index == len(passes), 1.0, schedule.preview,
-                                     ("recorded" if at_once else "shaded") if at_once is not None and index == 1 else "")
+                                     how if at_once is not None and index == 1 else "")
         if index < len(passes) and cancelled():
             return False
         if interrupted and (step, aa) == (1, 1) and index < len(passes) and settle(SETTLE_SECONDS):
             return False
     return True
+
+
+def from_records(relight, retrace, dragging, method):
+    """progressive()'s full_image for the window: while a slider is dragged (`dragging`) and the
+    full pass is short, an edit of shading alone is shaded from the rays recorded (relight.py)
+    and an edit of a few spheres traces only the pixels they change (retrace.py); the first such
+    edit records."""
+    def full_image(packed, out, full_seconds):
+        rays = relight.full_image(packed, out, dragging and full_seconds < RECORD_FULL_SECONDS, method)
+        if rays is not None:
+            return rays, ("recorded" if rays else "shaded")
+        rays = retrace.full_image(packed, out, dragging and full_seconds < RETRACE_FULL_SECONDS, method)
+        if rays is not None:
+            return rays, ("retraced" if retrace.traced is not None else "recorded")
+        return None
+    return full_image

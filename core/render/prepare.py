@@ -2,7 +2,7 @@
 
 numba compiles a kernel in the process that first calls it and holds the interpreter while it
 does. Run here in child processes, the compile keeps the window's event loop free and the
-window's five kernels compile in two children; the children write numba's on-disk cache
+window's seven kernels compile in two children; the children write numba's on-disk cache
 (kernel_cache.py), from which the caller then loads the kernels in about a second.
 `python -m rayscope.core.render.prepare KERNEL...` is the child; `rayscope prepare` (run())
 compiles every kernel in the foreground with a progress line.
@@ -26,12 +26,14 @@ from rayscope.core.render import kernel_cache
 
 RENDER, TERMS, INSPECT = "render_rows", "render_terms", "inspect_sample"
 RECORD, SHADE = "record_rows", "shade_rows"          # relight.py (after INSPECT: the record calls it)
-KERNELS = (RENDER, TERMS, INSPECT, RECORD, SHADE)
+PATHS, RETRACE = "record_paths", "retrace_rows"      # retrace.py (so do these)
+KERNELS = (RENDER, TERMS, INSPECT, RECORD, SHADE, PATHS, RETRACE)
 WHAT = {RENDER: "the render kernel", TERMS: "the term views' kernel", INSPECT: "the inspector's kernel",
-        RECORD: "the shading record's kernel", SHADE: "the shading kernel"}
+        RECORD: "the shading record's kernel", SHADE: "the shading kernel", PATHS: "the rays' record kernel",
+        RETRACE: "the moved spheres' kernel"}
 # The two children's shares: the render kernel alone, the others together (they share callees,
 # compiled once in a process)
-GROUPS = ((RENDER,), (TERMS, INSPECT, RECORD, SHADE))
+GROUPS = ((RENDER,), (TERMS, INSPECT, RECORD, SHADE, PATHS, RETRACE))
 CHILD_NICE = 10          # the compiling children yield the cores to the window
 STALE_SECONDS = 900      # a compile takes one to three minutes
 POLL_SECONDS = 0.5
@@ -230,6 +232,14 @@ def compile_kernel(name):
         relight.full_image(packed._replace(Ia=packed.Ia + 0.5), out)      # recorded
         if name == SHADE:
             relight.full_image(packed, out)                                 # shaded
+    elif name in (PATHS, RETRACE):
+        from rayscope.core.render.retrace import Retrace
+        retrace, out = Retrace(), np.zeros((1, 1, 3), np.uint8)
+        retrace.full_image(packed, out, record=False)
+        moved = packed._replace(spheres=packed.spheres + 0.5)
+        retrace.full_image(moved, out)                                      # recorded
+        if name == RETRACE:
+            retrace.full_image(packed, out)                                 # retraced
     else:
         raise ValueError(f"no kernel {name!r}")
 
