@@ -81,7 +81,7 @@ class Document(QObject):
             return False
         text = set_value(self.parsed, path, value)
         # the statement it changed, read again alone: the whole of a 500-sphere scene took 57 ms
-        self._edited = (text, reread(self.parsed, text, paths.parse(path).key, self.name))
+        self._edited = (text, reread(self.parsed, text, paths.parse(path).key, self.name, spliced=True))
         self.set_text(text, "control", key or ("control", path), f"Change {path}")
         return True
 
@@ -90,7 +90,7 @@ class Document(QObject):
         text does not read, or the edit is not one statement's)."""
         if self.parsed is None or self.error is not None:
             return None
-        parsed = reread(self.parsed, set_value(self.parsed, path, value), paths.parse(path).key, self.name)
+        parsed = reread(self.parsed, set_value(self.parsed, path, value), paths.parse(path).key, self.name, spliced=True)
         return parsed.scene if parsed else None
 
     def load(self, text, name, path):

@@ -24,7 +24,7 @@ CACHED = 8               # trees kept, by geometry: a change of color or finish 
 CACHED_BYTES = 64e6      # and at most this much of them (the newest always)
 BIG = np.finfo(np.float64).max
 
-_trees = OrderedDict()   # geometry bytes -> (geometry, nodes), the newest last
+_trees = OrderedDict()   # geometry bytes -> (geometry, nodes, lo, hi: the spheres' boxes), the newest last
 
 
 def no_bvh():
@@ -64,14 +64,19 @@ def bvh_nodes(spheres):
     if key in _trees:
         _trees.move_to_end(key)
         return _trees[key][1].copy()
-    nodes = None
+    tree = None
     if _trees:
-        last, last_nodes = next(reversed(_trees.values()))
-        if last.shape == geometry.shape and np.count_nonzero((last != geometry).any(axis=1)) <= REFIT_MAX:
-            nodes = refit(last_nodes, geometry[:, CX:CX + 3], geometry[:, RADIUS])
-    if nodes is None:
-        nodes = build(geometry[:, CX:CX + 3], geometry[:, RADIUS])
-    _trees[key] = (geometry, nodes)
-    while len(_trees) > CACHED or (len(_trees) > 1 and sum(g.nbytes + t.nbytes for g, t in _trees.values()) > CACHED_BYTES):
+        last, last_nodes, lo, hi = next(reversed(_trees.values()))
+        if last.shape == geometry.shape:
+            moved = np.flatnonzero((last != geometry).any(axis=1))
+            if len(moved) <= REFIT_MAX:             # only the moved spheres' boxes made again
+                lo, hi = lo.copy(), hi.copy()
+                lo[moved], hi[moved] = boxes(geometry[moved, CX:CX + 3], geometry[moved, RADIUS])
+                tree = refit_nodes(last_nodes.copy(), lo, hi), lo, hi
+    if tree is None:
+        lo, hi = boxes(geometry[:, CX:CX + 3], geometry[:, RADIUS])
+        tree = build_nodes(lo, hi, TRAVERSAL_COST), lo, hi
+    _trees[key] = (geometry, *tree)
+    while len(_trees) > CACHED or (len(_trees) > 1 and sum(sum(a.nbytes for a in t) for t in _trees.values()) > CACHED_BYTES):
         _trees.popitem(last=False)
-    return nodes.copy()
+    return tree[0].copy()

@@ -1,7 +1,7 @@
 """The model packed once into the flat float64 arrays that the kernels read."""
 import numpy as np
 
-from rayscope.core.render.bands import build_bands
+from rayscope.core.render.bands import bands as canvas_bands
 from rayscope.core.render.bvh import build, bvh_nodes, no_bvh
 from rayscope.core.render.light_buffer import LIGHT_BUFFER_SPHERES, light_buffer, no_buffer
 from rayscope.core.render.kernels.layout import CX, LIGHT_W, RADIUS, SPHERE_W
@@ -42,7 +42,7 @@ def packed(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout):
     """The PackedScene of these arrays, with what the kernels derive from them: the canvas bands
     of the row pass, and in a scene of LIGHT_BUFFER_SPHERES or more (with a BVH), the lights'
     buffers for the shadow rays."""
-    bands, band_spheres = build_bands(E, s, spheres)
+    bands, band_spheres = canvas_bands(E, s, spheres)
     large = nodes.shape[0] and len(spheres) >= LIGHT_BUFFER_SPHERES
     buffer = light_buffer(spheres, lights) if large else no_buffer()
     return PackedScene(E, s, density, spheres, nodes, lights, Ia, bg, max_level, bailout, bands, band_spheres, *buffer)

@@ -289,7 +289,7 @@ def apply(parsed_or_text, sphere_index, preset, filename="<text>", user_file=Non
         block = field.rpartition(".")[0]
         if block not in parsed.spans:         # create the block, then replace it whole below
             text = edit.set_value(parsed, field, value)
-            parsed = reread(parsed, text, key, filename) or read_scene(text, filename)
+            parsed = reread(parsed, text, key, filename, spliced=True) or read_scene(text, filename)
     text = parsed.text
     replacements = sorted(((parsed.spans[f"{key}.color"], preset.color_text()),
                            (parsed.spans[f"{key}.finish"], preset.finish_text())), reverse=True)

@@ -45,13 +45,16 @@ _ALONE = {"sphere": ("spheres", True, "sphere"), "light_source": ("lights", True
           "background": ("background", False, "single_color")}
 
 
-def reread(parsed, text, key, filename="<text>"):
+def reread(parsed, text, key, filename="<text>", spliced=False):
     """read_scene(text, filename), for a `text` that differs from parsed.text only within the
     statement `key` ("sphere[2]", "camera", ...; a slider's edit): that statement is read again
     and the rest of `parsed` kept, its spans shifted by the change in length. A slider sends 60
     edits a second; this reads that statement's tokens instead of the whole scene. None where the edit
     is not of that kind or the statement no longer reads on its own (a typo, a brace): the
-    caller then reads the whole text, which also gives the error as it would be given."""
+    caller then reads the whole text, which also gives the error as it would be given.
+    spliced: the caller made `text` with edit.set_value(parsed, a path of `key`, ...), which
+    writes only within that statement: the check that the rest is as it was (four copies of
+    a large scene's text, 3 ms at 2.3 MB) is left out."""
     from rayscope.core.scene import paths           # here: reading a file needs no parameter paths
     try:
         kind = paths.parse(key).kind
@@ -62,7 +65,7 @@ def reread(parsed, text, key, filename="<text>"):
     start, end = parsed.spans[key]
     delta = len(text) - len(parsed.text)
     new_end = end + delta
-    if new_end <= start or text[:start] != parsed.text[:start] or text[new_end:] != parsed.text[end:]:
+    if new_end <= start or not spliced and (text[:start] != parsed.text[:start] or text[new_end:] != parsed.text[end:]):
         return None
     source = Source(text, filename)
     try:
