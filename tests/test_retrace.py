@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from rayscope.core.render.kernels.retrace import near_segment
+from rayscope.core.render.kernels.retrace import near_light, near_segment
 from rayscope.core.render.pack import pack
 from rayscope.core.render.retrace import MOVED_MAX, Retrace, moved_spheres
 from test_relight import lecture, random_scene, rendered
@@ -95,3 +95,15 @@ def test_the_segment_test_grows_the_sphere_a_little_and_no_more():
     assert not near_segment.py_func(-5.0, 0.0, 0.0, 1.0, 0.0, 0.0, 4.0, (0.0, 0.5, 0.0), r)  # ends before it
     assert not near_segment.py_func(-5.0, 0.0, 0.0, -1.0, 0.0, 0.0, np.inf, (0.0, 0.5, 0.0), r)  # behind it
     assert near_segment.py_func(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, np.inf, (0.0, 0.0, 0.0), 1e300)  # overflows: near
+
+
+def test_the_shadow_segment_test_stops_at_the_hit_and_at_the_light():
+    Q, light = (0.0, 0.0, 0.0), (10.0, 0.0, 0.0)
+    near = lambda C, r: near_light.py_func(*Q, *np.subtract(light, Q), C, r)
+    assert near((5.0, 1.0, 0.0), 1.0)                    # grazes it halfway
+    assert not near((5.0, 1.001, 0.0), 1.0)
+    assert not near((-1.5, 0.0, 0.0), 1.0)               # behind the hit
+    assert not near((11.5, 0.0, 0.0), 1.0)               # beyond the light
+    assert near((10.5, 0.0, 0.0), 1.0) and near((-0.5, 0.0, 0.0), 1.0)   # around the light, around Q
+    with np.errstate(over="ignore"):
+        assert near((5.0, 0.0, 0.0), 1e300)              # overflows: near

@@ -12,6 +12,7 @@ MOVED_MAX spheres at once) renders as usual and drops the record.
 import time
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
 from rayscope.core.render.kernels.layout import CX, RADIUS
@@ -104,7 +105,7 @@ class Retrace:
         rays, traced = np.zeros(d, np.int64), np.zeros(d, np.int64)
         with KERNEL_LOCK:
             retrace_rows(packed, *options(*held.method), held.paths, held.count, probes, held.image,
-                         0, d, out, rays, traced)
+                         out, rays, traced, numba.get_num_threads())
         self.traced = int(traced.sum())
         return int(rays.sum())
 
@@ -119,7 +120,7 @@ class Retrace:
         rays = np.zeros(d, np.int64)
         t0 = time.perf_counter()
         with KERNEL_LOCK:
-            record_paths(packed, *options(*method), 0, d, paths, count, out, rays)
+            record_paths(packed, *options(*method), paths, count, out, rays, numba.get_num_threads())
         used = max(1, int(count.max()))
         self._record = Record(packed, method, paths[:, :, :used].copy(), count, out.copy())
         self.record_seconds = time.perf_counter() - t0

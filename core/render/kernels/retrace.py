@@ -22,6 +22,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .atomic import fetch_add
 from .borrow import borrowed, keep_alive
 from .layout import CX, LREC_W, PX, R_D, R_O, R_Q, R_T, RADIUS, RAY_W
 from .records import RowRays, borrowed_scene
@@ -33,20 +34,31 @@ PAD = 1e-5                             # a sphere's radius grown by this much of
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
-def record_paths(sc, method, precision, j0, j1, paths, count, out, rays_per_row):
-    """Rows j0 <= j < j1 of scene sc, one centre sample per pixel: the image into out (as render_rows
-    at step 1, aa 1), each pixel's rays into paths (density x density x cap x PATH_W) and their
-    number into count (OVERFLOW where the tree had more than cap rays). rays_per_row[j]: rays cast."""
+def record_paths(sc, method, precision, paths, count, out, rays_per_row, threads):
+    """Scene sc, one centre sample per pixel: the image into out (as render_rows at step 1, aa 1),
+    each pixel's rays into paths (density x density x cap x PATH_W) and their number into count
+    (OVERFLOW where the tree had more than cap rays). rays_per_row[j]: rays cast. threads:
+    numba.get_num_threads(); each takes the next row left (render.render_rows)."""
+    taken = np.zeros(1, np.int64)
+    for _ in prange(threads):
+        record_rows_taken(sc, method, precision, paths, count, out, rays_per_row, taken)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def record_rows_taken(sc, method, precision, paths, count, out, rays_per_row, taken):
     cap, density = paths.shape[2], sc.density
-    for j in prange(j0, j1):
-        rec_ = np.empty((cap + 1, RAY_W))
-        rec_lights_ = np.empty(((cap + 1) * max(1, sc.lights.shape[0]), LREC_W))
-        work_ = inspect_scratch(sc.max_level)
-        stack_, aux_, row_ = work_
-        rec, rec_lights = borrowed(rec_), borrowed(rec_lights_)
-        work = (borrowed(stack_), borrowed(aux_),
-                RowRays(borrowed(row_.org), borrowed(row_.dirs), borrowed(row_.hits), borrowed(row_.lits)))
-        scb = borrowed_scene(sc)
+    rec_ = np.empty((cap + 1, RAY_W))
+    rec_lights_ = np.empty(((cap + 1) * max(1, sc.lights.shape[0]), LREC_W))
+    work_ = inspect_scratch(sc.max_level)
+    stack_, aux_, row_ = work_
+    rec, rec_lights = borrowed(rec_), borrowed(rec_lights_)
+    work = (borrowed(stack_), borrowed(aux_),
+            RowRays(borrowed(row_.org), borrowed(row_.dirs), borrowed(row_.hits), borrowed(row_.lits)))
+    scb = borrowed_scene(sc)
+    while True:
+        j = fetch_add(taken)
+        if j >= density:
+            break
         rays = 0
         for i in range(density):
             r, g, b, nr, n_rec, _ = inspect_sample_in(scb, method, precision, 1, i, j, 0, 0, rec, rec_lights, work)
@@ -58,11 +70,17 @@ def record_paths(sc, method, precision, j0, j1, paths, count, out, rays_per_row)
                     paths[j, i, m, P_D + c] = rec[m, R_D + c]
                     paths[j, i, m, P_Q + c] = rec[m, R_Q + c]
                 paths[j, i, m, P_T] = rec[m, R_T]
-            out[j, i, 0] = to_8bit((0.0 + clamp01(r)) / 1)
-            out[j, i, 1] = to_8bit((0.0 + clamp01(g)) / 1)
-            out[j, i, 2] = to_8bit((0.0 + clamp01(b)) / 1)
+            put_pixel(out, j, i, r, g, b)
         rays_per_row[j] = rays
-        keep_alive((rec_, rec_lights_, work_))
+    keep_alive((rec_, rec_lights_, work_))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def put_pixel(out, j, i, r, g, b):
+    """A centre sample's color as render_rows writes it at aa 1."""
+    out[j, i, 0] = to_8bit((0.0 + clamp01(r)) / 1)
+    out[j, i, 1] = to_8bit((0.0 + clamp01(g)) / 1)
+    out[j, i, 2] = to_8bit((0.0 + clamp01(b)) / 1)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -80,11 +98,32 @@ def near_segment(ox, oy, oz, dx, dy, dz, t, C, r):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def near_probes(ox, oy, oz, dx, dy, dz, t, probes):
-    """near_segment for any of probes[1:]; probes[0] holds them all (most segments pass clear of it)."""
+def near_light(Qx, Qy, Qz, vx, vy, vz, C, r):
+    """Whether the sphere (C, r), grown by PAD of the scale, comes near the segment from Q to
+    Q + v (a light), without a square root: a hit point has one such segment per light."""
+    fx, fy, fz = C[0] - Qx, C[1] - Qy, C[2] - Qz
+    ff, fv, vv = fx * fx + fy * fy + fz * fz, fx * vx + fy * vy + fz * vz, vx * vx + vy * vy + vz * vz
+    if fv <= 0:                                   # nearest to Q
+        d2 = ff
+    elif fv >= vv:                                # nearest to the light
+        d2 = (fx - vx) ** 2 + (fy - vy) ** 2 + (fz - vz) ** 2
+    else:
+        d2 = ff - fv * fv / vv
+    scale = max(abs(Qx), abs(Qy), abs(Qz)) + abs(fx) + abs(fy) + abs(fz) + abs(vx) + abs(vy) + abs(vz) + r
+    reach = r + PAD * scale
+    return not (d2 > reach * reach)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def near_probes(o, d, t, probes, shadow):
+    """near_segment (shadow: near_light, d the segment to the light) for any of probes[1:];
+    probes[0] holds them all (most segments pass clear of it)."""
     for p in range(probes.shape[0]):
         C, r = (probes[p, CX], probes[p, CX + 1], probes[p, CX + 2]), probes[p, RADIUS]
-        near = near_segment(ox, oy, oz, dx, dy, dz, t, C, r)
+        if shadow:
+            near = near_light(o[0], o[1], o[2], d[0], d[1], d[2], C, r)
+        else:
+            near = near_segment(o[0], o[1], o[2], d[0], d[1], d[2], t, C, r)
         if p == 0 and not near:
             return False
         if p > 0 and near:
@@ -92,45 +131,56 @@ def near_probes(ox, oy, oz, dx, dy, dz, t, probes):
     return False
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@njit(cache=True, error_model="numpy", inline="always")
 def touched(paths, count, lights, probes, j, i):
     """Whether pixel (j, i)'s recorded rays, or the shadow rays from their hits to the lights,
-    come near one of the spheres probes[p] = (C, r), p >= 1 (probes[0]: a sphere around them all)."""
-    if count[j, i] < 0:
-        return True
-    for m in range(count[j, i]):
-        ox, oy, oz = paths[j, i, m, P_O], paths[j, i, m, P_O + 1], paths[j, i, m, P_O + 2]
-        dx, dy, dz = paths[j, i, m, P_D], paths[j, i, m, P_D + 1], paths[j, i, m, P_D + 2]
+    come near one of the spheres probes[p] = (C, r), p >= 1 (probes[0]: a sphere around them all).
+    (Every test made, none returned early: LLVM keeps the loop simpler, 1.5 times as fast.)"""
+    rays = count[j, i]
+    near = rays < 0
+    for m in range(max(rays, 0)):
+        o = (np.float64(paths[j, i, m, P_O]), np.float64(paths[j, i, m, P_O + 1]), np.float64(paths[j, i, m, P_O + 2]))
+        d = (np.float64(paths[j, i, m, P_D]), np.float64(paths[j, i, m, P_D + 1]), np.float64(paths[j, i, m, P_D + 2]))
         t = np.float64(paths[j, i, m, P_T])
-        if near_probes(ox, oy, oz, dx, dy, dz, t, probes):
-            return True
-        if not t < math.inf:
-            continue
-        Qx, Qy, Qz = paths[j, i, m, P_Q], paths[j, i, m, P_Q + 1], paths[j, i, m, P_Q + 2]
-        for li in range(lights.shape[0]):         # (every light: where one was not cast, a test more)
-            Lx, Ly, Lz = lights[li, PX] - Qx, lights[li, PX + 1] - Qy, lights[li, PX + 2] - Qz
-            dist = math.sqrt(Lx * Lx + Ly * Ly + Lz * Lz)       # (0: a light at the hit, nan below: traced)
-            if near_probes(Qx, Qy, Qz, Lx / dist, Ly / dist, Lz / dist, dist, probes):
-                return True
-    return False
+        near |= near_probes(o, d, t, probes, False)
+        if t < math.inf:
+            Q = (np.float64(paths[j, i, m, P_Q]), np.float64(paths[j, i, m, P_Q + 1]), np.float64(paths[j, i, m, P_Q + 2]))
+            for li in range(lights.shape[0]):     # (every light: where one was not cast, a test more)
+                v = (lights[li, PX] - Q[0], lights[li, PX + 1] - Q[1], lights[li, PX + 2] - Q[2])
+                near |= near_probes(Q, v, 1.0, probes, True)
+    return near
 
 
 @njit(cache=True, error_model="numpy", parallel=True, nogil=True)
-def retrace_rows(sc, method, precision, paths, count, probes, base, j0, j1, out, rays_per_row, traced_per_row):
-    """Rows j0 <= j < j1 of scene sc's full image into out: base's pixel (the recorded scene's
-    image) where touched() says no moved sphere can change it, else traced again. probes: a
-    sphere around them all, then each one's C and r before and after (columns as in spheres). rays_per_row[j]: rays cast;
-    traced_per_row[j]: pixels traced."""
-    density, lights = sc.density, sc.lights
-    for j in prange(j0, j1):
-        rec_ = np.empty((1, RAY_W))
-        rec_lights_ = np.empty((max(1, lights.shape[0]), LREC_W))
-        work_ = inspect_scratch(sc.max_level)
-        stack_, aux_, row_ = work_
-        rec, rec_lights = borrowed(rec_), borrowed(rec_lights_)
-        work = (borrowed(stack_), borrowed(aux_),
-                RowRays(borrowed(row_.org), borrowed(row_.dirs), borrowed(row_.hits), borrowed(row_.lits)))
-        scb = borrowed_scene(sc)
+def retrace_rows(sc, method, precision, paths, count, probes, base, out, rays_per_row, traced_per_row, threads):
+    """Scene sc's full image into out: base's pixel (the recorded scene's image) where touched()
+    says no moved sphere can change it, else traced again. probes: a sphere around them all,
+    then each one's C and r before and after (columns as in spheres). rays_per_row[j]: rays
+    cast; traced_per_row[j]: pixels traced. Rows taken as in record_paths: the pixels to trace
+    gather in a few rows."""
+    taken = np.zeros(1, np.int64)
+    for _ in prange(threads):
+        retrace_rows_taken(sc, method, precision, paths, count, probes, base, out, rays_per_row, traced_per_row, taken)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def retrace_rows_taken(sc, method, precision, paths, count, probes, base, out, rays_per_row, traced_per_row, taken):
+    # borrowed views (borrow.py): a pixel's test binds them again, and counting references to
+    # them took most of its time
+    paths, count, probes, base, out = borrowed(paths), borrowed(count), borrowed(probes), borrowed(base), borrowed(out)
+    density, lights = sc.density, borrowed(sc.lights)
+    rec_ = np.empty((1, RAY_W))
+    rec_lights_ = np.empty((max(1, lights.shape[0]), LREC_W))
+    work_ = inspect_scratch(sc.max_level)
+    stack_, aux_, row_ = work_
+    rec, rec_lights = borrowed(rec_), borrowed(rec_lights_)
+    work = (borrowed(stack_), borrowed(aux_),
+            RowRays(borrowed(row_.org), borrowed(row_.dirs), borrowed(row_.hits), borrowed(row_.lits)))
+    scb = borrowed_scene(sc)
+    while True:
+        j = fetch_add(taken)
+        if j >= density:
+            break
         rays = traced = 0
         for i in range(density):
             if not touched(paths, count, lights, probes, j, i):
@@ -139,8 +189,6 @@ def retrace_rows(sc, method, precision, paths, count, probes, base, j0, j1, out,
             r, g, b, nr, _, _ = inspect_sample_in(scb, method, precision, 1, i, j, 0, 0, rec, rec_lights, work)
             rays += nr
             traced += 1
-            out[j, i, 0] = to_8bit((0.0 + clamp01(r)) / 1)
-            out[j, i, 1] = to_8bit((0.0 + clamp01(g)) / 1)
-            out[j, i, 2] = to_8bit((0.0 + clamp01(b)) / 1)
+            put_pixel(out, j, i, r, g, b)
         rays_per_row[j], traced_per_row[j] = rays, traced
-        keep_alive((rec_, rec_lights_, work_))
+    keep_alive((rec_, rec_lights_, work_))
