@@ -150,8 +150,8 @@ def test_a_drag_of_a_sphere_is_recorded_once_then_traced_where_it_moved():
     from rayscope.core.render.renderer import REFERENCE
     from rayscope.core.render.retrace import Retrace
     scene = read_scene(LECTURE_TEXT).scene.with_density(24)
-    sphere, retrace = scene.spheres[0], Retrace()
-    full_image = from_records(Relight(), retrace, True, REFERENCE)
+    sphere, retrace = dataclasses.replace(scene.spheres[0], radius=8.0), Retrace()    # (a small ball: the most
+    full_image = from_records(Relight(), retrace, True, REFERENCE)                     # of the image is kept)
 
     def drag(generation, x):
         edited = dataclasses.replace(scene, spheres=(dataclasses.replace(sphere, center=(x, *sphere.center[1:])),))

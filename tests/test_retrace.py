@@ -8,7 +8,7 @@ import pytest
 from rayscope.core.render.kernels.retrace import near_light, near_segment
 from rayscope.core.render.pack import pack
 from rayscope.core.render.retrace import MOVED_MAX, Retrace, moved_spheres
-from test_relight import lecture, random_scene, rendered
+from test_relight import random_scene, rendered
 
 
 def full_image(retrace, packed, record=True):
@@ -30,9 +30,9 @@ def grounded(scene):
     return dataclasses.replace(scene, spheres=scene.spheres + (ground,))
 
 
-@pytest.mark.parametrize("scene", [lecture(), random_scene(1), grounded(random_scene(2, lights=1)),
+@pytest.mark.parametrize("scene", [random_scene(1), grounded(random_scene(2, lights=1)),
                                    grounded(random_scene(3, n=40, density=30))],
-                         ids=["lecture", "8 spheres", "1 light, a ground", "40 spheres (BVH), a ground"])
+                         ids=["8 spheres", "1 light, a ground", "40 spheres (BVH), a ground"])
 def test_a_drag_of_one_sphere_is_the_render_bit_for_bit(scene):
     rng = np.random.default_rng(5)
     retrace = Retrace()
@@ -107,3 +107,19 @@ def test_the_shadow_segment_test_stops_at_the_hit_and_at_the_light():
     assert near((10.5, 0.0, 0.0), 1.0) and near((-0.5, 0.0, 0.0), 1.0)   # around the light, around Q
     with np.errstate(over="ignore"):
         assert near((5.0, 0.0, 0.0), 1e300)              # overflows: near
+
+
+def test_a_sphere_whose_moves_trace_most_of_the_image_is_rendered_as_usual():
+    scene = random_scene(8, n=5, density=24)
+    wall = dataclasses.replace(scene.spheres[0], center=(0.0, 0.0, -400.0), radius=300.0)   # behind all, filling the view
+    scene = dataclasses.replace(scene, spheres=scene.spheres + (wall,))
+    k = len(scene.spheres) - 1
+    retrace = Retrace()
+    full_image(retrace, pack(scene))
+    full_image(retrace, pack(moved(scene, k, by=(0.0, 1.0, 0.0))))                 # recorded
+    rays, image = full_image(retrace, pack(moved(scene, k, by=(0.0, 2.0, 0.0))))
+    assert retrace.traced > 0.5 * 24 * 24 and np.array_equal(image, rendered(pack(moved(scene, k, by=(0.0, 2.0, 0.0)))))
+    for y in (3.0, 4.0):                        # not recorded again: traced as usual
+        assert full_image(retrace, pack(moved(scene, k, by=(0.0, y, 0.0))))[0] is None
+    full_image(retrace, pack(moved(scene, 0, by=(1.0, 0.0, 0.0))))                 # another sphere: recorded
+    assert full_image(retrace, pack(moved(scene, 0, by=(2.0, 0.0, 0.0))))[0] is not None

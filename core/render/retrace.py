@@ -22,6 +22,8 @@ from rayscope.core.render.renderer import KERNEL_LOCK, options
 RAYS_PER_PIXEL = 8        # a pixel's rays recorded up to this many (more: the pixel is traced at every edit)
 MAX_BYTES = 64 << 20      # the largest record kept (300 x 300: 29 MB)
 MOVED_MAX = 8             # more spheres changed at once than this: rendered as usual
+TRACED_MAX = 0.5          # an edit that traces more of the image than this (a ground sphere moved): the
+                          # record does not pay for those spheres; their drag renders as usual
 
 
 class Record(NamedTuple):
@@ -65,6 +67,7 @@ class Retrace:
     def __init__(self):
         self._record = None          # Record
         self._last = None            # (packed, method) of the last full image asked for
+        self._refused = set()        # spheres whose moves traced more than TRACED_MAX of the image
         self.traced = None           # pixels traced again at the last edit; None: it was recorded
         self.record_seconds = None
 
@@ -81,7 +84,8 @@ class Retrace:
         if moved is not None:
             return self._retraced(held, packed, moved, out)
         self._record = None
-        if not (record and self._moved(last, packed, method) is not None):
+        moved = self._moved(last, packed, method) if record else None
+        if moved is None or set(moved.tolist()) <= self._refused:
             return None
         return self._recorded(packed, out, method)
 
@@ -107,6 +111,8 @@ class Retrace:
             retrace_rows(packed, *options(*held.method), held.paths, held.count, probes, held.image,
                          out, rays, traced, numba.get_num_threads())
         self.traced = int(traced.sum())
+        if self.traced > TRACED_MAX * d * d:
+            self._record, self._refused = None, self._refused | set(moved.tolist())
         return int(rays.sum())
 
     def _recorded(self, packed, out, method):
