@@ -6,9 +6,6 @@ from PySide6.QtCore import QObject, Signal
 
 from rayscope.core.errors import RayscopeError
 from rayscope.core.render.limits import check_image_fits, window_bytes_per_pixel
-from rayscope.core.render.pack import pack
-from rayscope.core.render.relight import shading_only
-from rayscope.core.render.retrace import moved_spheres
 from rayscope.core.render.renderer import REFERENCE
 
 from rayscope.app.render_worker import RenderWorker
@@ -89,30 +86,21 @@ class RenderControl(QObject):
             except RayscopeError as e:
                 self.status.emit(str(e), 0)
                 return
-        try:
-            packed = pack(scene)
-        except Exception as e:   # a scene the renderer cannot take: said on the message line, not stderr
-            self.status.emit(f"render failed: {e}", 0)
-            return
         self.scene = scene
         self.generation += 1
         self.done = False
         self.requested_at = time.perf_counter()
-        # before the kernels are ready the worker answers with numpy previews
-        self.worker.request(self.generation, packed, self.want_terms, self.want_difference, self.dragging())
+        # before the kernels are ready the worker answers with numpy previews; it packs the scene
+        # itself, once for the request it takes (a drag's edits come faster than its images)
+        self.worker.request(self.generation, scene, self.want_terms, self.want_difference, self.dragging())
 
     def record_ahead(self, moved):
         """A slider was pressed; `moved`: the scene after its first step. Where that step changes
         shading only, or a few spheres, the worker records the rays now (once the render in hand
         is done), so that the drag's first move is shaded, or traced where the sphere moved, at
         once instead of waiting for the record."""
-        if not (self.is_ready and self.scene is not None and moved is not None):
-            return
-        packed, step = pack(self.scene), pack(moved)
-        if shading_only(packed, step):
-            self.worker.record_ahead(packed)
-        elif moved_spheres(packed, step) is not None:
-            self.worker.record_ahead(packed, shading=False)
+        if self.is_ready and self.scene is not None and moved is not None:
+            self.worker.record_ahead(self.scene, moved)
 
     def set_want_terms(self, on):
         if on != self.want_terms:
@@ -158,7 +146,7 @@ class RenderControl(QObject):
         # rendered by the kernels anyway)
         if self.scene is not None and self.last_info is not None and self.last_info.preview:
             self.done = False
-            self.worker.request(self.generation, pack(self.scene), self.want_terms, self.want_difference)
+            self.worker.request(self.generation, self.scene, self.want_terms, self.want_difference)
 
     def _pass_done(self, image, info):
         # A pass of a request older than the image on screen is never shown; one of a newer

@@ -1,6 +1,6 @@
 """The one thread that runs the parallel render kernel: rayscope.core.render.passes in a QThread.
 
-The GUI posts a request (a packed scene); the worker renders its progressive passes and sends a
+The GUI posts a request (a scene); the worker packs it and renders its progressive passes, and sends a
 copy of the image after each one. A newer request cancels the one in flight between two bands
 (the latest request wins). Only this thread calls the parallel kernels (numba's default
 threading layer allows one at a time).
@@ -22,13 +22,14 @@ from PySide6.QtCore import QThread, Signal
 
 from rayscope.core.render import numpy_renderer, prepare
 from rayscope.core.render import renderer as R
-from rayscope.core.render.relight import Relight
-from rayscope.core.render.retrace import Retrace
+from rayscope.core.render.pack import pack
+from rayscope.core.render.relight import Relight, shading_only
+from rayscope.core.render.retrace import Retrace, moved_spheres
 from rayscope.core.explain.term_views import packed_terms
 from rayscope.core.render.passes import RECORD_FULL_SECONDS, RETRACE_FULL_SECONDS, Schedule, from_records, progressive
 
 KERNELS = prepare.KERNELS
-Ahead = namedtuple("Ahead", "packed shading")   # a record_ahead: the scene, and which record
+Ahead = namedtuple("Ahead", "scene moved")     # a record_ahead: the scene, and the scene after the first step
 POLL_SECONDS = 0.25          # how often the compiling children are looked at while idle
 
 
@@ -43,7 +44,7 @@ class RenderWorker(QThread):
     def __init__(self, parent=None):
         super().__init__(parent)
         self._cv = threading.Condition()
-        self._pending = None                 # (generation, packed, want_terms, want_difference, dragging)
+        self._pending = None                 # (generation, scene, want_terms, want_difference, dragging)
         self._ahead = None                   # a scene to record the rays of while no render waits (record_ahead)
         self._stop = False
         self._dropped = False                # the render in hand cancelled (until the next request)
@@ -61,19 +62,22 @@ class RenderWorker(QThread):
         self._poster.start()
 
     # -- GUI thread -----------------------------------------------------------------
-    def request(self, generation, packed, want_terms=False, want_difference=False, dragging=False):
-        """dragging: a slider is held down (its edits of shading alone are shaded from recorded rays)."""
+    def request(self, generation, scene, want_terms=False, want_difference=False, dragging=False):
+        """dragging: a slider is held down (its edits of shading alone are shaded from recorded rays,
+        of a few spheres traced where they moved). The scene is packed here, in the worker's thread,
+        only for the request it takes: the latest."""
         with self._cv:
-            self._pending = (generation, packed, want_terms, want_difference, dragging)
+            self._pending = (generation, scene, want_terms, want_difference, dragging)
             self._stop_pass[0] = 1
             self._cv.notify()
 
-    def record_ahead(self, packed, shading=True):
-        """A slider was pressed: record packed's rays as soon as no render waits, so that the
-        drag's first move is shaded from them (shading: relight.py) or traced only where a sphere
-        moved (else: retrace.py)."""
+    def record_ahead(self, scene, moved):
+        """A slider was pressed; `moved`: the scene after its first step. Where that step changes
+        shading only (relight.py) or a few spheres (retrace.py), record scene's rays as soon as no
+        render waits, so that the drag's first move is shaded from them, or traced only where
+        the spheres moved."""
         with self._cv:
-            self._ahead = Ahead(packed, shading)
+            self._ahead = Ahead(scene, moved)
             self._cv.notify()
 
     def cancel(self):
@@ -121,14 +125,22 @@ class RenderWorker(QThread):
         _lower_priority((_threads() - before) | {threading.get_native_id()})
         self._send(self.ready, time.perf_counter() - start)
         while (job := self._next_job(ahead=True)) is not None:
-            if not isinstance(job, Ahead):
+            if isinstance(job, Ahead):
+                self._record_ahead(*job)
+            else:
                 self._render(*job)
-                continue
-            full = self.schedule.full_seconds(job.packed.density)
-            if job.shading and full < RECORD_FULL_SECONDS:
-                self.relight.record_ahead(job.packed, self.method)
-            elif not job.shading and full < RETRACE_FULL_SECONDS:
-                self.retrace.record_ahead(job.packed, self.method)
+
+    def _record_ahead(self, scene, moved):
+        try:
+            packed, step = pack(scene), pack(moved)
+        except Exception:          # (the render of the first step says why)
+            return
+        full = self.schedule.full_seconds(packed.density)
+        if shading_only(packed, step):
+            if full < RECORD_FULL_SECONDS:
+                self.relight.record_ahead(packed, self.method)
+        elif moved_spheres(packed, step) is not None and full < RETRACE_FULL_SECONDS:
+            self.retrace.record_ahead(packed, self.method)
 
     def _prepare(self):
         """Compile the missing kernels in two children (prepare.GROUPS), unless a window or a
@@ -183,8 +195,13 @@ class RenderWorker(QThread):
                 self._cv.wait(seconds)
         return self._cancelled()
 
-    def _render(self, generation, packed, want_terms, want_difference=False, dragging=False, preview=False):
+    def _render(self, generation, scene, want_terms, want_difference=False, dragging=False, preview=False):
         method = R.REFERENCE if preview else self.method      # the same for every pass of a render
+        try:
+            packed = pack(scene)
+        except Exception as e:   # a scene the renderer cannot take: said on the message line, not stderr
+            self._send(self.failed, f"render failed: {e}")
+            return
 
         def kernel_band(packed, out, j0, j1, step, aa, rays_per_row, stop):
             return R.render_part(packed, out, j0, j1, step, aa, *method, rays_per_row=rays_per_row, stop=stop)
