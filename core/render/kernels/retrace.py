@@ -24,7 +24,7 @@ from numba import njit, prange
 
 from .atomic import fetch_add
 from .borrow import borrowed, keep_alive
-from .layout import CX, LREC_W, PX, R_D, R_O, R_Q, R_T, RADIUS, RAY_W
+from .layout import CX, PX, R_D, R_O, R_Q, R_T, RADIUS, RAY_W, LREC_W
 from .records import RowRays, borrowed_scene
 from .render import clamp01, inspect_sample_in, inspect_scratch, to_8bit
 
@@ -47,13 +47,8 @@ def record_paths(sc, method, precision, paths, count, out, rays_per_row, threads
 @njit(cache=True, error_model="numpy", nogil=True)
 def record_rows_taken(sc, method, precision, paths, count, out, rays_per_row, taken):
     cap, density = paths.shape[2], sc.density
-    rec_ = np.empty((cap + 1, RAY_W))
-    rec_lights_ = np.empty(((cap + 1) * max(1, sc.lights.shape[0]), LREC_W))
-    work_ = inspect_scratch(sc.max_level)
-    stack_, aux_, row_ = work_
-    rec, rec_lights = borrowed(rec_), borrowed(rec_lights_)
-    work = (borrowed(stack_), borrowed(aux_),
-            RowRays(borrowed(row_.org), borrowed(row_.dirs), borrowed(row_.hits), borrowed(row_.lits)))
+    arrays = recorder_arrays(sc, cap + 1)
+    rec, rec_lights, work = borrowed_recorder(arrays)
     scb = borrowed_scene(sc)
     while True:
         j = fetch_add(taken)
@@ -72,7 +67,23 @@ def record_rows_taken(sc, method, precision, paths, count, out, rays_per_row, ta
                 paths[j, i, m, P_T] = rec[m, R_T]
             put_pixel(out, j, i, r, g, b)
         rays_per_row[j] = rays
-    keep_alive((rec_, rec_lights_, work_))
+    keep_alive(arrays)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def recorder_arrays(sc, rays):
+    """inspect_sample_in's working arrays, room for `rays` rays: (rec, rec_lights, work), the
+    caller's to keep alive (keep_alive) while it uses borrowed_recorder's views of them."""
+    return np.empty((rays, RAY_W)), np.empty((rays * max(1, sc.lights.shape[0]), LREC_W)), inspect_scratch(sc.max_level)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def borrowed_recorder(arrays):
+    """Borrowed views (borrow.py) of recorder_arrays' arrays: a call per pixel would count
+    references to each."""
+    rec, rec_lights, (stack, aux, row) = arrays
+    return borrowed(rec), borrowed(rec_lights), \
+        (borrowed(stack), borrowed(aux), RowRays(borrowed(row.org), borrowed(row.dirs), borrowed(row.hits), borrowed(row.lits)))
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -169,13 +180,8 @@ def retrace_rows_taken(sc, method, precision, paths, count, probes, base, out, r
     # them took most of its time
     paths, count, probes, base, out = borrowed(paths), borrowed(count), borrowed(probes), borrowed(base), borrowed(out)
     density, lights = sc.density, borrowed(sc.lights)
-    rec_ = np.empty((1, RAY_W))
-    rec_lights_ = np.empty((max(1, lights.shape[0]), LREC_W))
-    work_ = inspect_scratch(sc.max_level)
-    stack_, aux_, row_ = work_
-    rec, rec_lights = borrowed(rec_), borrowed(rec_lights_)
-    work = (borrowed(stack_), borrowed(aux_),
-            RowRays(borrowed(row_.org), borrowed(row_.dirs), borrowed(row_.hits), borrowed(row_.lits)))
+    arrays = recorder_arrays(sc, 1)                 # (the traced pixels' rays are not kept)
+    rec, rec_lights, work = borrowed_recorder(arrays)
     scb = borrowed_scene(sc)
     while True:
         j = fetch_add(taken)
@@ -191,4 +197,4 @@ def retrace_rows_taken(sc, method, precision, paths, count, probes, base, out, r
             traced += 1
             put_pixel(out, j, i, r, g, b)
         rays_per_row[j], traced_per_row[j] = rays, traced
-    keep_alive((rec_, rec_lights_, work_))
+    keep_alive(arrays)
