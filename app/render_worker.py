@@ -139,8 +139,8 @@ class RenderWorker(QThread):
         if shading_only(packed, step):
             if full < RECORD_FULL_SECONDS:
                 self.relight.record_ahead(packed, self.method)
-        elif moved_spheres(packed, step) is not None and full < RETRACE_FULL_SECONDS:
-            self.retrace.record_ahead(packed, self.method)
+        elif (moved := moved_spheres(packed, step)) is not None and full < RETRACE_FULL_SECONDS:
+            self.retrace.record_ahead(packed, moved, self.method)
 
     def _prepare(self):
         """Compile the missing kernels in two children (prepare.GROUPS), unless a window or a

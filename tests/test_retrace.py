@@ -7,7 +7,7 @@ import pytest
 
 from rayscope.core.render.kernels.retrace import near_light, near_segment
 from rayscope.core.render.pack import pack
-from rayscope.core.render.retrace import MOVED_MAX, Retrace, moved_spheres
+from rayscope.core.render.retrace import MOVED_MAX, Retrace, canvas_share, moved_spheres
 from test_relight import random_scene, rendered
 
 
@@ -110,16 +110,36 @@ def test_the_shadow_segment_test_stops_at_the_hit_and_at_the_light():
 
 
 def test_a_sphere_whose_moves_trace_most_of_the_image_is_rendered_as_usual():
-    scene = random_scene(8, n=5, density=24)
+    scene = random_scene(8, n=5, density=24, lights=1)
     wall = dataclasses.replace(scene.spheres[0], center=(0.0, 0.0, -400.0), radius=300.0)   # behind all, filling the view
-    scene = dataclasses.replace(scene, spheres=scene.spheres + (wall,))
+    light = dataclasses.replace(scene.lights[0], P=(0.0, 200.0, 0.0))
+    shade = dataclasses.replace(scene.spheres[1], center=(0.0, 150.0, -50.0), radius=30.0)   # out of view, under the light
+    scene = dataclasses.replace(scene, spheres=(shade,) + scene.spheres[1:] + (wall,), lights=(light,))
     k = len(scene.spheres) - 1
     retrace = Retrace()
     full_image(retrace, pack(scene))
-    full_image(retrace, pack(moved(scene, k, by=(0.0, 1.0, 0.0))))                 # recorded
-    rays, image = full_image(retrace, pack(moved(scene, k, by=(0.0, 2.0, 0.0))))
-    assert retrace.traced > 0.5 * 24 * 24 and np.array_equal(image, rendered(pack(moved(scene, k, by=(0.0, 2.0, 0.0)))))
-    for y in (3.0, 4.0):                        # not recorded again: traced as usual
+    for y in (1.0, 2.0):                        # the wall fills the canvas: never recorded
         assert full_image(retrace, pack(moved(scene, k, by=(0.0, y, 0.0))))[0] is None
-    full_image(retrace, pack(moved(scene, 0, by=(1.0, 0.0, 0.0))))                 # another sphere: recorded
-    assert full_image(retrace, pack(moved(scene, 0, by=(2.0, 0.0, 0.0))))[0] is not None
+    # the sphere under the light is small on the canvas, its shadow is not: recorded, and after
+    # one edit that traces most of the image, dragged as usual
+    full_image(retrace, pack(scene))
+    assert full_image(retrace, pack(moved(scene, 0, by=(1.0, 0.0, 0.0))))[0] is not None and retrace.traced is None
+    rays, image = full_image(retrace, pack(moved(scene, 0, by=(2.0, 0.0, 0.0))))
+    assert retrace.traced > 0.5 * 24 * 24 and np.array_equal(image, rendered(pack(moved(scene, 0, by=(2.0, 0.0, 0.0)))))
+    for x in (3.0, 4.0):
+        assert full_image(retrace, pack(moved(scene, 0, by=(x, 0.0, 0.0))))[0] is None
+    full_image(retrace, pack(scene))
+    full_image(retrace, pack(moved(scene, 2, by=(1.0, 0.0, 0.0))))                 # another sphere: recorded
+    assert full_image(retrace, pack(moved(scene, 2, by=(2.0, 0.0, 0.0))))[0] is not None
+
+
+def test_the_canvas_share_of_a_sphere():
+    scene = pack(random_scene(9, n=3, density=24))
+    spheres = scene.spheres.copy()
+    spheres[0, :4] = (0.0, 0.0, 0.0, 1.0)           # the canvas is 60 wide at z = 0, seen from z = 80
+    spheres[1, :4] = (0.0, 0.0, 79.5, 1.0)          # around the eye
+    spheres[2, :4] = (500.0, 0.0, 0.0, 1.0)         # beside the picture
+    scene = scene._replace(spheres=np.vstack([spheres, spheres[:1]]))
+    scene.spheres[3, :4] = (0.0, 0.0, 90.0, 5.0)    # behind the eye
+    assert canvas_share(scene, 0) == pytest.approx((2 * 80 / 79 / 60) ** 2, rel=1e-3)   # its near side at z = 1
+    assert canvas_share(scene, 1) == 1.0 and canvas_share(scene, 2) == 0.0 and canvas_share(scene, 3) == 0.0

@@ -234,9 +234,15 @@ def compile_kernel(name):
             relight.full_image(packed, out)                                 # shaded
     elif name in (PATHS, RETRACE):
         from rayscope.core.render.retrace import Retrace
+        from rayscope.core.render.kernels.layout import CX, RADIUS
         retrace, out = Retrace(), np.zeros((1, 1, 3), np.uint8)
+        speck = packed.spheres.copy()
+        speck[:, RADIUS] = 1e-3                   # (a sphere that covers the canvas is not recorded)
+        packed = packed._replace(spheres=speck)
         retrace.full_image(packed, out, record=False)
-        moved = packed._replace(spheres=packed.spheres + 0.5)
+        moved = speck.copy()
+        moved[:, CX] += 1e-3
+        moved = packed._replace(spheres=moved)
         retrace.full_image(moved, out)                                      # recorded
         if name == RETRACE:
             retrace.full_image(packed, out)                                 # retraced

@@ -15,6 +15,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
+from rayscope.core.render.bands import canvas_y_range
 from rayscope.core.render.kernels.layout import CX, RADIUS
 from rayscope.core.render.kernels.retrace import PAD, PATH_W, record_paths, retrace_rows
 from rayscope.core.render.renderer import KERNEL_LOCK, options
@@ -56,6 +57,20 @@ def around(centers, radii):
     return np.append(C, r * (1 + 4 * PAD) if np.isfinite(r) else np.inf)
 
 
+def canvas_share(packed, k):
+    """The share of the canvas that the box of sphere k's projection covers: 0 for a sphere wholly
+    behind the eye's plane, 1 for one that reaches it (it has no projection)."""
+    E, C, r = packed.E, packed.spheres[k:k + 1, CX:CX + 3], packed.spheres[k:k + 1, RADIUS]
+    if (C[0, 2] - r[0] > E[2]) if E[2] > 0 else (C[0, 2] + r[0] < E[2]):
+        return 0.0
+    swap = [1, 0, 2]                          # canvas_y_range of the axes swapped: the x range
+    (y0, y1), (x0, x1) = canvas_y_range(E, C, r), canvas_y_range(E[swap], C[:, swap], r)
+    if not (y0[0] <= y1[0] and x0[0] <= x1[0]):
+        return 1.0
+    side = lambda lo, hi: min(hi, packed.s / 2) - max(lo, -packed.s / 2)
+    return max(0.0, side(y0[0], y1[0])) * max(0.0, side(x0[0], x1[0])) / packed.s ** 2
+
+
 def record_bytes(packed):
     return packed.density ** 2 * RAYS_PER_PIXEL * PATH_W * 4
 
@@ -85,16 +100,26 @@ class Retrace:
             return self._retraced(held, packed, moved, out)
         self._record = None
         moved = self._moved(last, packed, method) if record else None
-        if moved is None or set(moved.tolist()) <= self._refused:
+        if moved is None or not self._pays(packed, moved):
             return None
         return self._recorded(packed, out, method)
 
-    def record_ahead(self, packed, method=("robust", "float64")):
-        """Record packed's rays now, unless the record held serves it: a slider on a sphere's
-        position was pressed, and its first move comes next."""
-        if self._moved(self._record, packed, method) is None:
+    def record_ahead(self, packed, moved, method=("robust", "float64")):
+        """Record packed's rays now, unless the record held serves it: a slider on the spheres
+        `moved` was pressed, and its first move comes next."""
+        if self._moved(self._record, packed, method) is None and self._pays(packed, moved):
             d = packed.density
             self._recorded(packed, np.empty((d, d, 3), np.uint8), method)
+
+    def _pays(self, packed, moved):
+        """Whether a record may pay for a drag of these spheres: none of them refused, and none
+        seen over more than TRACED_MAX of the canvas (then refused at once)."""
+        moved = set(moved.tolist())
+        if moved <= self._refused:
+            return False
+        large = {k for k in moved if canvas_share(packed, k) > TRACED_MAX}
+        self._refused |= large
+        return not large
 
     def _retraced(self, held, packed, moved, out):
         if len(moved) == 0:                   # the same scene again
