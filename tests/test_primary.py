@@ -53,7 +53,8 @@ def lights_array(points):
 @njit
 def both_paths(sc, xs, y, colors, done):
     """Each sample of the row traced from the row pass (colors[0]) and by the one-ray path (colors[1]),
-    both through sc.nodes (a BVH, or none); where row_local() shades it (done), its color in colors[2]."""
+    both through sc.nodes (a BVH, or none); where row_local() shades it (done), its color in colors[2].
+    Returns (child, how many hits lie outside the span of columns that row_pass() returns)."""
     n = xs.shape[0]
     E = sc.E
     org, dirs = np.empty((2, 3, n)), np.empty((2, 3, n))
@@ -62,13 +63,15 @@ def both_paths(sc, xs, y, colors, done):
     child, best_k, best_t = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n)
     shadow_rays, blocked = np.empty((SHADOW_W, n)), np.empty(PACKET, np.int64)
     # generation 1 in the row pass only without a tree, as render_row() does
-    row_pass(sc, xs, y, sc.nodes.shape[0] == 0, row, child, (best_k, best_t, shadow_rays, blocked))
+    lo, hi = row_pass(sc, xs, y, sc.nodes.shape[0] == 0, row, child, (best_k, best_t, shadow_rays, blocked))
     stack = np.empty((sc.max_level + 2, STACK_W))
     tape = Tape(np.empty((1, RAY_W)), np.empty((1, LREC_W)), False, np.empty((1, 3)), False)
     local = np.empty((LOCAL_W, n))
-    row_local(sc, dirs[0], hits[0], lits[0], n, local)
+    row_local(sc, dirs[0], hits[0], lits[0], lo, hi, local)
+    outside = 0                                       # hits outside the span (lo, hi) row_pass() returns
     for m in range(n):
-        done[m] = local[LC_DONE, m] > 0
+        outside += (m < lo or m >= hi) and hits[0, H_K, m] >= 0
+        done[m] = lo <= m < hi and local[LC_DONE, m] > 0
         if done[m]:                                   # the local color where the tree ends at the hit
             colors[2, m, 0], colors[2, m, 1], colors[2, m, 2] = local[LC_R, m], local[LC_G, m], local[LC_B, m]
             colors[2, m, 3] = local[LC_RAYS, m]
@@ -77,7 +80,7 @@ def both_paths(sc, xs, y, colors, done):
             d = (dirs[0, 0, m], dirs[0, 1, m], dirs[0, 2, m])
             r, g, b, rays, _, _ = trace_sample(E, d, sc, 0, 0, stack, tape, row, m0, j1)
             colors[path, m, 0], colors[path, m, 1], colors[path, m, 2], colors[path, m, 3] = r, g, b, rays
-    return child
+    return child, outside
 
 
 
@@ -118,16 +121,21 @@ def check_row(E, s, density, aa, y, spheres, light_points=((-100.0, 125.0, 150.0
             L, dist = normalize((P[0] - Q[0], P[1] - Q[1], P[2] - Q[2]))
             assert tuple(lits[0, i, G_L:G_L + 3, m]) == L
             assert (lits[0, i, G_DIST, m], lits[0, i, G_NDOTL, m]) == (dist, dot(Nn, L))
-            # the shadow pass (with a BVH): blocked exactly where the loop over all spheres finds a blocker
-            if len(nodes) and dist > 0 and dot(Nn, L) > 0 and not (inside and dot(sub(P, C), sub(P, C)) > r * r):
+            # the shadow pass: blocked exactly where the loop over all spheres finds a blocker;
+            # without a tree (shadow.row_blockers), by the same sphere
+            if (len(spheres) > 1 and dist > 0 and dot(Nn, L) > 0
+                    and not (inside and dot(sub(P, C), sub(P, C)) > r * r)):
                 origin = offset_origin(Q, Nn, r, 1.0, FLOAT64)
                 Ls, dist_s = normalize(sub(P, origin))
                 if dot(Nn, Ls) > 0:
                     blocker = occluder(every_sphere, i, origin, Ls, dist_s, ROBUST, FLOAT64)
                     assert (lits[0, i, G_BLOCKER, m] >= 0) == (blocker >= 0), f"sample {m}, light {i}"
+                    if not len(nodes):
+                        assert lits[0, i, G_BLOCKER, m] == blocker, f"sample {m}, light {i}"
                     shadows[blocker >= 0] += 1
     colors, done = np.empty((3, n, 4)), np.zeros(n, np.bool_)
-    child = both_paths(sc, xs, y, colors, done)
+    child, outside = both_paths(sc, xs, y, colors, done)
+    assert outside == 0
     np.testing.assert_array_equal(colors[0], colors[1])       # bit for bit, and the same rays cast
     np.testing.assert_array_equal(colors[2][done], colors[1][done])
     assert not (done & (child >= 0)).any()                    # only trees that end at the hit
@@ -157,8 +165,7 @@ def test_random_rows_match_the_one_ray_path(seed, tree):
               for y in np.linspace(-29, 29, 15)]
     assert sum(h for h, _, _, _ in counts) > 0 and (tree != "none" or sum(c for _, c, _, _ in counts) > 0)
     assert sum(d for _, _, _, d in counts) > 0                    # samples shaded by row_local()
-    if tree != "none":                                                      # rays blocked and rays not
-        assert min(sum(s[b] for _, _, s, _ in counts) for b in (0, 1)) > 0
+    assert min(sum(s[b] for _, _, s, _ in counts) for b in (0, 1)) > 0
 
 
 @pytest.mark.parametrize("side", [1 - 1e-9, 1.0, 1 + 1e-9])

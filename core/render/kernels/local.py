@@ -34,10 +34,11 @@ def ends_here(spheres, k, max_level, bailout):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_local(sc, dirs, hit, lit, count, local):
-    """local[:, m], m < count, for scene sc's primary hits hit[:, m] (lit: their lights) that end there."""
+def row_local(sc, dirs, hit, lit, lo, hi, local):
+    """local[:, m], lo <= m < hi, for scene sc's primary hits hit[:, m] (lit: their lights) that
+    end there (LC_DONE 0 for the others; outside lo..hi, where the row pass found no hit, unset)."""
     spheres, lights, Ia = sc.spheres, sc.lights, sc.Ia
-    for m in range(count):
+    for m in range(lo, hi):
         local[LC_DONE, m] = 0.0
         k = int(hit[H_K, m])
         if k < 0 or not ends_here(spheres, k, sc.max_level, sc.bailout):

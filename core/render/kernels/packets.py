@@ -43,8 +43,9 @@ def blocks(b, c, disc, dist):
     root = math.sqrt(disc)                            # nan on a miss; the lane is masked below
     q = -(b + root) if b >= 0 else -(b - root)
     t0 = c / q
-    return ((not (c > 0 and b > 0)) and disc >= 0 and q != 0 and t0 == t0
-            and ((0 < t0 < dist) or (0 < q < dist)))
+    # & and | rather than `and` and `or`, which branch (and keep the loops scalar)
+    return (~((c > 0) & (b > 0)) & (disc >= 0) & (q != 0) & (t0 == t0)
+            & (((0 < t0) & (t0 < dist)) | ((0 < q) & (q < dist))))
 
 
 # Functions of their own, not inlined (as in primary.py): LLVM vectorizes their loops only so.
@@ -59,7 +60,7 @@ def test_sphere(spheres, k, rays, start, size, blocked):
         j = first + m
         b, c, disc = discriminant(rays[SO, j] - cx, rays[SO + 1, j] - cy, rays[SO + 2, j] - cz, r,
                                   rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
-        ahead += (not (c > 0 and b > 0)) and disc >= 0 and blocked[m] < 0
+        ahead += ~((c > 0) & (b > 0)) & (disc >= 0) & (blocked[m] < 0)
     if ahead == 0:
         return 0
     newly = 0
@@ -67,7 +68,7 @@ def test_sphere(spheres, k, rays, start, size, blocked):
         j = first + m
         b, c, disc = discriminant(rays[SO, j] - cx, rays[SO + 1, j] - cy, rays[SO + 2, j] - cz, r,
                                   rays[SD, j], rays[SD + 1, j], rays[SD + 2, j])
-        hit = blocks(b, c, disc, rays[SDIST, j]) and blocked[m] < 0
+        hit = blocks(b, c, disc, rays[SDIST, j]) & (blocked[m] < 0)
         blocked[m] = k if hit else blocked[m]
         newly += hit
     return newly

@@ -34,28 +34,46 @@ from .vec import dot, normalize, scale, sub
 @njit(cache=True, error_model="numpy", nogil=True)
 def row_pass(sc, xs, y, children, row, child, work):
     """Generation 0 (scene sc's primary rays through canvas x = xs[m], height y) into row.org[0],
-    dirs[0], hits[0], lits[0] (records.RowRays), with its shadow rays' verdicts where there is a BVH
-    (shadow.py); with `children`, generation 1 (each primary hit's next ray, see row_children) into
+    dirs[0], hits[0], lits[0] (records.RowRays), with its shadow rays' verdicts (shadow.py; none
+    in a one-sphere scene, where no shadow ray is cast); with `children`, generation 1 (each primary hit's next ray, see row_children) into
     org[1], ..., lits[1] at column child[m] (-1: none). work: (best_k, best_t, shadow_rays,
-    blocked), the hit search's and the shadow pass's scratch (row_shadows)."""
+    blocked), the hit search's and the shadow pass's scratch (row_shadows). Returns (lo, hi): the
+    columns from the first primary hit to the last; outside them, every sample misses, and of its
+    records only hits[0]'s k and t are written (its other records would go unread: where a row
+    sees mostly sky, they were most of the row pass's work)."""
     E, spheres, nodes, lights = sc.E, sc.spheres, sc.nodes, sc.lights
     org, dirs, hits, lits = row
     best_k, best_t, shadow_rays, blocked = work
     n = xs.shape[0]
     row_directions(E, xs, y, org[0], dirs[0])
     row_hits(sc, xs, y, dirs[0], best_k, best_t)
-    row_interactions(spheres, org[0], dirs[0], n, best_k, best_t, hits[0])
-    row_lights(lights, hits[0], n, lits[0])
-    if nodes.shape[0] > 0:
-        row_shadows(sc, hits[0], n, lits[0], shadow_rays, blocked)
+    lo, hi = hit_span(best_k, best_t, n, hits[0])
+    row_interactions(spheres, org[0], dirs[0], lo, hi, best_k, best_t, hits[0])
+    row_lights(lights, hits[0], lo, hi, lits[0])
+    if spheres.shape[0] > 1:                         # best_k is free until row_children
+        row_shadows(sc, hits[0], lo, hi, lits[0], shadow_rays, blocked, best_k)
+    for m in range(n):
+        child[m] = -1
     if not children:
-        for m in range(n):
-            child[m] = -1
-        return
-    spawned = row_children(spheres, sc.max_level, sc.bailout, dirs[0], hits[0], child, org[1], dirs[1])
+        return lo, hi
+    spawned = row_children(spheres, sc.max_level, sc.bailout, dirs[0], hits[0], lo, hi, child, org[1], dirs[1])
     hits_from_points(spheres, org[1], dirs[1], spawned, best_k, best_t)
-    row_interactions(spheres, org[1], dirs[1], spawned, best_k, best_t, hits[1])
-    row_lights(lights, hits[1], spawned, lits[1])
+    row_interactions(spheres, org[1], dirs[1], 0, spawned, best_k, best_t, hits[1])
+    row_lights(lights, hits[1], 0, spawned, lits[1])
+    return lo, hi
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def hit_span(best_k, best_t, n, hit):
+    """hit[H_K], hit[H_T] = best_k, best_t for every column m < n; returns (lo, hi), the columns
+    from the first hit to the last ((0, 0): none)."""
+    lo, hi = n, 0
+    for m in range(n):
+        hit[H_K, m], hit[H_T, m] = best_k[m], best_t[m]
+        found = best_k[m] >= 0
+        lo = min(lo, m) if found else lo
+        hi = m + 1 if found else hi
+    return min(lo, hi), hi
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -159,17 +177,17 @@ def hits_along(cx, cy, cz, r, k, org, dirs, count, best_k, best_t):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_interactions(spheres, org, dirs, count, best_k, best_t, hit):
-    """hit[:, j], j < count: k, t, Q, N0, N and inside of ray j's hit, as interaction() gives them."""
-    for j in range(count):                           # each hit's sphere (a miss: sphere 0, unread)
+def row_interactions(spheres, org, dirs, lo, hi, best_k, best_t, hit):
+    """hit[:, j], lo <= j < hi: k, t, Q, N0, N and inside of ray j's hit, as interaction() gives them."""
+    for j in range(lo, hi):                          # each hit's sphere (a miss: sphere 0, unread)
         k = max(best_k[j], 0)
         hit[H_K, j], hit[H_T, j] = best_k[j], best_t[j]
         hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j] = spheres[k, CX], spheres[k, CY], spheres[k, CZ]
         hit[H_INSIDE, j] = hit[H_R, j] = spheres[k, RADIUS]
         hit[H_SHADED, j] = 1.0 if spheres[k, KD] != 0 or spheres[k, KS] != 0 else 0.0
-    if interactions_along(org, dirs, count, hit) == 0:
+    if interactions_along(org, dirs, lo, hi, hit) == 0:
         return
-    for j in range(count):                           # where normalize() takes its guarded form
+    for j in range(lo, hi):                          # where normalize() takes its guarded form
         k = best_k[j]
         if k >= 0:
             t = best_t[j]
@@ -184,12 +202,12 @@ def row_interactions(spheres, org, dirs, count, best_k, best_t, hit):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def interactions_along(org, dirs, count, hit):
+def interactions_along(org, dirs, lo, hi, hit):
     """interaction()'s arithmetic on each ray, its sphere's C and r taken from the Q and inside
     rows of hit (where row_interactions put them) and replaced by the results. Returns how many
     hits need normalize()'s guarded form instead (|o + t·d - C|² out of 1e-290..1e290)."""
     guarded = 0
-    for j in range(count):
+    for j in range(np.uint64(lo), np.uint64(hi)):    # unsigned: see hits_from_eye
         cx, cy, cz, r, t = hit[H_Q, j], hit[H_Q + 1, j], hit[H_Q + 2, j], hit[H_INSIDE, j], hit[H_T, j]
         dx, dy, dz = dirs[0, j], dirs[1, j], dirs[2, j]
         ax, ay, az = (org[0, j] + dx * t) - cx, (org[1, j] + dy * t) - cy, (org[2, j] + dz * t) - cz
@@ -207,12 +225,12 @@ def interactions_along(org, dirs, count, hit):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_lights(lights, hit, count, lit):
-    """lit[i, :, j], j < count: L, |P - Q| and N·L of light i at ray j's hit."""
+def row_lights(lights, hit, lo, hi, lit):
+    """lit[i, :, j], lo <= j < hi: L, |P - Q| and N·L of light i at ray j's hit."""
     for i in range(lights.shape[0]):
         px, py, pz = lights[i, PX], lights[i, PY], lights[i, PZ]
         guarded = 0
-        for j in range(count):
+        for j in range(np.uint64(lo), np.uint64(hi)):
             ax, ay, az = px - hit[H_Q, j], py - hit[H_Q + 1, j], pz - hit[H_Q + 2, j]
             a2 = ax * ax + ay * ay + az * az
             la = math.sqrt(a2)
@@ -224,7 +242,7 @@ def row_lights(lights, hit, count, lit):
             guarded += (hit[H_K, j] >= 0) & (not 1e-290 < a2 < 1e290)
         if guarded == 0:
             continue
-        for j in range(count):
+        for j in range(lo, hi):
             if hit[H_K, j] >= 0:
                 a = (px - hit[H_Q, j], py - hit[H_Q + 1, j], pz - hit[H_Q + 2, j])
                 if not 1e-290 < dot(a, a) < 1e290:
@@ -236,13 +254,13 @@ def row_lights(lights, hit, count, lit):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_children(spheres, max_level, bailout, dirs, hit, child, org1, dirs1):
-    """The ray that trace_sample() takes in hand after each primary hit: the transmitted one
-    (or the totally reflected one) where kt > 0 and it is traced, else the mirror ray where
-    kr > 0 and it is traced. child[m] = its column in org1, dirs1, or -1. Returns how many."""
+def row_children(spheres, max_level, bailout, dirs, hit, lo, hi, child, org1, dirs1):
+    """The ray that trace_sample() takes in hand after each primary hit m, lo <= m < hi: the
+    transmitted one (or the totally reflected one) where kt > 0 and it is traced, else the
+    mirror ray where kr > 0 and it is traced. child[m] = its column in org1, dirs1 (left as it is,
+    -1, where none). Returns how many."""
     count = 0
-    for m in range(dirs.shape[1]):
-        child[m] = -1
+    for m in range(lo, hi):
         k = int(hit[H_K, m])
         if k < 0:
             continue

@@ -127,8 +127,8 @@ def render_row(sc, method, precision, aa, j, step, out, scratch):
                     p = start + i - c * aa
                     xs[i] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
             if rowwise:
-                row_pass(sc, xs, y, children, row, child, work)
-                row_local(sc, dirs[0], hits[0], row.lits[0], w, local)
+                lo, hi = row_pass(sc, xs, y, children, row, child, work)
+                row_local(sc, dirs[0], hits[0], row.lits[0], lo, hi, local)
             for i in range(min(w, n - start)):
                 if rowwise and hits[0, H_K, i] < 0:
                     r, g, b, nr = 0.0 + 1.0 * bg[0], 0.0 + 1.0 * bg[1], 0.0 + 1.0 * bg[2], 1   # trace_sample()'s sum for a miss

@@ -2,11 +2,9 @@
 (primary.py), and every light, whether a sphere blocks the shadow ray, as occluder() would find
 it one ray at a time. The rays are set up for the whole row at once, in branch-free loops that
 LLVM turns into SIMD code, then answered from the light's buffer one by one (light_buffer.py)
-where the scene has one, else in packets through the BVH (packets.py).
-
-Only for scenes with a BVH: without one, a packet would meet every sphere in full, where the
-one-ray loop drops most of them after a dot product (a sphere behind the ray); bench_20's
-shadow rays took 120 ns each in packets against 65 ns one by one (docs/performance.md).
+where the scene has one, else in packets through the BVH (packets.py), else (a scene below
+BVH_MIN_SPHERES) one sphere at a time against all of the row's rays (row_blockers): one long
+SIMD loop a sphere, where the one-ray loop over the spheres branches on every one of them.
 """
 import math
 
@@ -17,20 +15,20 @@ from .hit import OFFSET_ULPS, U64
 from .layout import (CX, CY, CZ, FLOAT64, G_BLOCKER, G_DIST, G_NDOTL, H_INSIDE, H_K, H_N, H_Q, H_R, H_SHADED, KD,
                      KS, PX, PY, PZ, RADIUS, ROBUST, SD, SDIST, SJ, SN, SO, SQ, SR)
 from .light_buffer import buffer_blocker
-from .packets import PACKET, packet_walk
+from .packets import PACKET, packet_walk, test_sphere
 from .vec import dot, normalize, sub
 
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def row_shadows(sc, hit, count, lit, rays, blocked):
-    """lit[i, G_BLOCKER, j], j < count: a sphere that blocks light i's shadow ray from hit j, or
-    -1 (also where trace_sample() casts no shadow ray through occluder(): see casts()).
-    rays (SHADOW_W, count) and blocked (PACKET) are scratch."""
+def row_shadows(sc, hit, lo, hi, lit, rays, blocked, verdicts):
+    """lit[i, G_BLOCKER, j], lo <= j < hi: a sphere that blocks light i's shadow ray from hit j,
+    or -1 (also where trace_sample() casts no shadow ray through occluder(): see casts()).
+    rays (SHADOW_W, hi - lo), blocked (PACKET) and verdicts (hi - lo, int64) are scratch."""
     for i in range(sc.lights.shape[0]):
-        for j in range(count):
+        for j in range(lo, hi):
             lit[i, G_BLOCKER, j] = -1
-        cast = every_shadow_ray(sc.spheres, sc.lights, i, hit, lit, count, rays)
+        cast = every_shadow_ray(sc.spheres, sc.lights, i, hit, lit, lo, hi, rays)
         if sc.buffer_side > 0:
             for c in range(cast):
                 if rays[SDIST, c] > 0:
@@ -38,12 +36,33 @@ def row_shadows(sc, hit, count, lit, rays, blocked):
                     d = (rays[SD, c], rays[SD + 1, c], rays[SD + 2, c])
                     lit[i, G_BLOCKER, int(rays[SJ, c])] = buffer_blocker(sc, i, o, d, rays[SDIST, c], ROBUST, FLOAT64)
             continue
+        if sc.nodes.shape[0] == 0:
+            row_blockers(sc.spheres, rays, cast, verdicts)
+            for c in range(cast):
+                lit[i, G_BLOCKER, int(rays[SJ, c])] = verdicts[c]
+            continue
         P = (sc.lights[i, PX], sc.lights[i, PY], sc.lights[i, PZ])
         for start in range(0, cast, PACKET):
             size = min(PACKET, cast - start)
             packet_walk(sc.spheres, sc.nodes, P, rays, start, size, blocked)
             for m in range(size):
                 lit[i, G_BLOCKER, int(rays[SJ, start + m])] = blocked[m]
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def row_blockers(spheres, rays, cast, blocked):
+    """blocked[c], c < cast: the lowest k whose sphere blocks shadow ray c (occluder()'s answer
+    over all spheres, in the same order), or -1. Each sphere is tested against all the rays at
+    once (packets.test_sphere: a square root only where some ray's line meets it ahead), until
+    every ray cast is blocked."""
+    left = 0
+    for c in range(cast):
+        blocked[c] = -1
+        left += rays[SDIST, c] > 0
+    for k in range(spheres.shape[0]):
+        if left == 0:
+            return
+        left -= test_sphere(spheres, k, rays, 0, cast, blocked)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -63,14 +82,14 @@ def casts(spheres, k, P, hit, lit, i, j, Ls):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def every_shadow_ray(spheres, lights, i, hit, lit, count, rays):
-    """Into rays[:, c]: the shadow rays from the hits j < count to light i, as trace_sample()
+def every_shadow_ray(spheres, lights, i, hit, lit, lo, hi, rays):
+    """Into rays[:, c]: the shadow rays from the hits lo <= j < hi to light i, as trace_sample()
     computes them (offset_origin(), normalize()), one column for each hit where trace_sample()
     may cast one, with dist -1 where it casts none after all. Returns how many columns."""
     if spheres.shape[0] < 2:                         # alone, Q's own sphere blocks nothing: no ray cast
         return 0
     cast = 0
-    for j in range(count):                           # a hit on a sphere with kd or ks, the light not at Q nor behind
+    for j in range(lo, hi):                          # a hit on a sphere with kd or ks, the light not at Q nor behind
         NdotL = lit[i, G_NDOTL, j]                   # (N·L <= 0 faces away; nan does not)
         rays[SJ, cast] = j
         cast += ((hit[H_K, j] >= 0) & (hit[H_SHADED, j] > 0) & (lit[i, G_DIST, j] != 0)
