@@ -81,6 +81,27 @@ def row_scratch(density, step, aa, max_level, n_lights):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
+def add_samples(acc, local, hit0, bg, rowwise, start, used, aa):
+    """Samples start + i, i < used, of a sub-row into their pixels' sums acc, in the samples'
+    order: the background where the row pass found a miss (rowwise; hit0: its generation 0),
+    else their color in `local` (row_local()'s or trace_sample()'s). Returns the rays cast.
+    A function of its own: in the loop that holds the inlined trace_sample(), a miss or a sample
+    that row_local() shaded took 15 ns (bench_20: a quarter of its time)."""
+    rays = 0
+    for i in range(used):
+        if rowwise and hit0[H_K, i] < 0:
+            r, g, b, nr = 0.0 + 1.0 * bg[0], 0.0 + 1.0 * bg[1], 0.0 + 1.0 * bg[2], 1   # trace_sample()'s sum for a miss
+        else:
+            r, g, b, nr = local[LC_R, i], local[LC_G, i], local[LC_B, i], int(local[LC_RAYS, i])
+        c = start + i if aa == 1 else pixel_of(start + i, aa)
+        acc[c, 0] += clamp01(r)
+        acc[c, 1] += clamp01(g)
+        acc[c, 2] += clamp01(b)
+        rays += nr
+    return rays
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
 def render_row(sc, method, precision, aa, j, step, out, scratch):
     """Pixels i = 0, step, 2·step, ... of row j of scene sc, each filling its step x step block of
     `out`. scratch: row_scratch(density, step, aa, max_level, lights). Returns the rays cast."""
@@ -126,25 +147,23 @@ def render_row(sc, method, precision, aa, j, step, out, scratch):
                     c = pixel_of(start + i, aa)
                     p = start + i - c * aa
                     xs[i] = -s / 2 + (c * step + (p + 0.5) / aa) * s / density
+            used = min(w, n - start)
+            lo, hi = 0, used
             if rowwise:
                 lo, hi = row_pass(sc, xs, y, children, row, child, work)
                 row_local(sc, dirs[0], hits[0], row.lits[0], lo, hi, local)
-            for i in range(min(w, n - start)):
-                if rowwise and hits[0, H_K, i] < 0:
-                    r, g, b, nr = 0.0 + 1.0 * bg[0], 0.0 + 1.0 * bg[1], 0.0 + 1.0 * bg[2], 1   # trace_sample()'s sum for a miss
-                elif rowwise and local[LC_DONE, i] > 0:
-                    r, g, b, nr = local[LC_R, i], local[LC_G, i], local[LC_B, i], int(local[LC_RAYS, i])
+            # trace_sample() where the row pass and row_local() leave the sample open, its color
+            # into `local`; then every sample into its pixel (add_samples)
+            for i in range(lo, min(hi, used)):
+                if rowwise and (hits[0, H_K, i] < 0 or local[LC_DONE, i] > 0):
+                    continue
+                if rowwise:
+                    d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
                 else:
-                    if rowwise:
-                        d, m0, j1 = (dirs[0, 0, i], dirs[0, 1, i], dirs[0, 2, i]), i, child[i]
-                    else:
-                        (d, _), m0, j1 = normalize((xs[i] - E[0], y - E[1], -E[2])), -1, -1
-                    r, g, b, nr, _, _ = trace_sample(E, d, sc, method, precision, stack, tape, row, m0, j1)
-                c = start + i if aa == 1 else pixel_of(start + i, aa)
-                acc[c, 0] += clamp01(r)
-                acc[c, 1] += clamp01(g)
-                acc[c, 2] += clamp01(b)
-                rays += nr
+                    (d, _), m0, j1 = normalize((xs[i] - E[0], y - E[1], -E[2])), -1, -1
+                r, g, b, nr, _, _ = trace_sample(E, d, sc, method, precision, stack, tape, row, m0, j1)
+                local[LC_R, i], local[LC_G, i], local[LC_B, i], local[LC_RAYS, i] = r, g, b, nr
+            rays += add_samples(acc, local, hits[0], bg, rowwise, start, used, aa)
     samples = aa * aa
     if step == 1:                                   # the full image: a pixel per sample group, no block
         for c in range(count):
