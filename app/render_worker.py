@@ -29,7 +29,7 @@ from rayscope.core.explain.term_views import packed_terms
 from rayscope.core.render.passes import RECORD_FULL_SECONDS, RETRACE_FULL_SECONDS, Schedule, from_records, progressive
 
 KERNELS = prepare.KERNELS
-Ahead = namedtuple("Ahead", "scene moved")     # a record_ahead: the scene, and the scene after the first step
+Ahead = namedtuple("Ahead", "scene step")      # a record_ahead: the scene, and the scene after the first step
 POLL_SECONDS = 0.25          # how often the compiling children are looked at while idle
 
 
@@ -71,13 +71,13 @@ class RenderWorker(QThread):
             self._stop_pass[0] = 1
             self._cv.notify()
 
-    def record_ahead(self, scene, moved):
-        """A slider was pressed; `moved`: the scene after its first step. Where that step changes
+    def record_ahead(self, scene, step):
+        """A slider was pressed; `step`: the scene after its first step. Where that step changes
         shading only (relight.py) or a few spheres (retrace.py), record scene's rays as soon as no
         render waits, so that the drag's first move is shaded from them, or traced only where
         the spheres moved."""
         with self._cv:
-            self._ahead = Ahead(scene, moved)
+            self._ahead = Ahead(scene, step)
             self._cv.notify()
 
     def cancel(self):
@@ -130,16 +130,16 @@ class RenderWorker(QThread):
             else:
                 self._render(*job)
 
-    def _record_ahead(self, scene, moved):
+    def _record_ahead(self, scene, step):
         try:
-            packed, step = pack(scene), pack(moved)
+            packed, stepped = pack(scene), pack(step)
         except Exception:          # (the render of the first step says why)
             return
         full = self.schedule.full_seconds(packed.density)
-        if shading_only(packed, step):
+        if shading_only(packed, stepped):
             if full < RECORD_FULL_SECONDS:
                 self.relight.record_ahead(packed, self.method)
-        elif (moved := moved_spheres(packed, step)) is not None and full < RETRACE_FULL_SECONDS:
+        elif (moved := moved_spheres(packed, stepped)) is not None and full < RETRACE_FULL_SECONDS:
             self.retrace.record_ahead(packed, moved, self.method)
 
     def _prepare(self):

@@ -7,7 +7,9 @@ image) the window records every pixel's rays once (kernels/retrace.py, traced wi
 inspector's recorder), and from then on each edit traces again only the pixels whose recorded
 rays pass near a moved sphere and keeps the recorded image elsewhere: the image is the
 render's, bit for bit. An edit of anything else (a light, the camera, a sphere more, more than
-MOVED_MAX spheres at once) renders as usual and drops the record.
+MOVED_MAX spheres at once) renders as usual and drops the record, and so does a drag of a
+sphere that covers half of the canvas or whose moves trace half of the image: there the record
+would not pay.
 """
 import time
 from typing import NamedTuple
@@ -82,7 +84,8 @@ class Retrace:
     def __init__(self):
         self._record = None          # Record
         self._last = None            # (packed, method) of the last full image asked for
-        self._refused = set()        # spheres whose moves traced more than TRACED_MAX of the image
+        self._refused = set()        # spheres seen over, or whose moves traced, more than TRACED_MAX
+                                     # of the canvas (by index, for the window's session)
         self.traced = None           # pixels traced again at the last edit; None: it was recorded
         self.record_seconds = None
 
