@@ -9,7 +9,7 @@ at most MOVED_MAX spheres moved, only their entries are taken out and put in whe
 import numpy as np
 
 from rayscope.core.render.kernels.bands import BANDS, PLANE_PAD
-from rayscope.core.render.kernels.layout import CX, CY, CZ, RADIUS
+from rayscope.core.render.kernels.layout import CX, CZ, RADIUS
 
 
 MOVED_MAX = 8             # spheres moved since the last bands (a drag) that are moved in them
