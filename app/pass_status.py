@@ -41,7 +41,9 @@ class PassStatus(QObject):
         self.compiling.setVisible(bool(text))
 
     def shown(self, image, info):
-        rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" if info.seconds > 0 and info.rays and not info.preview else ""
+        # (no rate for a pass traced only where spheres moved: its few rays say nothing of the speed)
+        rate = f" · {info.rays / info.seconds / 1e6:.1f} Mrays/s" \
+            if info.seconds > 0 and info.rays and not info.preview and info.relight != "retraced" else ""
         method = "" if self.render.method == REFERENCE else f" · {label(*self.render.method)}"
         self.label.setText(f"{info.label}{method} · {info.seconds * 1000:.1f} ms{rate}")
         # a progress bar only for a long render: updating it costs more than a fast pass

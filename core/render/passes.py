@@ -57,7 +57,7 @@ class PassInfo:
         what = f"mosaic {self.step}×{self.step}" if self.step > 1 else \
             ("full resolution" if self.aa == 1 else f"antialiasing {self.aa}×{self.aa}")
         where = " (numpy preview)" if self.preview else \
-            {"shaded": " (shaded again)", "retraced": " (moved spheres traced)"}.get(self.relight, "")
+            {"shaded": " (shaded again)", "retraced": " (traced where moved)"}.get(self.relight, "")
         return f"pass {self.index}/{self.count}: {what}{where}"
 
 
